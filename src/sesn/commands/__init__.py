@@ -1,0 +1,1 @@
+"""One module per ``sesn`` subcommand (see sesn.cli)."""
