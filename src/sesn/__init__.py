@@ -11,8 +11,7 @@ __version__ = "0.1.0"
 
 __all__ = ["PreferenceError", "__version__", "validate_preference"]
 
-try:  # registration needs the env module, which the world issue provides
-    from sesn import registration as _registration  # noqa: F401
-except ModuleNotFoundError as exc:  # pragma: no cover - only while the env is absent
-    if exc.name != "sesn.registration":
-        raise
+import importlib.util as _importlib_util
+
+if _importlib_util.find_spec("sesn.registration") is not None:  # provided by the world module
+    import sesn.registration  # noqa: F401
