@@ -31,7 +31,9 @@ stage_deps() {
     "${pip[@]}" index versions pip >/dev/null 2>&1 \
         || die "cannot reach the Python package registry ('pip index versions pip' failed): check the network or pip's index settings."
     echo "sesn setup: installing pinned requirements (requirements/constraints.txt)"
-    "${pip[@]}" install -q -r requirements/requirements.txt -c requirements/constraints.txt
+    # this machine's pip configuration names local indexes that may be absent: drop that noise
+    "${pip[@]}" install -q -r requirements/requirements.txt -c requirements/constraints.txt 2>&1 \
+        | { grep -v "is ignored: it is neither a file nor a directory" || true; }
     repair_cmake_paths
     # a plain `colcon build` in the repository root must not crawl the venv's share/ folders
     touch "$VENV/COLCON_IGNORE"
