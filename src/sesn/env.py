@@ -1,0 +1,422 @@
+"""Gymnasium environments: ``FactoryNavEnv`` (one world) and ``VectorFactoryNav`` (N worlds).
+
+Both run on ``_NavBatch``, which turns a ``sesn.world.sim.BatchWorld`` into episodes:
+observations, the vector reward, outcomes and per-episode metrics.
+
+Observation (float32, OBS_DIM = 367):
+
+=========  =========  ======================================================================
+slice      range      meaning
+=========  =========  ======================================================================
+SCAN       [0, 1]     LiDAR ranges / LIDAR_RANGE (180 beams, beam i at -pi + i 2pi/180)
+SCAN_DIFF  [-1, 1]    (ranges_t - ranges_{t-1}) / LIDAR_RANGE, zeros on the first step
+GOAL       [0,1]x     [min(d, GOAL_DIST_SCALE) / GOAL_DIST_SCALE, angle / pi], goal in the
+           [-1,1]     robot frame (angle 0 = straight ahead, positive = to the left)
+VEL        [0,1]x     [v / V_MAX, phi / PHI_MAX] of the last applied command
+           [-1,1]
+PREF       [0, 1]     w = [safety, efficiency, smoothness]
+=========  =========  ======================================================================
+
+Action: float32 in [-1, 1]^2 -> v = (a0 + 1) / 2 V_MAX, phi = a1 PHI_MAX (``action_to_command``).
+
+Reward: ``step`` returns w . r (eq. 20) and ``info["vector_reward"]`` = r = [r_s, r_e, r_m]
+(eqs. 13-19, ``sesn.reward``), with l_min the smallest noise-free range and the speed limit of
+the zone where the robot is after the step.
+
+Episode end: ``terminated`` on collision (FCL: the footprint touches an obstacle, wall or
+person; checked first) or arrival (goal within GOAL_RADIUS of the robot centre);
+``truncated`` at the scenario's step limit. ``info["outcome"]`` is "running", "success",
+"collision" or "timeout"; at the end ``info["episode"]`` is an ``EpisodeMetrics``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from sesn.metrics import EpisodeMetrics
+from sesn.preferences import sample_paper_preference, validate_preference
+from sesn.reward import RewardParams, scalarise, vector_reward
+from sesn.world.lidar import LIDAR_RANGE, N_BEAMS, apply_noise
+from sesn.world.robot import DT, PHI_MAX, V_MAX
+from sesn.world.scenario import Scenario, load_scenario
+from sesn.world.sim import BatchWorld, WorldOptions
+
+OBS_DIM = 2 * N_BEAMS + 7
+"""Length of the observation vector (367)."""
+SCAN = slice(0, N_BEAMS)
+SCAN_DIFF = slice(N_BEAMS, 2 * N_BEAMS)
+GOAL = slice(2 * N_BEAMS, 2 * N_BEAMS + 2)
+VEL = slice(2 * N_BEAMS + 2, 2 * N_BEAMS + 4)
+PREF = slice(2 * N_BEAMS + 4, 2 * N_BEAMS + 7)
+GOAL_DIST_SCALE = 40.0
+"""Goal distances are clipped to this and divided by it in the observation, metres."""
+GOAL_RADIUS = 0.5
+"""Arrival: the goal is within this distance of the robot centre, metres."""
+
+PreferenceSampler = Callable[[np.random.Generator], np.ndarray]
+
+
+def action_to_command(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Map actions in [-1, 1]^2 (last axis) to (v, phi); values outside are clipped."""
+    a = np.clip(np.asarray(a, dtype=np.float64), -1.0, 1.0)
+    return (a[..., 0] + 1.0) * 0.5 * V_MAX, a[..., 1] * PHI_MAX
+
+
+def command_to_action(v: np.ndarray | float, phi: np.ndarray | float) -> np.ndarray:
+    """Inverse of action_to_command: (v, phi) -> actions (..., 2) float32."""
+    a0 = 2.0 * np.asarray(v, dtype=np.float64) / V_MAX - 1.0
+    a1 = np.asarray(phi, dtype=np.float64) / PHI_MAX
+    return np.stack(np.broadcast_arrays(a0, a1), axis=-1).astype(np.float32)
+
+
+def observation_space() -> gym.spaces.Box:
+    """The Box of one observation (bounds as in the module docstring)."""
+    low = np.zeros(OBS_DIM, dtype=np.float32)
+    high = np.ones(OBS_DIM, dtype=np.float32)
+    low[SCAN_DIFF] = -1.0
+    low[GOAL.start + 1] = -1.0
+    low[VEL.start + 1] = -1.0
+    return gym.spaces.Box(low, high, dtype=np.float32)
+
+
+def action_space() -> gym.spaces.Box:
+    """The Box of one action, [-1, 1]^2."""
+    return gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+
+
+class _NavBatch:
+    """Episodes over a BatchWorld: resets, observations, rewards, outcomes, metrics."""
+
+    def __init__(self, scenario: Scenario, n: int, reward_params: RewardParams,
+                 world_options: WorldOptions, lidar_noise_std: float, lidar_dropout: float,
+                 goal_radius: float, record_trajectory: bool) -> None:
+        if lidar_noise_std < 0 or not 0 <= lidar_dropout < 1:
+            raise ValueError("lidar_noise_std must be >= 0 and lidar_dropout in [0, 1)")
+        self.scenario = scenario
+        self.n = n
+        self.world = BatchWorld(scenario, n, world_options)
+        self.params = reward_params
+        self.noise_std = lidar_noise_std
+        self.dropout = lidar_dropout
+        self.goal_radius = goal_radius
+        self.max_range = world_options.lidar_range
+        self.record = record_trajectory
+        self.goal = np.tile(np.array(scenario.goal, dtype=np.float64), (n, 1))
+        self.pref = np.tile(np.array([0.5, 0.4, 0.1]), (n, 1))
+        self.obs_scan = np.full((n, N_BEAMS), self.max_range)
+        self.dist = np.zeros(n)
+        self.steps = np.zeros(n, dtype=np.int64)
+        self.path = np.zeros(n)
+        self.turn = np.zeros(n)
+        self.vret = np.zeros((n, 3))
+        self.seeds: list[int | None] = [None] * n
+        self.rngs: list[np.random.Generator] = [np.random.default_rng(0) for _ in range(n)]
+        self.traj = np.zeros((n, scenario.step_limit + 1, 2)) if record_trajectory else None
+
+    def check_goal(self, goal: tuple[float, float] | np.ndarray) -> np.ndarray:
+        g = np.asarray(goal, dtype=np.float64).reshape(-1)
+        x0, y0, x1, y1 = self.scenario.bounds
+        if g.shape != (2,) or not np.all(np.isfinite(g)):
+            raise ValueError(f"goal must be two finite numbers (x, y), got {goal!r}")
+        if not (x0 <= g[0] <= x1 and y0 <= g[1] <= y1):
+            raise ValueError(f"goal {g.tolist()} is outside the map bounds "
+                             f"{list(self.scenario.bounds)} of scenario {self.scenario.name!r}")
+        return g
+
+    def check_start(self, start: tuple[float, float, float] | np.ndarray) -> np.ndarray:
+        s = np.asarray(start, dtype=np.float64).reshape(-1)
+        if s.shape != (3,) or not np.all(np.isfinite(s)):
+            raise ValueError(f"start must be three finite numbers (x, y, yaw), got {start!r}")
+        if not self.scenario.free_point(s[0], s[1]):
+            raise ValueError(f"start {s.tolist()} is outside the map or inside/too close to an "
+                             f"obstacle of scenario {self.scenario.name!r}")
+        return s
+
+    def reset(self, idx: list[int], rngs: list[np.random.Generator], seeds: list[int | None],
+              goals: list[np.ndarray], starts: list[np.ndarray],
+              prefs: list[np.ndarray]) -> None:
+        """Start new episodes in worlds idx (the rngs then drive their people and noise)."""
+        for k, w in enumerate(idx):
+            self.goal[w] = goals[k]
+            self.pref[w] = prefs[k]
+            self.rngs[w] = rngs[k]
+            self.seeds[w] = seeds[k]
+        self.world.reset_worlds(idx, rngs, [tuple(s) for s in starts])
+        ia = np.asarray(idx, dtype=np.int64)
+        self.steps[ia] = 0
+        self.path[ia] = 0.0
+        self.turn[ia] = 0.0
+        self.vret[ia] = 0.0
+        pose = self.world.pose[ia]
+        self.dist[ia] = np.hypot(self.goal[ia, 0] - pose[:, 0], self.goal[ia, 1] - pose[:, 1])
+        if self.traj is not None:
+            self.traj[ia, 0] = pose[:, :2]
+        self.obs_scan[ia] = self._observed(ia)
+
+    def _observed(self, idx: np.ndarray) -> np.ndarray:
+        ranges = self.world.scans[idx]
+        if self.noise_std == 0.0 and self.dropout == 0.0:
+            return ranges.copy()
+        return np.stack([apply_noise(ranges[k], self.rngs[w], self.noise_std, self.dropout,
+                                     self.max_range) for k, w in enumerate(idx)])
+
+    def observation(self, idx: np.ndarray, prev_scan: np.ndarray) -> np.ndarray:
+        pose = self.world.pose[idx]
+        obs = np.empty((len(idx), OBS_DIM), dtype=np.float32)
+        inv = 1.0 / self.max_range
+        obs[:, SCAN] = self.obs_scan[idx] * inv
+        obs[:, SCAN_DIFF] = (self.obs_scan[idx] - prev_scan) * inv
+        dx = self.goal[idx, 0] - pose[:, 0]
+        dy = self.goal[idx, 1] - pose[:, 1]
+        ang = (np.arctan2(dy, dx) - pose[:, 2] + math.pi) % (2 * math.pi) - math.pi
+        obs[:, GOAL.start] = np.minimum(np.hypot(dx, dy), GOAL_DIST_SCALE) / GOAL_DIST_SCALE
+        obs[:, GOAL.start + 1] = np.clip(ang / math.pi, -1.0, 1.0)
+        obs[:, VEL.start] = self.world.cmd[idx, 0] / V_MAX
+        obs[:, VEL.start + 1] = self.world.cmd[idx, 1] / PHI_MAX
+        obs[:, PREF] = self.pref[idx]
+        return obs
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                 np.ndarray, list[str]]:
+        """Step all worlds: (obs, vector rewards (N,3), terminated, truncated, outcomes)."""
+        a = np.asarray(actions, dtype=np.float64).reshape(self.n, 2)
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"actions must be finite, got {a.tolist()}")
+        v, phi = action_to_command(a)
+        w = self.world
+        prev_cmd = w.cmd.copy()
+        prev_xy = w.pose[:, :2].copy()
+        prev_yaw = w.pose[:, 2].copy()
+        w.step(v, phi)
+        prev_scan = self.obs_scan
+        allidx = np.arange(self.n)
+        self.obs_scan = self._observed(allidx)
+        dist = np.hypot(self.goal[:, 0] - w.pose[:, 0], self.goal[:, 1] - w.pose[:, 1])
+        r = vector_reward(w.scans.min(axis=1), w.cmd[:, 0], w.cmd[:, 1], prev_cmd[:, 0],
+                          prev_cmd[:, 1], self.dist, dist, w.speed_limit, self.params)
+        self.dist = dist
+        self.steps += 1
+        self.vret += r
+        self.path += np.hypot(w.pose[:, 0] - prev_xy[:, 0], w.pose[:, 1] - prev_xy[:, 1])
+        self.turn += np.abs((w.pose[:, 2] - prev_yaw + math.pi) % (2 * math.pi) - math.pi)
+        if self.traj is not None:
+            self.traj[allidx, np.minimum(self.steps, self.traj.shape[1] - 1)] = w.pose[:, :2]
+        collided = w.collided.copy()
+        arrived = (dist <= self.goal_radius) & ~collided
+        terminated = collided | arrived
+        truncated = ~terminated & (self.steps >= self.scenario.step_limit)
+        outcomes = ["running"] * self.n
+        for i in np.nonzero(terminated | truncated)[0]:
+            outcomes[i] = "collision" if collided[i] else "success" if arrived[i] else "timeout"
+        obs = self.observation(allidx, prev_scan)
+        return obs, r.astype(np.float32), terminated, truncated, outcomes
+
+    def metrics(self, i: int, outcome: str) -> EpisodeMetrics:
+        steps = int(self.steps[i])
+        length = float(self.path[i])
+        return EpisodeMetrics(
+            outcome=outcome, steps=steps, time=steps * DT, path_length=length,
+            avg_curvature=float(self.turn[i]) / length if length > 0 else 0.0,
+            vector_return=self.vret[i].copy(), goal=(float(self.goal[i, 0]),
+                                                     float(self.goal[i, 1])),
+            preference=self.pref[i].copy(), scenario=self.scenario.name, seed=self.seeds[i],
+            trajectory=None if self.traj is None else self.traj[i, :steps + 1].copy())
+
+
+def _resolve_scenario(scenario: str | Path | Scenario) -> Scenario:
+    return load_scenario(scenario)
+
+
+class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
+    """One robot in one factory scenario (see the module docstring for the full spec).
+
+    Args: scenario (shipped name, YAML path or Scenario), preference (fixed w, or None to
+    sample from the paper range at every reset), reward_params, world_options, LiDAR noise
+    (Gaussian std in m, dropout probability), goal_radius, record_trajectory.
+
+    ``reset(seed=, options=)`` options: "scenario" (switches map), "goal" (x, y),
+    "start" (x, y, yaw), "preference" w; they apply to that episode only.
+    """
+
+    metadata: dict[str, Any] = {"render_modes": []}  # noqa: RUF012
+
+    def __init__(self, scenario: str | Path | Scenario = "difficult",
+                 preference: np.ndarray | tuple[float, float, float] | None = None,
+                 reward_params: RewardParams | None = None,
+                 world_options: WorldOptions | None = None, lidar_noise_std: float = 0.0,
+                 lidar_dropout: float = 0.0, goal_radius: float = GOAL_RADIUS,
+                 record_trajectory: bool = True, render_mode: str | None = None) -> None:
+        if render_mode is not None:
+            raise ValueError(f"FactoryNavEnv has no render mode {render_mode!r}; use "
+                             "`sesn render` or sesn.plots for pictures")
+        self._kwargs = dict(reward_params=reward_params or RewardParams(),
+                            world_options=world_options or WorldOptions(),
+                            lidar_noise_std=lidar_noise_std, lidar_dropout=lidar_dropout,
+                            goal_radius=goal_radius, record_trajectory=record_trajectory)
+        self._preference = None if preference is None else validate_preference(preference)
+        self._core = _NavBatch(_resolve_scenario(scenario), 1, **self._kwargs)  # type: ignore[arg-type]
+        self.observation_space = observation_space()
+        self.action_space = action_space()
+        self._done = True
+        self._last_seed: int | None = None
+
+    @property
+    def scenario(self) -> Scenario:
+        """The scenario in use."""
+        return self._core.scenario
+
+    @property
+    def world(self) -> BatchWorld:
+        """The underlying one-world BatchWorld (poses, people, scans) for adapters and plots."""
+        return self._core.world
+
+    def reset(self, *, seed: int | None = None,
+              options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict[str, Any]]:
+        super().reset(seed=seed)
+        options = dict(options or {})
+        unknown = sorted(set(options) - {"scenario", "goal", "start", "preference"})
+        if unknown:
+            raise ValueError(f"unknown reset option(s) {unknown}; "
+                             "allowed: scenario, goal, start, preference")
+        if options.get("scenario") is not None:
+            scen = _resolve_scenario(options["scenario"])
+            if scen != self._core.scenario:
+                self._core = _NavBatch(scen, 1, **self._kwargs)  # type: ignore[arg-type]
+        core = self._core
+        goal = core.check_goal(options["goal"] if options.get("goal") is not None
+                               else core.scenario.goal)
+        start = core.check_start(options["start"] if options.get("start") is not None
+                                 else core.scenario.start)
+        if options.get("preference") is not None:
+            pref = validate_preference(options["preference"])
+        elif self._preference is not None:
+            pref = self._preference
+        else:
+            pref = sample_paper_preference(self.np_random)
+        core.reset([0], [self.np_random], [seed], [goal], [start], [pref])
+        self._done = False
+        obs = core.observation(np.array([0]), core.obs_scan[[0]])[0]
+        return obs, {"outcome": "running", "preference": pref.copy()}
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        if self._done:
+            raise RuntimeError("step() called on a finished episode; call reset() first")
+        obs, r, term, trunc, outcomes = self._core.step(np.asarray(action).reshape(1, 2))
+        info: dict[str, Any] = {"vector_reward": r[0].astype(np.float64),
+                                "outcome": outcomes[0]}
+        if term[0] or trunc[0]:
+            self._done = True
+            info["episode"] = self._core.metrics(0, outcomes[0])
+        reward = float(scalarise(self._core.pref[0], r[0].astype(np.float64)))
+        return obs[0], reward, bool(term[0]), bool(trunc[0]), info
+
+
+class VectorFactoryNav:
+    """N worlds of one scenario stepped together, with auto-reset (one process).
+
+    ``step`` returns (obs (N, D), vector rewards (N, 3) float32, terminated (N,), truncated (N,),
+    info) where info["final_obs"] holds the last observation of worlds that just ended (their
+    row of obs is already the first observation of their next episode), info["episodes"] their
+    EpisodeMetrics (None elsewhere) and info["outcomes"] every world's outcome of this step.
+
+    Seeding: world i's k-th episode draws its own seed from world i's generator (seeded from
+    ``seed``); ``FactoryNavEnv.reset(seed=that seed)`` with the same task replays it.
+    """
+
+    def __init__(self, num_envs: int, scenario: str | Path | Scenario = "difficult",
+                 seed: int = 0, preference_sampler: PreferenceSampler | None = None,
+                 reward_params: RewardParams | None = None,
+                 world_options: WorldOptions | None = None, lidar_noise_std: float = 0.0,
+                 lidar_dropout: float = 0.0, goal_radius: float = GOAL_RADIUS,
+                 record_trajectory: bool = True) -> None:
+        self.num_envs = num_envs
+        self._core = _NavBatch(_resolve_scenario(scenario), num_envs,
+                               reward_params or RewardParams(), world_options or WorldOptions(),
+                               lidar_noise_std, lidar_dropout, goal_radius, record_trajectory)
+        self.preference_sampler = preference_sampler or sample_paper_preference
+        self.single_observation_space = observation_space()
+        self.single_action_space = action_space()
+        self._tasks: list[dict[str, Any]] = [{} for _ in range(num_envs)]
+        self._seed = seed
+        self._world_rngs = [np.random.default_rng(s)
+                            for s in np.random.SeedSequence(seed).spawn(num_envs)]
+
+    @property
+    def scenario(self) -> Scenario:
+        """The scenario all worlds run."""
+        return self._core.scenario
+
+    @property
+    def preferences(self) -> np.ndarray:
+        """(N, 3) the preference in force in each world."""
+        return self._core.pref.copy()
+
+    @property
+    def world(self) -> BatchWorld:
+        """The underlying BatchWorld."""
+        return self._core.world
+
+    def set_task(self, i: int, goal: tuple[float, float] | None = None,
+                 start: tuple[float, float, float] | None = None,
+                 preference: np.ndarray | tuple[float, float, float] | None = None) -> None:
+        """Set world i's goal / start / preference for its next and later resets (sticky)."""
+        if not 0 <= i < self.num_envs:
+            raise IndexError(f"world index {i} out of range 0..{self.num_envs - 1}")
+        if goal is not None:
+            self._tasks[i]["goal"] = self._core.check_goal(goal)
+        if start is not None:
+            self._tasks[i]["start"] = self._core.check_start(start)
+        if preference is not None:
+            self._tasks[i]["preference"] = validate_preference(preference)
+
+    def _reset_worlds(self, idx: list[int]) -> None:
+        rngs, seeds, goals, starts, prefs = [], [], [], [], []
+        for i in idx:
+            s = int(self._world_rngs[i].integers(2**31))
+            rng = np.random.default_rng(s)
+            t = self._tasks[i]
+            pref = t["preference"] if "preference" in t else validate_preference(
+                self.preference_sampler(rng))
+            rngs.append(rng)
+            seeds.append(s)
+            goals.append(t.get("goal", np.array(self.scenario.goal, dtype=np.float64)))
+            starts.append(t.get("start", np.array(self.scenario.start, dtype=np.float64)))
+            prefs.append(pref)
+        self._core.reset(idx, rngs, seeds, goals, starts, prefs)
+
+    def reset(self, seed: int | None = None) -> np.ndarray:
+        """Start a new episode in every world; a seed re-seeds all world generators."""
+        if seed is not None:
+            self._seed = seed
+            self._world_rngs = [np.random.default_rng(s)
+                                for s in np.random.SeedSequence(seed).spawn(self.num_envs)]
+        idx = list(range(self.num_envs))
+        self._reset_worlds(idx)
+        ia = np.arange(self.num_envs)
+        return self._core.observation(ia, self._core.obs_scan)
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                 np.ndarray, dict[str, Any]]:
+        """Step every world; worlds whose episode ended are reset (see the class docstring)."""
+        core = self._core
+        obs, r, term, trunc, outcomes = core.step(actions)
+        ended = np.nonzero(term | trunc)[0]
+        final_obs = np.zeros_like(obs)
+        episodes: list[EpisodeMetrics | None] = [None] * self.num_envs
+        if len(ended):
+            final_obs[ended] = obs[ended]
+            for i in ended:
+                episodes[i] = core.metrics(int(i), outcomes[i])
+            self._reset_worlds([int(i) for i in ended])
+            obs[ended] = core.observation(ended, core.obs_scan[ended])
+        info = {"final_obs": final_obs, "episodes": episodes, "outcomes": outcomes}
+        return obs, r, term, trunc, info
+
+    def close(self) -> None:
+        """Nothing to release (kept for the Gymnasium-like interface)."""

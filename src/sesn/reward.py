@@ -1,0 +1,125 @@
+"""The paper's vector reward r = [r_s, r_e, r_m] (Sec. 4.3, eqs. 13-19) and its scalarisation.
+
+Every term is a pure function of arrays (it works on scalars and on batches alike) and cites its
+equation. The thresholds are the fields of ``RewardParams``; the penalty magnitudes are the
+paper's constants below. There is no terminal reward here: the paper gives none (a learner that
+adds one does so on top, using the episode outcome that the environment reports).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from sesn.world.robot import CIRCUMRADIUS, DT
+
+R_COLLISION = -10.0
+"""r_c when the nearest LiDAR range is within d_c (eq. 14); also the scale of the comfort term."""
+R_SPEED_LIMIT = -10.0
+"""r_vl when the speed exceeds the local limit (eq. 15)."""
+R_LIVING = -1.0
+"""r_p, the living cost of every step (Sec. 4.3)."""
+R_SLOW = -5.0
+"""r_ve when v <= v_min (eq. 17)."""
+R_JERK = -2.0
+"""r_mv and r_mphi when the change of v or phi exceeds its threshold (eqs. 18-19)."""
+
+ArrayLike = np.ndarray | float
+
+
+@dataclass(frozen=True)
+class RewardParams:
+    """Thresholds of the vector reward; SI units."""
+
+    d_c: float = 0.35
+    """Collision distance (m): r_c = -10 when l_min <= d_c. Just above the footprint's
+    circumradius (0.32 m), so every contact reached by a beam gets the full penalty."""
+    d_s: float = 1.0
+    """Comfort distance (m): the quadratic penalty applies for d_c < l_min <= d_s."""
+    v_min: float = 0.1
+    """Slow-speed threshold (m/s): r_ve = -5 when v <= v_min."""
+    v_c: float = 0.2
+    """Largest |v(t) - v(t-1)| (m/s per step) without the smoothness penalty."""
+    phi_c: float = 0.4
+    """Largest |phi(t) - phi(t-1)| (rad/s per step) without the smoothness penalty."""
+    gamma_g: float = 2.0 / DT
+    """gamma of eq. 16 (1/m), tied to the step length: full speed straight at the goal earns
+    gamma_g * V_MAX * DT = +2 per step against the living cost of -1."""
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.d_c < self.d_s:
+            raise ValueError(f"RewardParams: need 0 < d_c < d_s, got d_c={self.d_c}, "
+                             f"d_s={self.d_s}")
+        if self.d_c < CIRCUMRADIUS:
+            raise ValueError(f"RewardParams: d_c={self.d_c} is below the footprint circumradius "
+                             f"{CIRCUMRADIUS:.3f} m, so a contact could go without r_c = -10")
+        for name in ("v_min", "v_c", "phi_c", "gamma_g"):
+            if getattr(self, name) < 0.0:
+                raise ValueError(f"RewardParams: {name} must not be negative")
+
+
+def collision_reward(l_min: ArrayLike, d_c: float, d_s: float) -> np.ndarray:
+    """r_c of eq. 14: -10 within d_c, -10((d_s - l)/(d_s - d_c))^2 up to d_s, else 0."""
+    l = np.asarray(l_min, dtype=np.float64)
+    comfort = R_COLLISION * ((d_s - l) / (d_s - d_c)) ** 2
+    return np.where(l <= d_c, R_COLLISION, np.where(l <= d_s, comfort, 0.0))
+
+
+def speed_limit_reward(v: ArrayLike, v_max: ArrayLike) -> np.ndarray:
+    """r_vl of eq. 15: -10 when v > v_max (the limit where the robot is), else 0."""
+    return np.where(np.asarray(v) > np.asarray(v_max), R_SPEED_LIMIT, 0.0)
+
+
+def living_reward(v: ArrayLike) -> np.ndarray:
+    """r_p of Sec. 4.3: -1 every step (shaped like v)."""
+    return np.full(np.shape(v), R_LIVING)
+
+
+def goal_progress_reward(d_prev: ArrayLike, d: ArrayLike, gamma_g: float) -> np.ndarray:
+    """r_g of eq. 16: gamma (d(t-1) - d(t)), positive when the goal came closer."""
+    return gamma_g * (np.asarray(d_prev, dtype=np.float64) - np.asarray(d, dtype=np.float64))
+
+
+def slow_reward(v: ArrayLike, v_min: float) -> np.ndarray:
+    """r_ve of eq. 17: -5 when v <= v_min, else 0."""
+    return np.where(np.asarray(v) <= v_min, R_SLOW, 0.0)
+
+
+def linear_smoothness_reward(v: ArrayLike, v_prev: ArrayLike, v_c: float) -> np.ndarray:
+    """r_mv of eq. 18: -2 when |v(t) - v(t-1)| > v_c, else 0."""
+    return np.where(np.abs(np.asarray(v) - np.asarray(v_prev)) > v_c, R_JERK, 0.0)
+
+
+def angular_smoothness_reward(phi: ArrayLike, phi_prev: ArrayLike, phi_c: float) -> np.ndarray:
+    """r_mphi of eq. 19: -2 when |phi(t) - phi(t-1)| > phi_c, else 0."""
+    return np.where(np.abs(np.asarray(phi) - np.asarray(phi_prev)) > phi_c, R_JERK, 0.0)
+
+
+def vector_reward(
+    l_min: ArrayLike,
+    v: ArrayLike,
+    phi: ArrayLike,
+    v_prev: ArrayLike,
+    phi_prev: ArrayLike,
+    d_prev: ArrayLike,
+    d: ArrayLike,
+    v_limit: ArrayLike,
+    params: RewardParams,
+) -> np.ndarray:
+    """r = [r_s, r_e, r_m] of eq. 13, shape (..., 3) float64.
+
+    r_s = r_c + r_vl (eqs. 14-15), r_e = r_p + r_g + r_ve (eqs. 16-17), r_m = r_mv + r_mphi
+    (eqs. 18-19).
+    """
+    r_s = collision_reward(l_min, params.d_c, params.d_s) + speed_limit_reward(v, v_limit)
+    r_e = (living_reward(v) + goal_progress_reward(d_prev, d, params.gamma_g)
+           + slow_reward(v, params.v_min))
+    r_m = (linear_smoothness_reward(v, v_prev, params.v_c)
+           + angular_smoothness_reward(phi, phi_prev, params.phi_c))
+    return np.stack(np.broadcast_arrays(r_s, r_e, r_m), axis=-1).astype(np.float64)
+
+
+def scalarise(w: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """f_w(r) = w . r of eq. 20; batched over leading axes of w and r (last axis = 3)."""
+    return np.sum(np.asarray(w) * np.asarray(r), axis=-1)
