@@ -32,7 +32,7 @@ person; checked first) or arrival (goal within GOAL_RADIUS of the robot centre);
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -42,7 +42,7 @@ import numpy as np
 from sesn.metrics import EpisodeMetrics
 from sesn.preferences import sample_paper_preference, validate_preference
 from sesn.reward import RewardParams, scalarise, vector_reward
-from sesn.world.lidar import LIDAR_RANGE, N_BEAMS, apply_noise
+from sesn.world.lidar import N_BEAMS, apply_noise
 from sesn.world.robot import DT, PHI_MAX, V_MAX
 from sesn.world.scenario import Scenario, load_scenario
 from sesn.world.sim import BatchWorld, WorldOptions
@@ -138,7 +138,7 @@ class _NavBatch:
                              f"obstacle of scenario {self.scenario.name!r}")
         return s
 
-    def reset(self, idx: list[int], rngs: list[np.random.Generator], seeds: list[int | None],
+    def reset(self, idx: list[int], rngs: list[np.random.Generator], seeds: Sequence[int | None],
               goals: list[np.ndarray], starts: list[np.ndarray],
               prefs: list[np.ndarray]) -> None:
         """Start new episodes in worlds idx (the rngs then drive their people and noise)."""

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sesn.world.geometry import boxes_overlap, box_corners, pack_box, point_box_distance
+from sesn.world.geometry import box_corners, boxes_overlap, pack_box, point_box_distance
 from sesn.world.planning import path_exists
 from sesn.world.scenario import (
     SCENARIO_DIR,
@@ -89,13 +89,11 @@ def obstacle_gap(a: Obstacle, b: Obstacle) -> float:
 
 
 def _wall_gap(o: Obstacle, bounds: tuple[float, float, float, float]) -> float:
-    single = Scenario("gap", (-1e9, -1e9, 1e9, 1e9), (0, 0, 0), (0, 0), 1, 0, (o,))
+    """Smallest distance from the obstacle to the room walls (negative if it sticks out)."""
     x0, y0, x1, y1 = bounds
     if o.shape == "circle":
-        pts = np.array([[o.x, o.y]])
-        ext = o.radius
-        return min(o.x - ext - x0, x1 - o.x - ext, o.y - ext - y0, y1 - o.y - ext)
-    del single
+        r = o.radius
+        return min(o.x - r - x0, x1 - o.x - r, o.y - r - y0, y1 - o.y - r)
     pts = box_corners(*_as_box(o))
     return float(min((pts[:, 0] - x0).min(), (x1 - pts[:, 0]).min(), (pts[:, 1] - y0).min(),
                      (y1 - pts[:, 1]).min()))
@@ -167,7 +165,8 @@ def _crossing_people(rng: np.random.Generator, scn: Scenario, count: int,
         radius = 0.25
         if k % 4 == 3:  # some walk along the map instead of across it
             xc = float(rng.uniform(x0 + 4, x1 - 4))
-            route = [(xc, yc - rng.uniform(3, 6)), (xc + rng.uniform(-2, 2), yc + rng.uniform(3, 6))]
+            route = [(xc, yc - rng.uniform(3, 6)),
+                     (xc + rng.uniform(-2, 2), yc + rng.uniform(3, 6))]
         else:
             route = [(float(rng.uniform(x0 + 1, x0 + 5)), yc + float(rng.uniform(-2, 2))),
                      (float(rng.uniform(x0 + 9, x1 - 9)), yc + float(rng.uniform(-2, 2))),

@@ -23,7 +23,7 @@ _PARALLEL_EPS = 1e-12
 
 
 def pack_box(cx: float, cy: float, yaw: float, length: float, width: float) -> np.ndarray:
-    """A packed box row for an oriented rectangle of full size length x width centred at (cx, cy)."""
+    """Packed box row of an oriented rectangle of full size length x width centred at (cx, cy)."""
     hx, hy = 0.5 * length, 0.5 * width
     return np.array(
         [cx, cy, math.cos(yaw), math.sin(yaw), hx, hy, math.hypot(hx, hy)], dtype=np.float64
@@ -32,7 +32,7 @@ def pack_box(cx: float, cy: float, yaw: float, length: float, width: float) -> n
 
 @njit(cache=True, fastmath=False)
 def ray_box(ox: float, oy: float, dx: float, dy: float, box: np.ndarray) -> float:
-    """Distance along the unit ray (ox, oy) + t (dx, dy) to an oriented box (slab test); 0 inside."""
+    """Distance along the unit ray o + t d to an oriented box (slab test); 0 inside."""
     rx = ox - box[0]
     ry = oy - box[1]
     c = box[2]

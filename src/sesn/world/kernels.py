@@ -61,7 +61,7 @@ def _advance(w: int, pose: np.ndarray, cmd: np.ndarray, ppos: np.ndarray, pvel: 
 
 
 @njit(cache=True, parallel=True, fastmath=False)
-def step_parallel(pose, cmd, ppos, pvel, pwp, pdir, rpts, roff, rloop, pspeed, prad,  # type: ignore[no-untyped-def]
+def step_parallel(pose, cmd, ppos, pvel, pwp, pdir, rpts, roff, rloop, pspeed, prad,
                   preact, room, boxes, circles, sfp, dt, zverts, zoff, zvmax, vdefault,
                   max_range, scans, clear, vlim):
     """Advance and sense every world (prange over worlds)."""
@@ -73,7 +73,7 @@ def step_parallel(pose, cmd, ppos, pvel, pwp, pdir, rpts, roff, rloop, pspeed, p
 
 
 @njit(cache=True, fastmath=False)
-def step_serial(pose, cmd, ppos, pvel, pwp, pdir, rpts, roff, rloop, pspeed, prad,  # type: ignore[no-untyped-def]
+def step_serial(pose, cmd, ppos, pvel, pwp, pdir, rpts, roff, rloop, pspeed, prad,
                 preact, room, boxes, circles, sfp, dt, zverts, zoff, zvmax, vdefault,
                 max_range, scans, clear, vlim):
     """Advance and sense every world, one after the other."""
@@ -85,7 +85,7 @@ def step_serial(pose, cmd, ppos, pvel, pwp, pdir, rpts, roff, rloop, pspeed, pra
 
 
 @njit(cache=True, fastmath=False)
-def sense_some(idx, pose, ppos, prad, room, boxes, circles, zverts, zoff, zvmax,  # type: ignore[no-untyped-def]
+def sense_some(idx, pose, ppos, prad, room, boxes, circles, zverts, zoff, zvmax,
                vdefault, max_range, scans, clear, vlim):
     """Sense (scan, clearance, speed limit) the worlds listed in idx without moving them."""
     for k in range(idx.shape[0]):
@@ -94,7 +94,7 @@ def sense_some(idx, pose, ppos, prad, room, boxes, circles, zverts, zoff, zvmax,
 
 
 @njit(cache=True, fastmath=False)
-def people_only(pose, ppos, pvel, pwp, pdir, rpts, roff, rloop, pspeed, prad, preact,  # type: ignore[no-untyped-def]
+def people_only(pose, ppos, pvel, pwp, pdir, rpts, roff, rloop, pspeed, prad, preact,
                 room, boxes, circles, sfp, dt):
     """Advance only the people of every world (for the benchmark's time shares)."""
     for w in range(pose.shape[0]):

@@ -28,12 +28,14 @@ Everything is deterministic: the update is a fixed sequence of float operations.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
 
 from sesn.world.geometry import box_closest_point
+from sesn.world.scenario import Person
 
 
 @dataclass(frozen=True)
@@ -310,7 +312,7 @@ def step_people(
         vel[i, 1] = vy
 
 
-def pack_crowd(people: tuple) -> Crowd:  # type: ignore[type-arg]
+def pack_crowd(people: Sequence[Person]) -> Crowd:
     """Pack a scenario's ``Person`` tuple into arrays for the kernel."""
     pts: list[tuple[float, float]] = []
     offsets = [0]
@@ -335,10 +337,7 @@ def route_point_at(route: np.ndarray, loop: bool, u: float) -> tuple[float, floa
     """
     pts = np.asarray(route, dtype=np.float64)
     n = len(pts)
-    if loop:
-        idx = list(range(n)) + [0]
-    else:
-        idx = list(range(n)) + list(range(n - 2, -1, -1))
+    idx = list(range(n)) + ([0] if loop else list(range(n - 2, -1, -1)))
     seq = pts[idx]
     seg = np.hypot(*(seq[1:] - seq[:-1]).T)
     total = float(seg.sum())
@@ -349,8 +348,5 @@ def route_point_at(route: np.ndarray, loop: bool, u: float) -> tuple[float, floa
     f = 0.0 if seg[k] <= 0 else (s - s0) / float(seg[k])
     x, y = seq[k] + f * (seq[k + 1] - seq[k])
     nxt = idx[k + 1]
-    if loop:
-        direction = 1
-    else:
-        direction = 1 if k < n - 1 else -1
+    direction = 1 if loop or k < n - 1 else -1
     return float(x), float(y), int(nxt), direction

@@ -9,8 +9,9 @@ A scenario file (see docs/world.md for the full format)::
     walls:       [{start: [x, y], end: [x, y], thickness: 0.2}]
     obstacles:   [{kind: shelving_unit, shape: box, position: [x, y], yaw: 0.0, size: [4, 1]},
                   {kind: pillar, shape: circle, position: [x, y], radius: 0.3}]
-    speed_zones: [{name: crossing, v_max: 0.5, box: [x0, y0, x1, y1]}]   # or polygon: [[x, y], ...]
-    people:      [{route: [[x, y], ...], speed: 0.8, radius: 0.25, behaviour: reactive, loop: false}]
+    speed_zones: [{name: crossing, v_max: 0.5, box: [x0, y0, x1, y1]}]  # or polygon: [[x, y]..]
+    people:      [{route: [[x, y], ...], speed: 0.8, radius: 0.25, behaviour: reactive,
+                   loop: false}]
 
 ``load_scenario`` validates everything and raises ``ScenarioError`` naming the file, the field
 and what is wrong.
@@ -37,7 +38,7 @@ WALL_KIND = "wall"
 SHAPES = ("box", "circle")
 """Obstacle shapes: an oriented box or a circle."""
 BEHAVIOURS = ("reactive", "oblivious")
-"""Walking-person behaviours: ``reactive`` people also avoid the robot, ``oblivious`` ones do not."""
+"""Walking-person behaviours: ``reactive`` people also avoid the robot, ``oblivious`` ones not."""
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
 """Where the shipped scenario files live (package data)."""
 SHIPPED = ("empty", "training", "simple", "difficult")
@@ -435,7 +436,7 @@ def scenario_path(name: str) -> Path:
 
 
 def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
-    """A Scenario from a shipped name ("training", "simple", "difficult", "empty") or a YAML path."""
+    """A Scenario from a shipped name (training, simple, difficult, empty) or a YAML path."""
     if isinstance(name_or_path, Scenario):
         return name_or_path
     text = str(name_or_path)

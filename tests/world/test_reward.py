@@ -1,0 +1,92 @@
+"""The vector reward (eqs. 13-19) and scalarisation (eq. 20), case by case by hand."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sesn.reward import (
+    RewardParams,
+    angular_smoothness_reward,
+    collision_reward,
+    goal_progress_reward,
+    linear_smoothness_reward,
+    living_reward,
+    scalarise,
+    slow_reward,
+    speed_limit_reward,
+    vector_reward,
+)
+
+P = RewardParams(d_c=0.4, d_s=1.0, v_min=0.1, v_c=0.2, phi_c=0.4, gamma_g=20.0)
+
+
+def test_collision_term_eq14() -> None:
+    assert collision_reward(0.3, P.d_c, P.d_s) == -10.0
+    assert collision_reward(0.4, P.d_c, P.d_s) == -10.0  # l_min <= d_c
+    # halfway between d_c and d_s: -10 * 0.5^2
+    assert collision_reward(0.7, P.d_c, P.d_s) == pytest.approx(-2.5)
+    assert collision_reward(1.0, P.d_c, P.d_s) == pytest.approx(0.0)  # d_s itself
+    assert collision_reward(1.5, P.d_c, P.d_s) == 0.0
+    # batched
+    np.testing.assert_allclose(collision_reward(np.array([0.1, 0.85, 3.0]), P.d_c, P.d_s),
+                               [-10.0, -10 * 0.25**2, 0.0])
+
+
+def test_speed_limit_term_eq15() -> None:
+    assert speed_limit_reward(0.5, 0.5) == 0.0
+    assert speed_limit_reward(0.51, 0.5) == -10.0
+    np.testing.assert_array_equal(speed_limit_reward(np.array([0.2, 0.9]), np.array([1.0, 0.5])),
+                                  [0.0, -10.0])
+
+
+def test_efficiency_terms_eq16_eq17() -> None:
+    assert living_reward(0.3) == -1.0
+    assert goal_progress_reward(10.0, 9.9, 20.0) == pytest.approx(2.0)
+    assert goal_progress_reward(10.0, 10.05, 20.0) == pytest.approx(-1.0)
+    assert slow_reward(0.1, 0.1) == -5.0
+    assert slow_reward(0.0, 0.1) == -5.0
+    assert slow_reward(0.11, 0.1) == 0.0
+
+
+def test_smoothness_terms_eq18_eq19() -> None:
+    assert linear_smoothness_reward(0.5, 0.3, 0.2) == 0.0  # |dv| = v_c is allowed
+    assert linear_smoothness_reward(0.5, 0.25, 0.2) == -2.0
+    assert angular_smoothness_reward(-0.3, 0.1, 0.4) == 0.0
+    assert angular_smoothness_reward(-0.3, 0.2, 0.4) == -2.0
+
+
+def test_vector_reward_by_hand() -> None:
+    # l_min 0.7 -> r_c = -2.5; v 0.8 in a 0.5 zone -> r_vl = -10; r_s = -12.5
+    # r_e = -1 + 20 (5.0 - 4.92) + 0 = 0.6; |dv| = 0.5 > 0.2 and |dphi| = 0.5 > 0.4 -> r_m = -4
+    r = vector_reward(0.7, 0.8, 0.5, 0.3, 0.0, 5.0, 4.92, 0.5, P)
+    np.testing.assert_allclose(r, [-12.5, 0.6, -4.0], atol=1e-12)
+    # a quiet step: far from everything, creeping (v <= v_min), no change
+    r = vector_reward(3.5, 0.05, 0.0, 0.05, 0.0, 5.0, 4.995, 1.0, P)
+    np.testing.assert_allclose(r, [0.0, -1.0 + 0.1 - 5.0, 0.0], atol=1e-12)
+
+
+def test_vector_reward_batched_shape() -> None:
+    n = 5
+    r = vector_reward(np.full(n, 2.0), np.full(n, 0.5), np.zeros(n), np.full(n, 0.5),
+                      np.zeros(n), np.full(n, 3.0), np.full(n, 2.95), np.ones(n), P)
+    assert r.shape == (n, 3)
+    np.testing.assert_allclose(r[:, 1], -1.0 + 20 * 0.05, atol=1e-12)
+
+
+def test_scalarise_eq20() -> None:
+    w = np.array([0.5, 0.4, 0.1])
+    r = np.array([-10.0, 1.0, -2.0])
+    assert scalarise(w, r) == pytest.approx(-5.0 + 0.4 - 0.2)
+    ws = np.array([[1.0, 0.0, 0.0], [0.0, 0.5, 0.5]])
+    rs = np.array([[-1.0, 2.0, 3.0], [-1.0, 2.0, 3.0]])
+    np.testing.assert_allclose(scalarise(ws, rs), [-1.0, 2.5])
+
+
+def test_params_validation() -> None:
+    with pytest.raises(ValueError, match="d_c < d_s"):
+        RewardParams(d_c=1.0, d_s=0.5)
+    with pytest.raises(ValueError, match="circumradius"):
+        RewardParams(d_c=0.1)
+    defaults = RewardParams()
+    assert defaults.gamma_g == pytest.approx(20.0)
