@@ -1,0 +1,216 @@
+"""The Gymnasium environments: contract, episode ends, determinism, vector auto-reset."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import yaml
+from gymnasium.utils.env_checker import check_env
+
+import sesn  # noqa: F401  (registers the env)
+from sesn.env import (
+    GOAL,
+    OBS_DIM,
+    PREF,
+    SCAN,
+    SCAN_DIFF,
+    VEL,
+    FactoryNavEnv,
+    VectorFactoryNav,
+    action_to_command,
+    command_to_action,
+)
+from sesn.reward import RewardParams, scalarise
+from sesn.world.lidar import LIDAR_RANGE
+from sesn.world.scenario import load_scenario, scenario_path
+
+
+def _toward_goal(obs: np.ndarray, speed: float = 1.0) -> np.ndarray:
+    """A proportional heading controller on the observation (for the empty room)."""
+    angle = obs[GOAL.start + 1] * math.pi
+    return command_to_action(speed, float(np.clip(2.0 * angle, -1.0, 1.0)))
+
+
+def test_check_env_passes_unwrapped() -> None:
+    check_env(FactoryNavEnv("difficult"), skip_render_check=True)
+
+
+def test_gymnasium_make_and_spaces() -> None:
+    env = gym.make("sesn/FactoryNav-v0", scenario="difficult")
+    obs, info = env.reset(seed=0)
+    assert obs.shape == (OBS_DIM,) and obs.dtype == np.float32
+    assert env.observation_space.contains(obs)
+    assert info["outcome"] == "running"
+    np.testing.assert_allclose(obs[SCAN_DIFF], 0.0)
+    np.testing.assert_allclose(obs[VEL], 0.0)
+    np.testing.assert_allclose(obs[PREF].sum(), 1.0, atol=1e-6)
+    obs, r, term, trunc, info = env.step(env.action_space.sample())
+    assert set(info) >= {"vector_reward", "outcome"}
+    assert info["vector_reward"].shape == (3,)
+    env.close()
+
+
+def test_action_mapping_round_trip() -> None:
+    v, phi = action_to_command(np.array([[-1.0, -1.0], [1.0, 1.0], [0.0, 0.5]]))
+    np.testing.assert_allclose(v, [0.0, 1.0, 0.5])
+    np.testing.assert_allclose(phi, [-1.0, 1.0, 0.5])
+    np.testing.assert_allclose(command_to_action(v, phi), [[-1, -1], [1, 1], [0, 0.5]])
+
+
+def test_two_seeded_rollouts_are_identical() -> None:
+    actions = np.random.default_rng(0).uniform(-1, 1, size=(200, 2)).astype(np.float32)
+
+    def rollout() -> list[np.ndarray]:
+        env = FactoryNavEnv("difficult")
+        out = [env.reset(seed=11, options={"start": (12.0, 10.0, 1.0)})[0]]
+        for a in actions:
+            obs, r, term, trunc, info = env.step(a)
+            out.append(np.concatenate([obs, [r], info["vector_reward"],
+                                       env.world.people_pos.ravel()]))
+            if term or trunc:
+                break
+        return out
+
+    a, b = rollout(), rollout()
+    assert len(a) == len(b) > 10
+    for x, y in zip(a, b, strict=True):
+        np.testing.assert_array_equal(x, y)
+
+
+def test_arrival_terminates_with_success_and_metrics() -> None:
+    env = FactoryNavEnv("empty", preference=(0.5, 0.4, 0.1))
+    obs, _ = env.reset(seed=0)
+    total = 0.0
+    for _ in range(300):
+        obs, r, term, trunc, info = env.step(_toward_goal(obs))
+        total += r
+        if term or trunc:
+            break
+    assert term and not trunc and info["outcome"] == "success"
+    ep = info["episode"]
+    assert ep.outcome == "success"
+    start = np.array(env.scenario.start[:2])
+    goal = np.array(env.scenario.goal)
+    assert ep.path_length >= np.linalg.norm(goal - start) - 0.5 - 1e-6
+    assert ep.path_length < np.linalg.norm(goal - start) + 1.0
+    assert ep.time == pytest.approx(ep.steps * 0.1)
+    assert ep.trajectory.shape == (ep.steps + 1, 2)
+    assert scalarise(ep.preference, ep.vector_return) == pytest.approx(total, rel=1e-5)
+    with pytest.raises(RuntimeError):
+        env.step(np.zeros(2, np.float32))
+
+
+def test_collision_with_a_wall_terminates() -> None:
+    env = FactoryNavEnv("empty")
+    env.reset(seed=0, options={"start": (8.0, 5.0, 0.0)})  # 2 m from the east wall
+    for _ in range(40):
+        obs, r, term, trunc, info = env.step(np.array([1.0, 0.0], np.float32))
+        if term:
+            break
+    assert term and info["outcome"] == "collision"
+    # the footprint's front (0.25 m) touched the wall at x = 10
+    assert env.world.pose[0, 0] + 0.25 >= 10.0 - 1e-9
+    assert info["vector_reward"][0] <= -10.0  # l_min <= d_c
+    assert obs[SCAN].min() * LIDAR_RANGE <= 0.25 + 1e-6
+
+
+def test_step_limit_truncates(tmp_path: Path) -> None:
+    data = yaml.safe_load(scenario_path("empty").read_text())
+    data["robot"]["step_limit"] = 7
+    path = tmp_path / "short.yaml"
+    path.write_text(yaml.safe_dump(data))
+    env = FactoryNavEnv(path)
+    env.reset(seed=0)
+    for k in range(7):
+        _, _, term, trunc, info = env.step(np.array([-1.0, 0.0], np.float32))
+        assert not term
+        assert trunc == (k == 6)
+    assert info["outcome"] == "timeout" and info["episode"].steps == 7
+
+
+def test_speed_zone_penalty_and_reset_options() -> None:
+    scn = load_scenario("difficult")
+    zone = scn.zones[0]
+    cx = sum(p[0] for p in zone.polygon) / 4
+    cy = sum(p[1] for p in zone.polygon) / 4
+    env = FactoryNavEnv(scn, reward_params=RewardParams())
+    obs, info = env.reset(seed=0, options={"start": (cx, cy, 0.0), "goal": (cx + 3, cy),
+                                           "preference": (1.0, 0.0, 0.0)})
+    np.testing.assert_allclose(obs[PREF], [1.0, 0.0, 0.0])
+    assert obs[GOAL.start] == pytest.approx(3.0 / 40.0)
+    assert obs[GOAL.start + 1] == pytest.approx(0.0, abs=1e-6)
+    _, _, _, _, info = env.step(command_to_action(0.9, 0.0))  # 0.9 m/s in a 0.5 m/s zone
+    r_fast = info["vector_reward"][0]
+    env.reset(seed=0, options={"start": (cx, cy, 0.0), "goal": (cx + 3, cy)})
+    _, _, _, _, info = env.step(command_to_action(0.4, 0.0))
+    assert r_fast - info["vector_reward"][0] == pytest.approx(-10.0, abs=0.5)
+    with pytest.raises(ValueError, match="outside the map"):
+        env.reset(options={"goal": (100.0, 0.0)})
+    with pytest.raises(ValueError, match="unknown reset option"):
+        env.reset(options={"gaol": (1.0, 1.0)})
+    with pytest.raises(ValueError, match="sum to 1"):
+        env.reset(options={"preference": (0.5, 0.5, 0.5)})
+
+
+def test_vector_env_auto_reset_and_replay() -> None:
+    n = 4
+    venv = VectorFactoryNav(n, "empty", seed=5)
+    venv.set_task(1, preference=(0.2, 0.7, 0.1))
+    obs = venv.reset()
+    assert obs.shape == (n, OBS_DIM)
+    np.testing.assert_allclose(venv.preferences[1], [0.2, 0.7, 0.1])
+    first_obs = obs.copy()
+    finished = None
+    actions_log: list[np.ndarray] = []
+    for _ in range(300):
+        acts = np.stack([_toward_goal(o, 0.8) for o in obs])
+        actions_log.append(acts)
+        obs, r, term, trunc, info = venv.step(acts)
+        assert r.shape == (n, 3) and r.dtype == np.float32
+        ended = term | trunc
+        if ended.any():
+            i = int(np.nonzero(ended)[0][0])
+            finished = (i, info["episodes"][i], info["final_obs"][i].copy(), obs[i].copy())
+            assert all((e is None) != ended[k] for k, e in enumerate(info["episodes"]))
+            break
+    assert finished is not None
+    i, ep, final, new_first = finished
+    assert ep.outcome == "success"
+    # the row of obs is the next episode's first observation (at the start, no motion yet)
+    np.testing.assert_allclose(new_first[SCAN_DIFF], 0.0)
+    np.testing.assert_allclose(new_first[VEL], 0.0)
+    assert final[GOAL.start] * 40 <= 0.5 + 1e-5
+    # replay world i's episode in the single env from its seed
+    env = FactoryNavEnv("empty")
+    o, _ = env.reset(seed=ep.seed, options={"preference": ep.preference})
+    np.testing.assert_allclose(o, first_obs[i], atol=1e-7)
+    for acts in actions_log:
+        o, _, term, trunc, info1 = env.step(acts[i])
+        if term or trunc:
+            break
+    assert info1["episode"].steps == ep.steps
+    np.testing.assert_allclose(info1["episode"].vector_return, ep.vector_return, rtol=1e-6)
+
+
+def test_vector_env_is_seeded() -> None:
+    def run(seed: int) -> np.ndarray:
+        venv = VectorFactoryNav(3, "simple", seed=seed)
+        venv.reset()
+        acts = np.tile(np.array([0.0, 0.3], np.float32), (3, 1))
+        out = [venv.step(acts)[0] for _ in range(30)]
+        return np.stack(out)
+
+    np.testing.assert_array_equal(run(1), run(1))
+    assert not np.array_equal(run(1), run(2))
+
+
+def test_lidar_noise_option() -> None:
+    env = FactoryNavEnv("difficult", lidar_noise_std=0.02, lidar_dropout=0.05)
+    obs, _ = env.reset(seed=0)
+    clean = env.world.scans[0] / LIDAR_RANGE
+    assert env.observation_space.contains(obs)
+    assert not np.allclose(obs[SCAN], clean)
