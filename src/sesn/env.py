@@ -31,7 +31,6 @@ person; checked first) or arrival (goal within GOAL_RADIUS of the robot centre);
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -41,11 +40,19 @@ import numpy as np
 
 from sesn.metrics import EpisodeMetrics
 from sesn.preferences import sample_paper_preference, validate_preference
-from sesn.reward import RewardParams, scalarise, vector_reward
+from sesn.reward import RewardParams, params_array, scalarise
 from sesn.world.lidar import N_BEAMS, apply_noise
 from sesn.world.robot import DT, PHI_MAX, V_MAX
 from sesn.world.scenario import Scenario, load_scenario
 from sesn.world.sim import BatchWorld, WorldOptions
+from sesn.world.stepper import (
+    COLLISION,
+    STATUS_NAMES,
+    SUCCESS,
+    TIMEOUT,
+    observe_row,
+    post_step,
+)
 
 OBS_DIM = 2 * N_BEAMS + 7
 """Length of the observation vector (367)."""
@@ -117,7 +124,11 @@ class _NavBatch:
         self.vret = np.zeros((n, 3))
         self.seeds: list[int | None] = [None] * n
         self.rngs: list[np.random.Generator] = [np.random.default_rng(0) for _ in range(n)]
-        self.traj = np.zeros((n, scenario.step_limit + 1, 2)) if record_trajectory else None
+        self.traj = np.zeros((n, scenario.step_limit + 1, 2))
+        self._rp = params_array(reward_params)
+        self._all = np.arange(n)
+        self._status = np.zeros(n, dtype=np.int8)
+        self._obs_buf = np.zeros((n, OBS_DIM), dtype=np.float32)
 
     def check_goal(self, goal: tuple[float, float] | np.ndarray) -> np.ndarray:
         g = np.asarray(goal, dtype=np.float64).reshape(-1)
@@ -155,67 +166,52 @@ class _NavBatch:
         self.vret[ia] = 0.0
         pose = self.world.pose[ia]
         self.dist[ia] = np.hypot(self.goal[ia, 0] - pose[:, 0], self.goal[ia, 1] - pose[:, 1])
-        if self.traj is not None:
-            self.traj[ia, 0] = pose[:, :2]
+        self.traj[ia, 0] = pose[:, :2]
         self.obs_scan[ia] = self._observed(ia)
 
     def _observed(self, idx: np.ndarray) -> np.ndarray:
         ranges = self.world.scans[idx]
         if self.noise_std == 0.0 and self.dropout == 0.0:
-            return ranges.copy()
+            return ranges.copy()  # the world overwrites its scans in place at the next step
         return np.stack([apply_noise(ranges[k], self.rngs[w], self.noise_std, self.dropout,
                                      self.max_range) for k, w in enumerate(idx)])
 
-    def observation(self, idx: np.ndarray, prev_scan: np.ndarray) -> np.ndarray:
-        pose = self.world.pose[idx]
-        obs = np.empty((len(idx), OBS_DIM), dtype=np.float32)
-        inv = 1.0 / self.max_range
-        obs[:, SCAN] = self.obs_scan[idx] * inv
-        obs[:, SCAN_DIFF] = (self.obs_scan[idx] - prev_scan) * inv
-        dx = self.goal[idx, 0] - pose[:, 0]
-        dy = self.goal[idx, 1] - pose[:, 1]
-        ang = (np.arctan2(dy, dx) - pose[:, 2] + math.pi) % (2 * math.pi) - math.pi
-        obs[:, GOAL.start] = np.minimum(np.hypot(dx, dy), GOAL_DIST_SCALE) / GOAL_DIST_SCALE
-        obs[:, GOAL.start + 1] = np.clip(ang / math.pi, -1.0, 1.0)
-        obs[:, VEL.start] = self.world.cmd[idx, 0] / V_MAX
-        obs[:, VEL.start + 1] = self.world.cmd[idx, 1] / PHI_MAX
-        obs[:, PREF] = self.pref[idx]
-        return obs
+    def first_observation(self, idx: np.ndarray) -> np.ndarray:
+        """Observations (len(idx), OBS_DIM) of worlds just reset (SCAN_DIFF is zero)."""
+        for w in idx:
+            observe_row(self._obs_buf, int(w), self.obs_scan, self.obs_scan, self.world.pose,
+                        self.goal, self.world.cmd, self.pref, self.max_range, GOAL_DIST_SCALE,
+                        V_MAX, PHI_MAX)
+        return self._obs_buf[idx].copy()
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
                                                  np.ndarray, list[str]]:
         """Step all worlds: (obs, vector rewards (N,3), terminated, truncated, outcomes)."""
         a = np.asarray(actions, dtype=np.float64).reshape(self.n, 2)
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():
             raise ValueError(f"actions must be finite, got {a.tolist()}")
         v, phi = action_to_command(a)
         w = self.world
         prev_cmd = w.cmd.copy()
-        prev_xy = w.pose[:, :2].copy()
-        prev_yaw = w.pose[:, 2].copy()
+        prev_pose = w.pose.copy()
         w.step(v, phi)
         prev_scan = self.obs_scan
-        allidx = np.arange(self.n)
-        self.obs_scan = self._observed(allidx)
-        dist = np.hypot(self.goal[:, 0] - w.pose[:, 0], self.goal[:, 1] - w.pose[:, 1])
-        r = vector_reward(w.scans.min(axis=1), w.cmd[:, 0], w.cmd[:, 1], prev_cmd[:, 0],
-                          prev_cmd[:, 1], self.dist, dist, w.speed_limit, self.params)
-        self.dist = dist
-        self.steps += 1
-        self.vret += r
-        self.path += np.hypot(w.pose[:, 0] - prev_xy[:, 0], w.pose[:, 1] - prev_xy[:, 1])
-        self.turn += np.abs((w.pose[:, 2] - prev_yaw + math.pi) % (2 * math.pi) - math.pi)
-        if self.traj is not None:
-            self.traj[allidx, np.minimum(self.steps, self.traj.shape[1] - 1)] = w.pose[:, :2]
-        collided = w.collided.copy()
-        arrived = (dist <= self.goal_radius) & ~collided
-        terminated = collided | arrived
-        truncated = ~terminated & (self.steps >= self.scenario.step_limit)
+        self.obs_scan = self._observed(self._all)
+        obs = np.empty((self.n, OBS_DIM), dtype=np.float32)
+        r = np.empty((self.n, 3), dtype=np.float32)
+        status = self._status
+        post_step(w.scans, self.obs_scan, prev_scan, w.pose, prev_pose, w.cmd, prev_cmd,
+                  self.goal, self.pref, self.dist, w.speed_limit, w.collided, self.steps,
+                  self.path, self.turn, self.vret, self.traj, self._rp, self.goal_radius,
+                  self.scenario.step_limit, self.max_range, GOAL_DIST_SCALE, V_MAX, PHI_MAX,
+                  obs, r, status)
+        terminated = (status == SUCCESS) | (status == COLLISION)
+        truncated = status == TIMEOUT
         outcomes = ["running"] * self.n
-        for i in np.nonzero(terminated | truncated)[0]:
-            outcomes[i] = "collision" if collided[i] else "success" if arrived[i] else "timeout"
-        obs = self.observation(allidx, prev_scan)
-        return obs, r.astype(np.float32), terminated, truncated, outcomes
+        if status.any():
+            for i in np.flatnonzero(status):
+                outcomes[i] = STATUS_NAMES[status[i]]
+        return obs, r, terminated, truncated, outcomes
 
     def metrics(self, i: int, outcome: str) -> EpisodeMetrics:
         steps = int(self.steps[i])
@@ -226,7 +222,7 @@ class _NavBatch:
             vector_return=self.vret[i].copy(), goal=(float(self.goal[i, 0]),
                                                      float(self.goal[i, 1])),
             preference=self.pref[i].copy(), scenario=self.scenario.name, seed=self.seeds[i],
-            trajectory=None if self.traj is None else self.traj[i, :steps + 1].copy())
+            trajectory=self.traj[i, :steps + 1].copy() if self.record else None)
 
 
 def _resolve_scenario(scenario: str | Path | Scenario) -> Scenario:
@@ -301,7 +297,7 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
             pref = sample_paper_preference(self.np_random)
         core.reset([0], [self.np_random], [seed], [goal], [start], [pref])
         self._done = False
-        obs = core.observation(np.array([0]), core.obs_scan[[0]])[0]
+        obs = core.first_observation(np.array([0]))[0]
         return obs, {"outcome": "running", "preference": pref.copy()}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
@@ -399,7 +395,7 @@ class VectorFactoryNav:
         idx = list(range(self.num_envs))
         self._reset_worlds(idx)
         ia = np.arange(self.num_envs)
-        return self._core.observation(ia, self._core.obs_scan)
+        return self._core.first_observation(ia)
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
                                                  np.ndarray, dict[str, Any]]:
@@ -414,7 +410,7 @@ class VectorFactoryNav:
             for i in ended:
                 episodes[i] = core.metrics(int(i), outcomes[i])
             self._reset_worlds([int(i) for i in ended])
-            obs[ended] = core.observation(ended, core.obs_scan[ended])
+            obs[ended] = core.first_observation(ended)
         info = {"final_obs": final_obs, "episodes": episodes, "outcomes": outcomes}
         return obs, r, term, trunc, info
 

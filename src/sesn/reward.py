@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit, vectorize
 
 from sesn.world.robot import CIRCUMRADIUS, DT
 
@@ -59,41 +60,68 @@ class RewardParams:
                 raise ValueError(f"RewardParams: {name} must not be negative")
 
 
-def collision_reward(l_min: ArrayLike, d_c: float, d_s: float) -> np.ndarray:
+# Each term is a numba ufunc: it takes scalars or arrays (broadcast like numpy) from Python and
+# scalars from compiled code, so the batched env kernel uses exactly these definitions.
+_F3 = ["float64(float64, float64, float64)"]
+
+
+@vectorize(_F3, cache=True)
+def collision_reward(l_min: float, d_c: float, d_s: float) -> float:
     """r_c of eq. 14: -10 within d_c, -10((d_s - l)/(d_s - d_c))^2 up to d_s, else 0."""
-    l = np.asarray(l_min, dtype=np.float64)
-    comfort = R_COLLISION * ((d_s - l) / (d_s - d_c)) ** 2
-    return np.where(l <= d_c, R_COLLISION, np.where(l <= d_s, comfort, 0.0))
+    if l_min <= d_c:
+        return R_COLLISION
+    if l_min <= d_s:
+        return R_COLLISION * ((d_s - l_min) / (d_s - d_c)) ** 2
+    return 0.0
 
 
-def speed_limit_reward(v: ArrayLike, v_max: ArrayLike) -> np.ndarray:
+@vectorize(["float64(float64, float64)"], cache=True)
+def speed_limit_reward(v: float, v_max: float) -> float:
     """r_vl of eq. 15: -10 when v > v_max (the limit where the robot is), else 0."""
-    return np.where(np.asarray(v) > np.asarray(v_max), R_SPEED_LIMIT, 0.0)
+    return R_SPEED_LIMIT if v > v_max else 0.0
 
 
-def living_reward(v: ArrayLike) -> np.ndarray:
+@vectorize(["float64(float64)"], cache=True)
+def living_reward(v: float) -> float:
     """r_p of Sec. 4.3: -1 every step (shaped like v)."""
-    return np.full(np.shape(v), R_LIVING)
+    return R_LIVING
 
 
-def goal_progress_reward(d_prev: ArrayLike, d: ArrayLike, gamma_g: float) -> np.ndarray:
+@vectorize(_F3, cache=True)
+def goal_progress_reward(d_prev: float, d: float, gamma_g: float) -> float:
     """r_g of eq. 16: gamma (d(t-1) - d(t)), positive when the goal came closer."""
-    return gamma_g * (np.asarray(d_prev, dtype=np.float64) - np.asarray(d, dtype=np.float64))
+    return gamma_g * (d_prev - d)
 
 
-def slow_reward(v: ArrayLike, v_min: float) -> np.ndarray:
+@vectorize(["float64(float64, float64)"], cache=True)
+def slow_reward(v: float, v_min: float) -> float:
     """r_ve of eq. 17: -5 when v <= v_min, else 0."""
-    return np.where(np.asarray(v) <= v_min, R_SLOW, 0.0)
+    return R_SLOW if v <= v_min else 0.0
 
 
-def linear_smoothness_reward(v: ArrayLike, v_prev: ArrayLike, v_c: float) -> np.ndarray:
+@vectorize(_F3, cache=True)
+def linear_smoothness_reward(v: float, v_prev: float, v_c: float) -> float:
     """r_mv of eq. 18: -2 when |v(t) - v(t-1)| > v_c, else 0."""
-    return np.where(np.abs(np.asarray(v) - np.asarray(v_prev)) > v_c, R_JERK, 0.0)
+    return R_JERK if abs(v - v_prev) > v_c else 0.0
 
 
-def angular_smoothness_reward(phi: ArrayLike, phi_prev: ArrayLike, phi_c: float) -> np.ndarray:
+@vectorize(_F3, cache=True)
+def angular_smoothness_reward(phi: float, phi_prev: float, phi_c: float) -> float:
     """r_mphi of eq. 19: -2 when |phi(t) - phi(t-1)| > phi_c, else 0."""
-    return np.where(np.abs(np.asarray(phi) - np.asarray(phi_prev)) > phi_c, R_JERK, 0.0)
+    return R_JERK if abs(phi - phi_prev) > phi_c else 0.0
+
+
+@njit(cache=True)
+def vector_reward_scalar(l_min: float, v: float, phi: float, v_prev: float, phi_prev: float,
+                         d_prev: float, d: float, v_limit: float, d_c: float, d_s: float,
+                         v_min: float, v_c: float, phi_c: float,
+                         gamma_g: float) -> tuple[float, float, float]:
+    """(r_s, r_e, r_m) of eq. 13 for one step, from the terms of eqs. 14-19 (compiled)."""
+    r_s = collision_reward(l_min, d_c, d_s) + speed_limit_reward(v, v_limit)
+    r_e = living_reward(v) + goal_progress_reward(d_prev, d, gamma_g) + slow_reward(v, v_min)
+    r_m = (linear_smoothness_reward(v, v_prev, v_c)
+           + angular_smoothness_reward(phi, phi_prev, phi_c))
+    return r_s, r_e, r_m
 
 
 def vector_reward(
@@ -112,12 +140,19 @@ def vector_reward(
     r_s = r_c + r_vl (eqs. 14-15), r_e = r_p + r_g + r_ve (eqs. 16-17), r_m = r_mv + r_mphi
     (eqs. 18-19).
     """
+    v = np.asarray(v, dtype=np.float64)
     r_s = collision_reward(l_min, params.d_c, params.d_s) + speed_limit_reward(v, v_limit)
     r_e = (living_reward(v) + goal_progress_reward(d_prev, d, params.gamma_g)
            + slow_reward(v, params.v_min))
     r_m = (linear_smoothness_reward(v, v_prev, params.v_c)
            + angular_smoothness_reward(phi, phi_prev, params.phi_c))
     return np.stack(np.broadcast_arrays(r_s, r_e, r_m), axis=-1).astype(np.float64)
+
+
+def params_array(params: RewardParams) -> np.ndarray:
+    """[d_c, d_s, v_min, v_c, phi_c, gamma_g] for the compiled env kernel."""
+    return np.array([params.d_c, params.d_s, params.v_min, params.v_c, params.phi_c,
+                     params.gamma_g], dtype=np.float64)
 
 
 def scalarise(w: np.ndarray, r: np.ndarray) -> np.ndarray:

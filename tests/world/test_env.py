@@ -214,3 +214,38 @@ def test_lidar_noise_option() -> None:
     clean = env.world.scans[0] / LIDAR_RANGE
     assert env.observation_space.contains(obs)
     assert not np.allclose(obs[SCAN], clean)
+
+
+def test_env_reward_equals_the_numpy_reward_functions() -> None:
+    from sesn.reward import vector_reward
+
+    env = FactoryNavEnv("difficult", preference=(0.4, 0.4, 0.2))
+    env.reset(seed=2, options={"start": (12.0, 14.0, 0.5)})
+    rng = np.random.default_rng(0)
+    w = env.world
+    dist_prev = float(np.hypot(*(np.array(env.scenario.goal) - w.pose[0, :2])))
+    checked = 0
+    for _ in range(60):
+        cmd_prev = w.cmd[0].copy()
+        obs, r, term, trunc, info = env.step(rng.uniform(-1, 1, 2).astype(np.float32))
+        dist = float(np.hypot(*(np.array(env.scenario.goal) - w.pose[0, :2])))
+        expect = vector_reward(w.scans[0].min(), w.cmd[0, 0], w.cmd[0, 1], cmd_prev[0],
+                               cmd_prev[1], dist_prev, dist, w.speed_limit[0], RewardParams())
+        np.testing.assert_allclose(info["vector_reward"], expect, rtol=1e-6, atol=1e-5)
+        assert r == pytest.approx(float(np.dot([0.4, 0.4, 0.2], expect)), abs=1e-4)
+        dist_prev = dist
+        checked += 1
+        if term or trunc:
+            break
+    assert checked > 5
+
+
+def test_render_command_writes_a_png(tmp_path: Path) -> None:
+    from sesn.cli import main
+
+    traj = tmp_path / "path.csv"
+    traj.write_text("3,1.5\n5,10\n20,30\n22,38.5\n")
+    out = tmp_path / "map.png"
+    assert main(["render", "difficult", "--out", str(out), "--trajectory", str(traj)]) == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 20_000
+    assert main(["render", "no-such-map", "--out", str(out)]) == 2

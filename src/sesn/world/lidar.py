@@ -99,7 +99,7 @@ def scan_into(
                 out[i] = t
 
 
-@njit(cache=True, parallel=True, fastmath=False)
+@njit(cache=True, fastmath=False)
 def scan_batch(
     poses: np.ndarray,
     room: np.ndarray,
@@ -113,6 +113,25 @@ def scan_batch(
 
     ``people_xy`` is (N, P, 2): each world has its own people; ``people_r`` is (P,).
     """
+    n = poses.shape[0]
+    out = np.empty((n, N_BEAMS))
+    for w in range(n):
+        scan_into(out[w], poses[w, 0], poses[w, 1], poses[w, 2], room, boxes, circles,
+                  people_xy[w], people_r, max_range)
+    return out
+
+
+@njit(cache=True, parallel=True, fastmath=False)
+def scan_batch_parallel(
+    poses: np.ndarray,
+    room: np.ndarray,
+    boxes: np.ndarray,
+    circles: np.ndarray,
+    people_xy: np.ndarray,
+    people_r: np.ndarray,
+    max_range: float,
+) -> np.ndarray:
+    """``scan_batch`` with the worlds spread over numba threads (prange)."""
     n = poses.shape[0]
     out = np.empty((n, N_BEAMS))
     for w in prange(n):

@@ -63,7 +63,10 @@ class SocialForceParams:
     side: float = 0.3
     """Sideways (pass-on-the-right) share of people and robot repulsion."""
     cutoff: float = 3.0
-    """Interactions with bodies farther than this are ignored, m."""
+    """Interactions with people and the robot farther than this are ignored, m."""
+    obstacle_cutoff: float = 1.0
+    """Obstacles and walls farther than this exert no force, m (exp(-5) of the contact value
+    with the defaults)."""
     speed_cap: float = 1.3
     """Largest speed as a multiple of the preferred speed."""
     waypoint_tolerance: float = 0.4
@@ -74,7 +77,7 @@ class SocialForceParams:
         return np.array([self.tau, self.a_people, self.b_people, self.a_obstacle,
                          self.b_obstacle, self.a_robot, self.b_robot, self.robot_radius,
                          self.anisotropy, self.side, self.cutoff, self.speed_cap,
-                         self.waypoint_tolerance], dtype=np.float64)
+                         self.waypoint_tolerance, self.obstacle_cutoff], dtype=np.float64)
 
 
 @dataclass(frozen=True)
@@ -227,6 +230,7 @@ def step_people(
     cutoff = params[10]
     cap = params[11]
     tol = params[12]
+    ocut = params[13]
     n = pos.shape[0]
     acc = np.zeros((n, 2))
     for i in range(n):
@@ -277,7 +281,7 @@ def step_people(
                 m = a_r * math.exp((radius[i] + r_robot - d) / b_r) * w
                 fx += m * (nx + side * ey)
                 fy += m * (ny - side * ex)
-        ox, oy = _obstacle_force(px, py, radius[i], room, boxes, circles, a_o, b_o, cutoff)
+        ox, oy = _obstacle_force(px, py, radius[i], room, boxes, circles, a_o, b_o, ocut)
         acc[i, 0] = fx + ox
         acc[i, 1] = fy + oy
     for i in range(n):
@@ -329,24 +333,36 @@ def pack_crowd(people: Sequence[Person]) -> Crowd:
     )
 
 
+class RouteTable:
+    """A route unrolled for lookups by arc length (a back-and-forth route goes out and back)."""
+
+    def __init__(self, route: Sequence[tuple[float, float]] | np.ndarray, loop: bool) -> None:
+        pts = np.asarray(route, dtype=np.float64)
+        n = len(pts)
+        self.loop = loop
+        self.n = n
+        self.idx = list(range(n)) + ([0] if loop else list(range(n - 2, -1, -1)))
+        self.seq = pts[self.idx]
+        self.seg = np.hypot(*(self.seq[1:] - self.seq[:-1]).T)
+        self.cum = np.cumsum(self.seg)
+        self.total = float(self.cum[-1])
+
+    def at(self, u: float) -> tuple[float, float, int, int]:
+        """Position at fraction u of the (unrolled) length, next waypoint, direction (+1/-1)."""
+        s = (u % 1.0) * self.total
+        k = min(int(np.searchsorted(self.cum, s, side="right")), len(self.seg) - 1)
+        s0 = float(self.cum[k - 1]) if k > 0 else 0.0
+        f = 0.0 if self.seg[k] <= 0 else (s - s0) / float(self.seg[k])
+        x = float(self.seq[k, 0] + f * (self.seq[k + 1, 0] - self.seq[k, 0]))
+        y = float(self.seq[k, 1] + f * (self.seq[k + 1, 1] - self.seq[k, 1]))
+        direction = 1 if self.loop or k < self.n - 1 else -1
+        return x, y, int(self.idx[k + 1]), direction
+
+
 def route_point_at(route: np.ndarray, loop: bool, u: float) -> tuple[float, float, int, int]:
     """Position at fraction u in [0, 1) of a route's length, the next waypoint and direction.
 
     A back-and-forth route is unrolled (out and back) so u covers both directions.
     Returns (x, y, next waypoint index, direction +1/-1).
     """
-    pts = np.asarray(route, dtype=np.float64)
-    n = len(pts)
-    idx = list(range(n)) + ([0] if loop else list(range(n - 2, -1, -1)))
-    seq = pts[idx]
-    seg = np.hypot(*(seq[1:] - seq[:-1]).T)
-    total = float(seg.sum())
-    s = (u % 1.0) * total
-    k = int(np.searchsorted(np.cumsum(seg), s, side="right"))
-    k = min(k, len(seg) - 1)
-    s0 = float(np.cumsum(seg)[k - 1]) if k > 0 else 0.0
-    f = 0.0 if seg[k] <= 0 else (s - s0) / float(seg[k])
-    x, y = seq[k] + f * (seq[k + 1] - seq[k])
-    nxt = idx[k + 1]
-    direction = 1 if loop or k < n - 1 else -1
-    return float(x), float(y), int(nxt), direction
+    return RouteTable(route, loop).at(u)

@@ -16,12 +16,10 @@ import numpy as np
 from sesn.world import kernels
 from sesn.world.collision import FootprintCollider
 from sesn.world.lidar import LIDAR_RANGE, N_BEAMS
-from sesn.world.pedestrians import SocialForceParams, pack_crowd, route_point_at
+from sesn.world.pedestrians import RouteTable, SocialForceParams, pack_crowd
 from sesn.world.robot import CIRCUMRADIUS, DT, V_MAX, clip_command
 from sesn.world.scenario import Scenario
 
-PARALLEL_MIN_WORLDS = 8
-"""Batches of at least this many worlds use the multi-threaded kernel."""
 PEOPLE_START_CLEARANCE = 2.0
 """People start at least this far from the robot's start position, metres."""
 
@@ -39,6 +37,10 @@ class WorldOptions:
     waypoint)."""
     fcl_gate: bool = True
     """Skip the exact FCL query when the centre clearance exceeds the circumradius."""
+    parallel: bool = False
+    """Spread worlds over numba threads (prange). Off by default: on a shared 2-core machine
+    a busy core stalls every parallel step (measured 30x slower under load, see docs/world.md);
+    turn it on for large batches on idle cores."""
 
 
 class BatchWorld:
@@ -87,7 +89,8 @@ class BatchWorld:
         self.collided = np.zeros(n, dtype=np.bool_)
         """Whether each footprint touches an obstacle, wall or person (FCL)."""
         self.colliders = [FootprintCollider(scenario) for _ in range(n)]
-        self._parallel = n >= PARALLEL_MIN_WORLDS
+        self._routes = [RouteTable(p.route, p.loop) for p in scenario.people]
+        self._parallel = self.options.parallel
 
     # -- resets -----------------------------------------------------------------------------------
     def reset_worlds(self, idx: np.ndarray | list[int], rngs: list[np.random.Generator],
@@ -104,11 +107,11 @@ class BatchWorld:
         sx, sy = self.pose[w, 0], self.pose[w, 1]
         placed: list[tuple[float, float, float]] = []
         for i, person in enumerate(self.scenario.people):
-            route = np.array(person.route)
-            x, y, nxt, direction = route_point_at(route, person.loop, 0.0)
+            table = self._routes[i]
+            x, y, nxt, direction = table.at(0.0)
             for _ in range(50):
                 u = rng.random() if self.options.randomise_people else 0.0
-                x, y, nxt, direction = route_point_at(route, person.loop, u)
+                x, y, nxt, direction = table.at(u)
                 far = math.hypot(x - sx, y - sy) >= PEOPLE_START_CLEARANCE
                 apart = all(math.hypot(x - a, y - b) >= person.radius + r + 0.1
                             for a, b, r in placed)

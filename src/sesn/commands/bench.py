@@ -1,0 +1,262 @@
+"""``sesn bench sim``: simulator throughput on a scenario (default: the difficult map).
+
+Prints env-steps per second for 1, 16 and 64 worlds (people moving, FCL checks on, the
+observation and vector reward computed, auto-reset), LiDAR scans per second (compiled kernel,
+batched kernel, numpy reference), the share of a 16-world step spent in LiDAR, people, FCL and
+Python glue, and the memory of 64 worlds. The robots follow a smooth random "wander" policy,
+so some episodes end in collisions and exercise the resets. Run it on an idle machine
+(``nice`` it on a shared one); figures vary with load.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gc
+import math
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from sesn.world.scenario import Scenario
+
+
+def _rss_mb() -> float:
+    """Resident set size of this process in MiB (Linux /proc)."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+def _wander(rng: np.random.Generator, n: int, prev: np.ndarray) -> np.ndarray:
+    """Smooth random actions: mostly forward, slowly varying turn rate."""
+    a = prev + rng.normal(0.0, 0.15, size=(n, 2))
+    a[:, 0] = np.clip(a[:, 0], 0.0, 1.0)
+    a[:, 1] = np.clip(a[:, 1], -0.8, 0.8)
+    return a.astype(np.float32)
+
+
+def bench_env(scenario: str, n: int, steps: int, seed: int = 0, fcl_gate: bool = True,
+              parallel: bool = False) -> dict[str, float]:
+    """env-steps/s of VectorFactoryNav(n) plus the in-run split kernel / FCL / rest."""
+    from sesn.env import VectorFactoryNav
+    from sesn.world.sim import WorldOptions
+
+    opts = WorldOptions(fcl_gate=fcl_gate, parallel=parallel)
+    venv = VectorFactoryNav(n, scenario, seed=seed, world_options=opts)
+    venv.reset()
+    rng = np.random.default_rng(seed)
+    acts = np.zeros((n, 2), np.float32)
+    world = venv.world
+    for _ in range(20):  # warm-up (compilation is cached, but first calls allocate)
+        acts = _wander(rng, n, acts)
+        venv.step(acts)
+    fcl_time = [0.0]
+    kernel_time = [0.0]
+    orig_check = world._check_collisions
+    orig_step = world.step
+
+    def timed_check(idx: np.ndarray) -> None:
+        t0 = time.perf_counter()
+        orig_check(idx)
+        fcl_time[0] += time.perf_counter() - t0
+
+    def timed_step(v: np.ndarray, phi: np.ndarray) -> None:
+        t0 = time.perf_counter()
+        orig_step(v, phi)
+        kernel_time[0] += time.perf_counter() - t0
+
+    world._check_collisions = timed_check  # type: ignore[method-assign]
+    world.step = timed_step  # type: ignore[method-assign]
+    q0 = world.fcl_queries
+    episodes = 0
+    action_seq = []
+    for _ in range(steps):
+        acts = _wander(rng, n, acts)
+        action_seq.append(acts)
+    gc.collect()
+    t0 = time.perf_counter()
+    for k in range(steps):
+        _, _, term, trunc, _ = venv.step(action_seq[k])
+        episodes += int(np.count_nonzero(term | trunc))
+    total = time.perf_counter() - t0
+    world._check_collisions = orig_check  # type: ignore[method-assign]
+    world.step = orig_step  # type: ignore[method-assign]
+    fcl = fcl_time[0]
+    return {"n": n, "steps_per_s": n * steps / total, "total_s": total,
+            "kernel_s": kernel_time[0] - fcl, "fcl_s": fcl,
+            "glue_s": total - kernel_time[0], "episodes": episodes,
+            "fcl_queries_per_step": (world.fcl_queries - q0) / (n * steps)}
+
+
+def _free_poses(scn: Scenario, rng: np.random.Generator, count: int) -> np.ndarray:
+    poses: list[tuple[float, float, float]] = []
+    while len(poses) < count:
+        x = rng.uniform(scn.bounds[0], scn.bounds[2])
+        y = rng.uniform(scn.bounds[1], scn.bounds[3])
+        if scn.static_clearance(x, y) > 0.4:
+            poses.append((x, y, rng.uniform(-math.pi, math.pi)))
+    return np.array(poses)
+
+
+def bench_lidar(scenario: str, seconds: float = 1.0) -> dict[str, float]:
+    """Scans per second: compiled per call, compiled batch of 64, numpy reference."""
+    from sesn.world.lidar import (
+        LIDAR_RANGE,
+        N_BEAMS,
+        scan_batch,
+        scan_batch_parallel,
+        scan_into,
+        scan_reference,
+    )
+    from sesn.world.scenario import load_scenario
+
+    scn = load_scenario(scenario)
+    rng = np.random.default_rng(0)
+    poses = _free_poses(scn, rng, 64)
+    p = max(1, len(scn.people))
+    people = rng.uniform([scn.bounds[0], scn.bounds[1]], [scn.bounds[2], scn.bounds[3]],
+                         size=(64, p, 2))
+    pr = np.full(p, 0.25)
+    room, boxes, circles = scn.room_array(), scn.boxes_array(), scn.circles_array()
+    out = np.empty(N_BEAMS)
+
+    def rate(fn: Callable[[int], None], per_call: int) -> float:
+        fn(0)
+        count = 0
+        t0 = time.perf_counter()
+        while time.perf_counter() - t0 < seconds:
+            fn(count)
+            count += 1
+        return count * per_call / (time.perf_counter() - t0)
+
+    def single(k: int) -> None:
+        w = k % 64
+        scan_into(out, poses[w, 0], poses[w, 1], poses[w, 2], room, boxes, circles, people[w],
+                  pr, LIDAR_RANGE)
+
+    def batch(k: int) -> None:
+        scan_batch(poses, room, boxes, circles, people, pr, LIDAR_RANGE)
+
+    def batch_parallel(k: int) -> None:
+        scan_batch_parallel(poses, room, boxes, circles, people, pr, LIDAR_RANGE)
+
+    def reference(k: int) -> None:
+        w = k % 64
+        scan_reference(poses[w], room, boxes, circles, people[w], pr)
+
+    return {"compiled": rate(single, 1), "compiled_batch64": rate(batch, 64),
+            "compiled_batch64_parallel": rate(batch_parallel, 64),
+            "numpy_reference": rate(reference, 1),
+            "primitives": float(len(boxes) * 4 + 4 + len(circles) + p)}
+
+
+def component_split(scenario: str, n: int, steps: int = 300) -> dict[str, float]:
+    """Per-world-step seconds of the people kernel and the LiDAR kernel alone (serial)."""
+    from sesn.env import VectorFactoryNav
+    from sesn.world import kernels
+    from sesn.world.lidar import scan_into
+    from sesn.world.robot import DT
+
+    venv = VectorFactoryNav(n, scenario, seed=1)
+    venv.reset()
+    w = venv.world
+    c = w.crowd
+    pose = w.pose.copy()
+    ppos, pvel = w.people_pos.copy(), w.people_vel.copy()
+    pwp, pdir = w.people_wp.copy(), w.people_dir.copy()
+    kernels.people_only(pose, ppos, pvel, pwp, pdir, c.route_points, c.route_offsets, c.loop,
+                        c.speed, c.radius, c.reactive, w.room, w.boxes, w.circles, w.sf_params,
+                        DT)
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        kernels.people_only(pose, ppos, pvel, pwp, pdir, c.route_points, c.route_offsets,
+                            c.loop, c.speed, c.radius, c.reactive, w.room, w.boxes, w.circles,
+                            w.sf_params, DT)
+    people_s = (time.perf_counter() - t0) / (steps * n)
+    out = np.empty(w.scans.shape[1])
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        for k in range(n):
+            scan_into(out, pose[k, 0], pose[k, 1], pose[k, 2], w.room, w.boxes, w.circles,
+                      ppos[k], c.radius, w.options.lidar_range)
+    lidar_s = (time.perf_counter() - t0) / (steps * n)
+    return {"people_s": people_s, "lidar_s": lidar_s}
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("target", choices=["sim"], help="what to benchmark")
+    parser.add_argument("--scenario", default="difficult", help="scenario name or file")
+    parser.add_argument("--steps", type=int, default=1000, help="batch steps per measurement")
+    parser.add_argument("--worlds", type=int, nargs="+", default=[1, 16, 64],
+                        help="batch sizes to measure")
+
+
+def run(args: argparse.Namespace) -> int:
+    import numba
+
+    print(f"sesn bench sim: scenario {args.scenario}, {args.steps} batch steps per size, "
+          f"numba threads {numba.get_num_threads()}")
+    print("\n== env-steps per second (people moving, FCL on, obs + vector reward, auto-reset)")
+    print(f"{'worlds':>6} {'kernel':>9} {'env-steps/s':>12} {'episodes':>9} "
+          f"{'FCL queries/step':>17}")
+    results = {}
+    for n in args.worlds:
+        steps = max(100, args.steps * 16 // n) if n > 16 else args.steps
+        r = bench_env(args.scenario, n, steps)
+        results[n] = r
+        print(f"{n:>6} {'serial':>9} {r['steps_per_s']:>12,.0f} {r['episodes']:>9} "
+              f"{r['fcl_queries_per_step']:>17.3f}")
+    for n in [m for m in args.worlds if m > 1]:
+        r = bench_env(args.scenario, n, max(50, args.steps * 4 // n), parallel=True)
+        print(f"{n:>6} {'parallel':>9} {r['steps_per_s']:>12,.0f}   (numba prange over worlds)")
+    ungated = bench_env(args.scenario, 16, max(100, args.steps // 4), fcl_gate=False)
+    print(f"{16:>6} {'serial':>9} {ungated['steps_per_s']:>12,.0f}   "
+          f"(FCL query every step, no distance gate)")
+
+    print("\n== LiDAR scans per second (180 beams, 3.5 m, random free poses, people placed)")
+    lid = bench_lidar(args.scenario)
+    print(f"compiled kernel, one call per scan     : {lid['compiled']:>12,.0f}")
+    print(f"compiled kernel, batch of 64 (serial)  : {lid['compiled_batch64']:>12,.0f}")
+    print(f"compiled kernel, batch of 64 (parallel): {lid['compiled_batch64_parallel']:>12,.0f}")
+    print(f"numpy reference (brute force)          : {lid['numpy_reference']:>12,.0f}")
+    print(f"(primitives: {lid['primitives']:.0f} segments and circles)")
+
+    if 16 in results:
+        r = results[16]
+        split = component_split(args.scenario, 16)
+        per_step = 1.0 / r["steps_per_s"]
+        kernel = r["kernel_s"] / r["total_s"] * per_step
+        # the in-run kernel time is split in the proportions measured for the people and the
+        # LiDAR kernels alone; the small rest (kinematics, clearance, zones) goes with LiDAR
+        share = split["lidar_s"] / (split["people_s"] + split["lidar_s"])
+        lidar = kernel * share
+        people = kernel * (1.0 - share)
+        fcl = r["fcl_s"] / r["total_s"] * per_step
+        glue = per_step - kernel - fcl
+        print("\n== where a 16-world env-step goes (microseconds per env-step, share)")
+        for name, t in (("LiDAR (+ kinematics, clearance)", lidar), ("people", people),
+                        ("FCL (gate + exact queries)", fcl),
+                        ("Python glue (obs, reward, resets)", glue)):
+            print(f"{name:<36} {t * 1e6:>8.2f} us {100 * t / per_step:>6.1f} %")
+
+    if 64 in args.worlds:
+        from sesn.env import VectorFactoryNav
+
+        gc.collect()
+        before = _rss_mb()
+        venv = VectorFactoryNav(64, args.scenario, seed=3)
+        venv.reset()
+        acts = np.zeros((64, 2), np.float32)
+        rng = np.random.default_rng(0)
+        for _ in range(200):
+            acts = _wander(rng, 64, acts)
+            venv.step(acts)
+        after = _rss_mb()
+        print(f"\n== memory: process RSS {after:.0f} MiB with 64 worlds "
+              f"(+{after - before:.1f} MiB for the 64-world env)")
+    return 0

@@ -1,0 +1,96 @@
+"""Compiled per-step episode bookkeeping for ``sesn.env``: reward, accumulators, outcome, obs.
+
+One call after the world step does, for every world: the vector reward (``sesn.reward``'s
+terms, eqs. 13-19), the episode accumulators (vector return, path length, heading change,
+trajectory), the outcome (collision first, then arrival, then the step limit) and the
+observation row (layout in ``sesn.env``). Orchestration only: the formulas live in
+``sesn.reward`` and ``sesn.metrics``; Python would spend more time dispatching the dozens of
+small numpy operations than the work takes.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from sesn.reward import vector_reward_scalar
+
+RUNNING = 0
+"""Status code: the episode goes on."""
+SUCCESS = 1
+"""Status code: the goal was reached (terminated)."""
+COLLISION = 2
+"""Status code: the footprint touched something (terminated)."""
+TIMEOUT = 3
+"""Status code: the step limit was reached (truncated)."""
+STATUS_NAMES = ("running", "success", "collision", "timeout")
+"""Outcome string of each status code."""
+
+
+@njit(cache=True, fastmath=False)
+def observe_row(out: np.ndarray, w: int, obs_scan: np.ndarray, prev_scan: np.ndarray,
+                pose: np.ndarray, goal: np.ndarray, cmd: np.ndarray, pref: np.ndarray,
+                max_range: float, goal_scale: float, v_max: float, phi_max: float) -> None:
+    """Write world w's observation into out[w] (prev_scan = obs_scan gives a zero SCAN_DIFF)."""
+    nb = obs_scan.shape[1]
+    inv = 1.0 / max_range
+    for i in range(nb):
+        out[w, i] = obs_scan[w, i] * inv
+        out[w, nb + i] = (obs_scan[w, i] - prev_scan[w, i]) * inv
+    dx = goal[w, 0] - pose[w, 0]
+    dy = goal[w, 1] - pose[w, 1]
+    ang = (math.atan2(dy, dx) - pose[w, 2] + math.pi) % (2.0 * math.pi) - math.pi
+    d = math.hypot(dx, dy)
+    out[w, 2 * nb] = min(d, goal_scale) / goal_scale
+    out[w, 2 * nb + 1] = min(max(ang / math.pi, -1.0), 1.0)
+    out[w, 2 * nb + 2] = cmd[w, 0] / v_max
+    out[w, 2 * nb + 3] = cmd[w, 1] / phi_max
+    out[w, 2 * nb + 4] = pref[w, 0]
+    out[w, 2 * nb + 5] = pref[w, 1]
+    out[w, 2 * nb + 6] = pref[w, 2]
+
+
+@njit(cache=True, fastmath=False)
+def post_step(true_scans, obs_scans, prev_scans, pose, prev_pose, cmd, prev_cmd,
+              goal, pref, dist, speed_limit, collided, steps, path, turn, vret, traj, rp,
+              goal_radius, step_limit, max_range, goal_scale, v_max, phi_max, obs_out, r_out,
+              status_out):
+    """Reward, accumulators, status and observation of every world after a world step."""
+    n = pose.shape[0]
+    nb = true_scans.shape[1]
+    last = traj.shape[1] - 1
+    for w in range(n):
+        l_min = true_scans[w, 0]
+        for i in range(1, nb):
+            if true_scans[w, i] < l_min:
+                l_min = true_scans[w, i]
+        d = math.hypot(goal[w, 0] - pose[w, 0], goal[w, 1] - pose[w, 1])
+        r_s, r_e, r_m = vector_reward_scalar(
+            l_min, cmd[w, 0], cmd[w, 1], prev_cmd[w, 0], prev_cmd[w, 1], dist[w], d,
+            speed_limit[w], rp[0], rp[1], rp[2], rp[3], rp[4], rp[5])
+        r_out[w, 0] = r_s
+        r_out[w, 1] = r_e
+        r_out[w, 2] = r_m
+        vret[w, 0] += r_s
+        vret[w, 1] += r_e
+        vret[w, 2] += r_m
+        dist[w] = d
+        steps[w] += 1
+        path[w] += math.hypot(pose[w, 0] - prev_pose[w, 0], pose[w, 1] - prev_pose[w, 1])
+        dyaw = (pose[w, 2] - prev_pose[w, 2] + math.pi) % (2.0 * math.pi) - math.pi
+        turn[w] += abs(dyaw)
+        k = min(steps[w], last)
+        traj[w, k, 0] = pose[w, 0]
+        traj[w, k, 1] = pose[w, 1]
+        if collided[w]:
+            status_out[w] = COLLISION
+        elif d <= goal_radius:
+            status_out[w] = SUCCESS
+        elif steps[w] >= step_limit:
+            status_out[w] = TIMEOUT
+        else:
+            status_out[w] = RUNNING
+        observe_row(obs_out, w, obs_scans, prev_scans, pose, goal, cmd, pref, max_range,
+                    goal_scale, v_max, phi_max)
