@@ -1,0 +1,58 @@
+"""Agents: SESN (preference-conditioned TD3), the TD3 and DDPG baselines, and the policy API.
+
+``load_policy(path) -> Policy`` and ``DEFAULT_WEIGHTS`` are what the policy node and the demo use.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
+from sesn.agents.ddpg import DDPG, DDPGConfig
+from sesn.agents.networks import NetworkConfig
+from sesn.agents.policy import Policy, export_policy, load_policy
+from sesn.agents.td3 import TD3, TD3Config
+
+DEFAULT_WEIGHTS = Path(__file__).resolve().parent.parent / "weights" / "sesn_default.pt"
+"""The shipped SESN policy (trained by ``sesn train --config fast.yaml``; see its .yaml sidecar)."""
+
+METHODS = ("sesn", "sesn-no-acl", "td3", "ddpg")
+"""sesn: TD3 with w and the curriculum; sesn-no-acl: the same without it; td3, ddpg: baselines."""
+
+Agent = TD3 | DDPG
+
+
+def uses_preference(method: str) -> bool:
+    """Whether the method's networks see w (SESN) or not (the scalar-reward baselines)."""
+    if method not in METHODS:
+        raise ValueError(f"unknown method '{method}'; choose one of {', '.join(METHODS)}")
+    return method in ("sesn", "sesn-no-acl")
+
+
+def make_agent(method: str, td3: TD3Config, ddpg: DDPGConfig) -> Agent:
+    """The agent of ``method``; the baselines get networks without w."""
+    if method == "ddpg":
+        ddpg.network.use_preference = False
+        return DDPG(ddpg)
+    td3.network.use_preference = uses_preference(method)
+    return TD3(td3)
+
+
+__all__ = [
+    "DDPG",
+    "DEFAULT_WEIGHTS",
+    "METHODS",
+    "TD3",
+    "Agent",
+    "CheckpointError",
+    "DDPGConfig",
+    "NetworkConfig",
+    "Policy",
+    "TD3Config",
+    "export_policy",
+    "load_checkpoint",
+    "load_policy",
+    "make_agent",
+    "save_checkpoint",
+    "uses_preference",
+]

@@ -1,0 +1,139 @@
+"""One checkpoint format for training state and shipped policies.
+
+A checkpoint is a ``torch.save`` of a dict of tensors and plain values, read back with
+``torch.load(weights_only=True)``:
+
+    format          "sesn-checkpoint"          format_version   FORMAT_VERSION
+    sesn_version    package version            git_commit       commit of the code, or ""
+    method          sesn | sesn-no-acl | td3 | ddpg
+    obs_dim         observation length the networks read (367)
+    agent_config    the TD3Config / DDPGConfig as a dict (network sizes included)
+    normalisation   {"diff_scale": z_t scale, "reward_scale": reward multiplier}
+    agent           the agent's state_dict (networks, targets, optimisers, update count);
+                    a policy export keeps only {"actor": ...}
+    trainer         (optional) counters, RNG states, curriculum state, config of the run
+
+Writes are atomic: the file is written to a temporary name beside it and renamed over it.
+"""
+
+from __future__ import annotations
+
+import os
+import pickle
+import subprocess
+from pathlib import Path
+from typing import Any
+
+import torch
+
+FORMAT = "sesn-checkpoint"
+FORMAT_VERSION = 1
+
+
+class CheckpointError(ValueError):
+    """A checkpoint file that cannot be used; the message names the file and the problem."""
+
+
+def git_commit(repo: Path | None = None) -> str:
+    """The commit of the source tree ``repo`` (default: this package's), or "" if unknown."""
+    where = repo or Path(__file__).resolve().parent
+    try:
+        out = subprocess.run(
+            ["git", "rev-parse", "HEAD"], cwd=where, capture_output=True, text=True, timeout=5
+        )
+    except (OSError, subprocess.SubprocessError):
+        return ""
+    return out.stdout.strip() if out.returncode == 0 else ""
+
+
+def atomic_torch_save(obj: Any, path: Path) -> None:
+    """torch.save to ``path`` via a temporary file and os.replace."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    with open(tmp, "wb") as f:
+        torch.save(obj, f)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def plain(obj: Any) -> Any:
+    """numpy scalars to Python values and numpy arrays to tensors, recursively, so the file
+    loads with ``weights_only=True``."""
+    import numpy as np
+
+    if isinstance(obj, dict):
+        return {plain(k): plain(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return type(obj)(plain(v) for v in obj)
+    if isinstance(obj, np.generic):
+        return obj.item()
+    if isinstance(obj, np.ndarray):
+        return torch.from_numpy(obj.copy())
+    return obj
+
+
+def save_checkpoint(path: Path, payload: dict[str, Any]) -> None:
+    """Stamp ``payload`` with the format header and write it atomically."""
+    from sesn import __version__
+
+    data = {
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        "sesn_version": __version__,
+        "git_commit": payload.pop("git_commit", None) or git_commit(),
+        **payload,
+    }
+    atomic_torch_save(plain(data), path)
+
+
+REQUIRED_KEYS = ("method", "obs_dim", "agent_config", "normalisation", "agent")
+
+
+def load_checkpoint(path: Path) -> dict[str, Any]:
+    """Read and check a checkpoint; any problem raises CheckpointError naming ``path``."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"{path}: checkpoint file not found")
+    try:
+        data = torch.load(path, map_location="cpu", weights_only=True)
+    except (RuntimeError, pickle.UnpicklingError, EOFError, OSError, ValueError) as exc:
+        lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
+        errors = [ln for ln in lines if "error" in ln.lower()]
+        first = (errors or lines or [type(exc).__name__])[0]
+        raise CheckpointError(f"{path}: not a readable sesn checkpoint ({first})") from exc
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise CheckpointError(f"{path}: not an sesn checkpoint (no '{FORMAT}' header)")
+    version = data.get("format_version")
+    if version != FORMAT_VERSION:
+        raise CheckpointError(
+            f"{path}: checkpoint format version {version}, this code reads {FORMAT_VERSION}"
+        )
+    missing = [k for k in REQUIRED_KEYS if k not in data]
+    if missing:
+        raise CheckpointError(f"{path}: checkpoint lacks {missing}")
+    return data
+
+
+def check_compatible(path: Path, data: dict[str, Any], obs_dim: int, method: str | None) -> None:
+    """Raise CheckpointError if the checkpoint's observation size or method differ."""
+    if int(data["obs_dim"]) != obs_dim:
+        raise CheckpointError(
+            f"{path}: networks read observations of length {data['obs_dim']}, "
+            f"this environment produces {obs_dim}"
+        )
+    if method is not None and data["method"] != method:
+        raise CheckpointError(
+            f"{path}: checkpoint was trained with method '{data['method']}', not '{method}'"
+        )
+
+
+def load_module_state(path: Path, module: torch.nn.Module, state: Any, what: str) -> None:
+    """module.load_state_dict(state) with a CheckpointError naming the file on mismatch."""
+    try:
+        module.load_state_dict(state)
+    except (RuntimeError, KeyError, TypeError, AttributeError) as exc:
+        lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
+        detail = " ".join(lines[:3])
+        raise CheckpointError(f"{path}: {what} do not match the network: {detail}") from exc

@@ -1,0 +1,136 @@
+"""Actor and critic networks for SESN and the baselines.
+
+Both read the flat observation of ``sesn.env`` (OBS_DIM = 367, layout in CONTRACT.md):
+
+    scan o_t (180) --min-pool--> static branch  (Linear + ReLU) --+
+    scan diff z_t (180) -------> dynamic branch (Linear + ReLU) --+--> MLP --> head
+    goal (2), velocity (2), [preference w (3)], [action (2), critic only] --+
+
+The dynamic branch sees the difference of the *pooled* scans, min_pool(o_t) - min_pool(o_{t-1}),
+so pooling keeps z_t's meaning. Networks built with ``use_preference=False`` (the DDPG and TD3
+baselines) drop w from their input. Every layer is an ``EnsembleLinear`` so the twin critics run
+as one batched matrix product; the actor is an ensemble of one.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import torch
+from torch import nn
+from torch.nn import functional as F
+
+OBS_DIM = 367
+N_BEAMS = 180
+SCAN = slice(0, 180)
+SCAN_DIFF = slice(180, 360)
+GOAL_VEL = slice(360, 364)
+PREF = slice(364, 367)
+ACTION_DIM = 2
+
+
+@dataclass
+class NetworkConfig:
+    """Sizes of the actor and critic networks."""
+
+    hidden: tuple[int, ...] = (256, 256)
+    """Widths of the hidden layers after the feature extractor."""
+    scan_features: int = 64
+    """Width of each of the static and dynamic scan branches."""
+    scan_pool: int = 1
+    """Min-pool the 180 beams in groups of this size before the branches (1 = no pooling)."""
+    diff_scale: float = 10.0
+    """Fixed normalisation of z_t: multiplied by this, then clipped to [-1, 1]."""
+    use_preference: bool = True
+    """Feed w to the networks (SESN); False for the single-objective baselines."""
+
+
+class EnsembleLinear(nn.Module):
+    """``n`` independent linear layers applied to input of shape (n, B, in) in one bmm."""
+
+    def __init__(self, n: int, in_features: int, out_features: int) -> None:
+        super().__init__()
+        bound = 1.0 / math.sqrt(in_features)  # the nn.Linear default initialisation
+        weight = torch.empty(n, in_features, out_features).uniform_(-bound, bound)
+        self.weight = nn.Parameter(weight)
+        self.bias = nn.Parameter(torch.empty(n, 1, out_features).uniform_(-bound, bound))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return torch.baddbmm(self.bias, x, self.weight)
+
+
+class Trunk(nn.Module):
+    """Feature extractor plus MLP, ``n`` copies side by side; returns (n, B, out_dim)."""
+
+    def __init__(self, cfg: NetworkConfig, n: int, extra_inputs: int, out_dim: int) -> None:
+        super().__init__()
+        if N_BEAMS % cfg.scan_pool:
+            raise ValueError(f"scan_pool={cfg.scan_pool} must divide the {N_BEAMS} beams")
+        self.cfg = cfg
+        self.n = n
+        beams = N_BEAMS // cfg.scan_pool
+        self.static = EnsembleLinear(n, beams, cfg.scan_features)
+        self.dynamic = EnsembleLinear(n, beams, cfg.scan_features)
+        width = 2 * cfg.scan_features + 4 + (3 if cfg.use_preference else 0) + extra_inputs
+        layers = []
+        for h in cfg.hidden:
+            layers.append(EnsembleLinear(n, width, h))
+            width = h
+        self.hidden = nn.ModuleList(layers)
+        self.head = EnsembleLinear(n, width, out_dim)
+
+    def scan_features(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Pooled scan and pooled scan difference, each (B, beams)."""
+        scan, diff = obs[:, SCAN], obs[:, SCAN_DIFF]
+        pool = self.cfg.scan_pool
+        if pool > 1:
+            prev = scan - diff
+            scan = -F.max_pool1d(-scan.unsqueeze(1), pool).squeeze(1)
+            diff = scan + F.max_pool1d(-prev.unsqueeze(1), pool).squeeze(1)
+        return scan, (diff * self.cfg.diff_scale).clamp(-1.0, 1.0)
+
+    def forward(self, obs: torch.Tensor, extra: torch.Tensor | None = None) -> torch.Tensor:
+        scan, diff = self.scan_features(obs)
+        n = self.n
+        static = F.relu(self.static(scan.expand(n, -1, -1)))
+        dynamic = F.relu(self.dynamic(diff.expand(n, -1, -1)))
+        parts = [obs[:, GOAL_VEL]]
+        if self.cfg.use_preference:
+            parts.append(obs[:, PREF])
+        if extra is not None:
+            parts.append(extra)
+        flat = torch.cat(parts, dim=1).expand(n, -1, -1)
+        x = torch.cat([static, dynamic, flat], dim=2)
+        for layer in self.hidden:
+            x = F.relu(layer(x))
+        return self.head(x)
+
+
+class Actor(nn.Module):
+    """Deterministic policy pi(s[, w]) -> a in [-1, 1]^2."""
+
+    def __init__(self, cfg: NetworkConfig) -> None:
+        super().__init__()
+        self.trunk = Trunk(cfg, 1, 0, ACTION_DIM)
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return torch.tanh(self.trunk(obs)[0])
+
+
+class Critics(nn.Module):
+    """``n`` independent Q(s, a[, w]) networks; forward returns (n, B)."""
+
+    def __init__(self, cfg: NetworkConfig, n: int = 2) -> None:
+        super().__init__()
+        self.trunk = Trunk(cfg, n, ACTION_DIM, 1)
+
+    def forward(self, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+        return self.trunk(obs, action).squeeze(-1)
+
+
+def polyak_update(source: nn.Module, target: nn.Module, tau: float) -> None:
+    """target <- tau * source + (1 - tau) * target, in place."""
+    with torch.no_grad():
+        for p, tp in zip(source.parameters(), target.parameters(), strict=True):
+            tp.lerp_(p, tau)

@@ -1,0 +1,85 @@
+"""The deployable policy: a trained actor behind ``act(obs) -> action``, CPU, no gradients.
+
+    >>> from sesn.agents import DEFAULT_WEIGHTS, load_policy
+    >>> policy = load_policy(DEFAULT_WEIGHTS)
+    >>> action = policy.act(obs)          # obs (367,) or (N, 367) float -> (2,) or (N, 2)
+
+The action is in [-1, 1]^2; ``sesn.env.action_to_command`` maps it to (v, phi). ``act`` is
+deterministic (no exploration noise). Networks that were trained without w (the baselines)
+ignore the preference slice of the observation.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from sesn.agents.checkpoint import (
+    CheckpointError,
+    atomic_torch_save,
+    load_checkpoint,
+    load_module_state,
+)
+from sesn.agents.networks import OBS_DIM, Actor, NetworkConfig
+from sesn.training.dataclass_io import ConfigError, from_dict
+
+
+class Policy:
+    """A trained actor pi(s, w); see the module docstring."""
+
+    def __init__(self, actor: Actor, method: str, meta: dict[str, Any] | None = None) -> None:
+        self.actor = actor.eval()
+        self.method = method
+        self.meta = meta or {}
+        self.uses_preference = actor.trunk.cfg.use_preference
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        """Action(s) in [-1, 1]^2 for one observation (OBS_DIM,) or a batch (N, OBS_DIM)."""
+        x = np.asarray(obs, dtype=np.float32)
+        single = x.ndim == 1
+        if x.shape[-1] != OBS_DIM or x.ndim not in (1, 2):
+            raise ValueError(f"observation must have shape ({OBS_DIM},) or (N, {OBS_DIM}), "
+                             f"got {x.shape}")
+        with torch.no_grad():
+            a = self.actor(torch.from_numpy(x.reshape(-1, OBS_DIM))).numpy()
+        return a[0] if single else a
+
+
+def network_config_from(path: Path, data: dict[str, Any]) -> NetworkConfig:
+    """The actor's NetworkConfig stored in a checkpoint."""
+    try:
+        return from_dict(NetworkConfig, data["agent_config"]["network"], "agent_config.network")
+    except (ConfigError, KeyError, TypeError) as exc:
+        raise CheckpointError(f"{path}: bad network configuration ({exc})") from exc
+
+
+def load_policy(path: str | Path, expect_method: str | None = None) -> Policy:
+    """Load the actor of a training checkpoint or of an exported policy file."""
+    path = Path(path)
+    data = load_checkpoint(path)
+    if int(data["obs_dim"]) != OBS_DIM:
+        raise CheckpointError(
+            f"{path}: networks read observations of length {data['obs_dim']}, expected {OBS_DIM}"
+        )
+    if expect_method is not None and data["method"] != expect_method:
+        raise CheckpointError(f"{path}: method '{data['method']}', expected '{expect_method}'")
+    actor = Actor(network_config_from(path, data))
+    state = data["agent"].get("actor") if isinstance(data["agent"], dict) else None
+    if state is None:
+        raise CheckpointError(f"{path}: checkpoint holds no actor weights")
+    load_module_state(path, actor, state, "actor weights")
+    meta = {k: data.get(k) for k in ("sesn_version", "git_commit", "method", "trainer_summary")}
+    return Policy(actor, str(data["method"]), meta)
+
+
+def export_policy(checkpoint: str | Path, out: str | Path) -> None:
+    """Write a small policy-only file (the actor and its config) from a training checkpoint."""
+    data = load_checkpoint(Path(checkpoint))
+    small = {k: v for k, v in data.items() if k not in ("agent", "trainer")}
+    small["agent"] = {"actor": data["agent"]["actor"]}
+    if "trainer" in data:
+        small["trainer_summary"] = data["trainer"].get("summary", {})
+    atomic_torch_save(small, Path(out))

@@ -1,0 +1,122 @@
+"""TD3 (Fujimoto et al. 2018), conditioned on the preference w when ``use_preference`` is set.
+
+SESN is this agent with ``use_preference=True``: actor pi(s, w) and twin critics Q(s, a, w) read w
+from the observation, and the reward of a sample is w . r (Algorithm 1, lines 26-32). The TD3
+baseline is the same agent with ``use_preference=False`` trained on the fixed preference.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+
+import torch
+from torch.nn import functional as F
+
+from sesn.agents.networks import Actor, Critics, NetworkConfig, polyak_update
+from sesn.training.buffer import Batch
+
+
+@dataclass
+class TD3Config:
+    """Hyper-parameters of TD3 (defaults: the paper's Table 1 where it gives one)."""
+
+    network: NetworkConfig = field(default_factory=NetworkConfig)
+    """Actor and critic sizes."""
+    gamma: float = 0.99
+    """Discount factor (Table 1)."""
+    lr_actor: float = 3e-4
+    """Actor learning rate (Table 1)."""
+    lr_critic: float = 3e-4
+    """Critic learning rate (Table 1)."""
+    tau: float = 0.005
+    """Polyak rate of each target update (not in Table 1; the TD3 paper's value)."""
+    target_noise: float = 0.2
+    """Std of the target policy smoothing noise (Table 1 "noise scale factor")."""
+    noise_clip: float = 0.5
+    """Clip of the target smoothing noise (the TD3 paper's value)."""
+    actor_update_every: int = 5
+    """Delayed policy update: one actor step per this many critic steps (Table 1: 5)."""
+    actor_target_every: int = 5
+    """Actor target update period in critic steps (Table 1: 5)."""
+    critic_target_every: int = 10
+    """Critic target update period in critic steps (Table 1: 10)."""
+    grad_clip: float = 0.0
+    """Clip gradient norms to this value (0 = no clipping)."""
+
+
+class TD3:
+    """Twin critics, clipped double Q, target policy smoothing, delayed actor and targets."""
+
+    def __init__(self, cfg: TD3Config, device: str = "cpu") -> None:
+        self.cfg = cfg
+        self.device = torch.device(device)
+        self.actor = Actor(cfg.network).to(self.device)
+        self.critic = Critics(cfg.network, 2).to(self.device)
+        self.actor_target = copy.deepcopy(self.actor).requires_grad_(False)
+        self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
+        self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=cfg.lr_actor)
+        self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=cfg.lr_critic)
+        self.updates = 0
+
+    @torch.no_grad()
+    def act(self, obs: torch.Tensor) -> torch.Tensor:
+        """Deterministic action for a batch of observations (B, OBS_DIM)."""
+        return self.actor(obs)
+
+    def update(self, batch: Batch) -> dict[str, float]:
+        """One critic step, and the delayed actor / target steps when they are due."""
+        cfg = self.cfg
+        self.updates += 1
+        with torch.no_grad():
+            noise = (torch.randn_like(batch.action) * cfg.target_noise).clamp(
+                -cfg.noise_clip, cfg.noise_clip
+            )
+            next_action = (self.actor_target(batch.next_obs) + noise).clamp(-1.0, 1.0)
+            next_q = self.critic_target(batch.next_obs, next_action).min(dim=0).values
+            target = batch.reward + cfg.gamma * (1.0 - batch.done) * next_q
+        q = self.critic(batch.obs, batch.action)
+        critic_loss = F.mse_loss(q, target.expand_as(q), reduction="none").mean(dim=1).sum()
+        self.critic_opt.zero_grad(set_to_none=True)
+        critic_loss.backward()
+        if cfg.grad_clip > 0:
+            torch.nn.utils.clip_grad_norm_(self.critic.parameters(), cfg.grad_clip)
+        self.critic_opt.step()
+        metrics = {"critic_loss": critic_loss.item(), "q_mean": q.mean().item()}
+
+        if self.updates % cfg.actor_update_every == 0:
+            self.critic.requires_grad_(False)
+            actor_loss = -self.critic(batch.obs, self.actor(batch.obs))[0].mean()
+            self.critic.requires_grad_(True)
+            self.actor_opt.zero_grad(set_to_none=True)
+            actor_loss.backward()
+            if cfg.grad_clip > 0:
+                torch.nn.utils.clip_grad_norm_(self.actor.parameters(), cfg.grad_clip)
+            self.actor_opt.step()
+            metrics["actor_loss"] = actor_loss.item()
+        if self.updates % cfg.actor_target_every == 0:
+            polyak_update(self.actor, self.actor_target, cfg.tau)
+        if self.updates % cfg.critic_target_every == 0:
+            polyak_update(self.critic, self.critic_target, cfg.tau)
+        return metrics
+
+    def state_dict(self) -> dict:
+        """Every tensor needed to continue training (see sesn.agents.checkpoint)."""
+        return {
+            "actor": self.actor.state_dict(),
+            "critic": self.critic.state_dict(),
+            "actor_target": self.actor_target.state_dict(),
+            "critic_target": self.critic_target.state_dict(),
+            "actor_opt": self.actor_opt.state_dict(),
+            "critic_opt": self.critic_opt.state_dict(),
+            "updates": self.updates,
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        self.actor.load_state_dict(state["actor"])
+        self.critic.load_state_dict(state["critic"])
+        self.actor_target.load_state_dict(state["actor_target"])
+        self.critic_target.load_state_dict(state["critic_target"])
+        self.actor_opt.load_state_dict(state["actor_opt"])
+        self.critic_opt.load_state_dict(state["critic_opt"])
+        self.updates = int(state["updates"])

@@ -1,0 +1,147 @@
+"""``sesn evaluate``: the paper's metrics table for a checkpoint on a test map.
+
+    sesn evaluate runs/sesn-fast/final.pt --map difficult --episodes 100 --preference 0.55,0.35,0.1
+    sesn evaluate --map simple --json                       # the shipped policy
+    sesn evaluate CKPT --map difficult --sweep 0.1 --episodes 20   # preferences over the simplex
+
+A row gives SR, CR, TR (percent; fractions in --json) and, over the successful episodes, AT (s),
+AP (m) and AC (rad/m, total absolute heading change / path length) with standard deviations.
+``--sweep STEP`` evaluates every preference of the simplex grid with spacing STEP and reports the
+multi-objective quality of the mean undiscounted vector returns [safety, efficiency, smoothness]:
+hypervolume (reference point: the step limit times the per-step minimum of each objective,
+printed with the result, or --ref-point), expected utility over the same grid, and cardinality of
+the Pareto front (definitions in sesn.mo_metrics).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from typing import Any
+
+import numpy as np
+
+KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std")
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    from sesn.agents import DEFAULT_WEIGHTS
+
+    parser.add_argument("checkpoint", nargs="?", default=str(DEFAULT_WEIGHTS),
+                        help="checkpoint or policy file (default: the shipped policy)")
+    parser.add_argument("--map", default="difficult",
+                        help="test map: simple or difficult (or a scenario YAML path)")
+    parser.add_argument("--episodes", type=int, default=100, help="episodes per preference")
+    parser.add_argument("--preference", action="append", default=None, metavar="S,E,M",
+                        help="preference w (repeatable); default 0.55,0.35,0.1")
+    parser.add_argument("--sweep", type=float, default=None, metavar="STEP",
+                        help="evaluate all preferences of the simplex grid with this spacing")
+    parser.add_argument("--ref-point", default=None, metavar="S,E,M",
+                        help="hypervolume reference point (default: from the step limit)")
+    parser.add_argument("--seed", type=int, default=12345, help="seed of the evaluation worlds")
+    parser.add_argument("--num-envs", type=int, default=10, help="worlds stepped side by side")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def parse_vector(text: str, what: str) -> np.ndarray:
+    try:
+        values = [float(x) for x in text.split(",")]
+    except ValueError as exc:
+        raise ValueError(f"{what} '{text}' is not a comma-separated list of numbers") from exc
+    if len(values) != 3:
+        raise ValueError(f"{what} '{text}' needs 3 components")
+    return np.array(values)
+
+
+def format_row(name: str, w: np.ndarray, m: dict[str, float]) -> str:
+    def f(key: str, digits: int) -> str:
+        v, s = m[key], m[f"{key}_std"]
+        return "-" if math.isnan(v) else f"{v:.{digits}f} ({s:.{digits}f})"
+
+    ws = "[" + ", ".join(f"{x:.2f}" for x in w) + "]"
+    return (f"| {name} | {ws} | {100 * m['sr']:.0f}% | {100 * m['cr']:.0f}% | "
+            f"{100 * m['tr']:.0f}% | {f('at', 2)} | {f('ap', 2)} | {f('ac', 2)} |")
+
+
+HEADER = ("| map | preference | SR | CR | TR | AT s (std) | AP m (std) | AC rad/m (std) |\n"
+          "|---|---|---|---|---|---|---|---|")
+
+
+def default_ref_point(step_limit: int) -> np.ndarray:
+    """step_limit x the per-step minimum of [r_s, r_e, r_m] (eqs. 14-19)."""
+    from sesn import reward
+    from sesn.world.robot import DT, V_MAX
+
+    params = reward.RewardParams()
+    r_s = reward.R_COLLISION + reward.R_SPEED_LIMIT
+    r_e = reward.R_LIVING + reward.R_SLOW - params.gamma_g * V_MAX * DT
+    r_m = 2 * reward.R_JERK
+    return step_limit * np.array([r_s, r_e, r_m])
+
+
+def run(args: argparse.Namespace) -> int:
+    from sesn.agents import CheckpointError, load_policy
+    from sesn.evaluation import evaluate
+    from sesn.mo_metrics import (
+        cardinality,
+        expected_utility,
+        hypervolume,
+        pareto_front,
+        simplex_grid,
+    )
+    from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_preference
+    from sesn.world.scenario import ScenarioError, load_scenario
+
+    try:
+        policy = load_policy(args.checkpoint)
+        scenario = load_scenario(args.map)
+        if args.sweep is not None:
+            prefs = list(simplex_grid(args.sweep))
+        else:
+            texts = args.preference or [",".join(str(x) for x in DEFAULT_PREFERENCE)]
+            prefs = [validate_preference(parse_vector(t, "preference")) for t in texts]
+        if args.episodes < 1:
+            raise ValueError("--episodes must be at least 1")
+    except (CheckpointError, ScenarioError, PreferenceError, ValueError) as exc:
+        print(f"sesn evaluate: {exc}", file=sys.stderr)
+        return 2
+
+    rows: list[dict[str, Any]] = []
+    returns = []
+    for w in prefs:
+        m, eps = evaluate(policy.act, scenario, args.episodes, w, args.num_envs, args.seed)
+        vec = np.mean([e.vector_return for e in eps], axis=0)
+        returns.append(vec)
+        rows.append({"preference": [float(x) for x in w],
+                     **{k: float(m[k]) for k in KEYS},
+                     "n": int(m["n"]), "vector_return": vec.tolist()})
+        if not args.json:
+            if len(rows) == 1:
+                print(HEADER)
+            print(format_row(scenario.name, np.asarray(w), m), flush=True)
+
+    result: dict[str, Any] = {"checkpoint": args.checkpoint, "map": scenario.name,
+                              "episodes": args.episodes, "seed": args.seed}
+    if args.sweep is not None:
+        ref = (parse_vector(args.ref_point, "--ref-point") if args.ref_point
+               else default_ref_point(scenario.step_limit))
+        pts = np.array(returns)
+        front = pareto_front(pts)
+        mo = {"hypervolume": hypervolume(front, ref), "ref_point": ref.tolist(),
+              "expected_utility": expected_utility(front, np.array(prefs)),
+              "cardinality": cardinality(front), "preferences": len(prefs)}
+        result.update(mo)
+        if not args.json:
+            print(f"\nhypervolume {mo['hypervolume']:.6g} (reference point "
+                  f"{[round(x, 1) for x in mo['ref_point']]}), expected utility "
+                  f"{mo['expected_utility']:.2f} over {len(prefs)} preferences, "
+                  f"cardinality {mo['cardinality']}")
+    if args.json:
+        if len(rows) == 1 and args.sweep is None:
+            result.update({k: v for k, v in rows[0].items()})
+        else:
+            result["rows"] = rows
+        print(json.dumps(result, allow_nan=True))
+    return 0

@@ -1,0 +1,65 @@
+"""``sesn train``: train SESN, SESN without ACL, TD3 or DDPG in the in-process worlds.
+
+    sesn train --method sesn --config fast --seed 0 --out runs/sesn-fast
+    sesn train --method sesn --out runs/sesn-fast --resume      # continue a stopped run
+
+Checkpoints go to OUT/checkpoint.pt every few minutes (atomically), the final one to OUT/final.pt
+and its actor to OUT/policy.pt; progress.csv and tb/ hold the learning curves.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shlex
+import sys
+
+from sesn.agents import METHODS
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--method", choices=METHODS, default="sesn",
+                        help="sesn (TD3 with w + curriculum), sesn-no-acl, td3 or ddpg")
+    parser.add_argument("--config", default="fast",
+                        help="config YAML path or shipped name: fast (default) or paper")
+    parser.add_argument("--seed", type=int, default=0, help="seed of worlds, networks, noise")
+    parser.add_argument("--out", required=True, help="run directory")
+    parser.add_argument("--resume", action="store_true",
+                        help="continue the run in --out from its last checkpoint")
+    parser.add_argument("--total-env-steps", type=int, default=None,
+                        help="override run.total_env_steps")
+    parser.add_argument("--max-minutes", type=float, default=None,
+                        help="override run.max_minutes (wall-clock stop)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def run(args: argparse.Namespace) -> int:
+    from sesn.agents.checkpoint import CheckpointError
+    from sesn.training.config import load_config
+    from sesn.training.dataclass_io import ConfigError
+    from sesn.training.trainer import Trainer
+
+    try:
+        cfg = load_config(args.config)
+        if args.total_env_steps is not None:
+            cfg.run.total_env_steps = args.total_env_steps
+        if args.max_minutes is not None:
+            cfg.run.max_minutes = args.max_minutes
+        command = "sesn train " + shlex.join(sys.argv[2:] if len(sys.argv) > 2 else [])
+        trainer = Trainer(cfg, args.method, args.seed, args.out, resume=args.resume,
+                          progress=not args.no_progress, command=command)
+        if args.resume and (args.total_env_steps is not None or args.max_minutes is not None):
+            if args.total_env_steps is not None:
+                trainer.cfg.run.total_env_steps = args.total_env_steps
+            if args.max_minutes is not None:
+                trainer.cfg.run.max_minutes = args.max_minutes
+        summary = trainer.train()
+    except (ConfigError, CheckpointError, ValueError) as exc:
+        print(f"sesn train: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("sesn train: interrupted; resume with --resume (last checkpoint kept)",
+              file=sys.stderr)
+        return 130
+    print(json.dumps(summary, indent=2))
+    return 0

@@ -1,0 +1,99 @@
+"""Roll a policy out in the vectorised environment: evaluation tables and curriculum tests.
+
+``run_tasks`` runs one episode per task (goal, start, preference) with a deterministic policy,
+spreading the tasks over the worlds of one ``VectorFactoryNav``. A world's next task is queued
+with ``set_task`` right after its previous one started, so it is in force at the automatic reset
+that ends the previous episode; worlds whose queue is empty keep stepping and their extra
+episodes are dropped, so every task contributes exactly one episode, independent of the others'
+lengths (no bias towards short episodes).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from sesn.metrics import EpisodeMetrics, aggregate
+
+ActFn = Callable[[np.ndarray], np.ndarray]
+"""(N, OBS_DIM) observations -> (N, 2) actions in [-1, 1]."""
+
+
+@dataclass
+class Task:
+    """One evaluation episode's set-up (None = the scenario's default)."""
+
+    goal: tuple[float, float] | None = None
+    """Goal (x, y)."""
+    start: tuple[float, float, float] | None = None
+    """Start pose (x, y, yaw)."""
+    preference: tuple[float, float, float] | None = None
+    """Preference w in force for the whole episode."""
+
+
+def make_vector_env(scenario: Any, num_envs: int, seed: int, **kwargs: Any) -> Any:
+    """A VectorFactoryNav (imported lazily so this module loads without the simulator)."""
+    from sesn.env import VectorFactoryNav
+
+    return VectorFactoryNav(num_envs, scenario=scenario, seed=seed, **kwargs)
+
+
+def _apply(venv: Any, i: int, task: Task) -> None:
+    venv.set_task(i, goal=task.goal, start=task.start, preference=task.preference)
+
+
+def run_tasks(
+    act: ActFn,
+    tasks: Sequence[Task],
+    scenario: Any = "difficult",
+    num_envs: int = 8,
+    seed: int = 0,
+    venv: Any | None = None,
+) -> list[EpisodeMetrics]:
+    """One episode per task; returns their metrics in the order of ``tasks``."""
+    if not tasks:
+        return []
+    if venv is None:
+        venv = make_vector_env(scenario, min(num_envs, len(tasks)), seed)
+    n = venv.num_envs
+    queues: list[list[int]] = [list(range(i, len(tasks), n)) for i in range(n)]
+    running: list[int | None] = [None] * n
+    results: list[EpisodeMetrics | None] = [None] * len(tasks)
+    for i in range(n):
+        if queues[i]:
+            running[i] = queues[i].pop(0)
+            _apply(venv, i, tasks[running[i]])  # type: ignore[index]
+    obs = venv.reset(seed=seed)
+    for i in range(n):  # queue the follow-up task for the automatic reset
+        if queues[i]:
+            _apply(venv, i, tasks[queues[i][0]])
+    remaining = len(tasks)
+    while remaining:
+        obs, _, _, _, info = venv.step(act(obs))
+        for i, ep in enumerate(info["episodes"]):
+            if ep is None or running[i] is None:
+                continue
+            results[running[i]] = ep  # type: ignore[index]
+            remaining -= 1
+            running[i] = queues[i].pop(0) if queues[i] else None
+            if queues[i]:
+                _apply(venv, i, tasks[queues[i][0]])
+    return [r for r in results if r is not None]
+
+
+def evaluate(
+    act: ActFn,
+    scenario: Any,
+    episodes: int,
+    preference: Sequence[float],
+    num_envs: int = 8,
+    seed: int = 0,
+) -> tuple[dict[str, float], list[EpisodeMetrics]]:
+    """The paper's table row (sesn.metrics.aggregate) over ``episodes`` runs of ``scenario``."""
+    w = tuple(float(x) for x in preference)
+    tasks = [Task(preference=w) for _ in range(episodes)]  # type: ignore[arg-type]
+    eps = run_tasks(act, tasks, scenario, num_envs, seed)
+    return aggregate(eps), eps

@@ -1,0 +1,1 @@
+"""Training: replay buffer, configuration, the trainer loop and its logging."""

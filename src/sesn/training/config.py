@@ -1,0 +1,132 @@
+"""The training configuration: one YAML file with sections ``env``, ``td3``, ``ddpg``,
+``curriculum`` and ``run`` (see src/sesn/configs/paper.yaml and fast.yaml)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from sesn.agents.ddpg import DDPGConfig
+from sesn.agents.networks import NetworkConfig
+from sesn.agents.td3 import TD3Config
+from sesn.curriculum import CurriculumConfig
+from sesn.training.dataclass_io import ConfigError, from_dict, to_dict
+
+CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs"
+PREFERENCE_SAMPLING = ("paper", "simplex", "mixed")
+
+
+@dataclass
+class EnvConfig:
+    """The training worlds."""
+
+    scenario: str = "training"
+    """Scenario name or YAML path the agent trains on (evaluation uses the test maps)."""
+    num_envs: int = 1
+    """Worlds stepped side by side in one process (sesn.env.VectorFactoryNav)."""
+    preference_sampling: str = "paper"
+    """SESN's w per episode: paper range, uniform over the simplex, or mixed (half each)."""
+    reward_params: dict[str, Any] = field(default_factory=dict)
+    """Overrides of sesn.reward's parameters (e.g. terminal bonus), passed to the env."""
+    reward_scale: float = 1.0
+    """The learner multiplies the scalarised reward by this (a normalisation of its scale)."""
+
+
+@dataclass
+class RunConfig:
+    """Length, exploration, updates and bookkeeping of a training run."""
+
+    total_env_steps: int = 4_500_000
+    """Stop after this many environment transitions (0 = no limit)."""
+    max_episodes: int = 3000
+    """Stop after this many finished training episodes (Table 1: 3000; 0 = no limit)."""
+    max_minutes: float = 0.0
+    """Stop after this much wall-clock time (0 = no limit; breaks exact repeatability)."""
+    random_steps: int = 10_000
+    """Transitions with uniformly random actions before the actor drives."""
+    learning_starts: int = 10_000
+    """Transitions in the buffer before the first gradient step."""
+    updates_per_step: float = 1.0
+    """Gradient updates per environment transition (the update-to-data ratio)."""
+    batch_size: int = 512
+    """Mini-batch size (Table 1: 512)."""
+    buffer_capacity: int = 1_500_000
+    """Replay capacity in transitions (Table 1: 1.5M)."""
+    exploration_noise: float = 0.2
+    """Std of the Gaussian noise added to the actor's actions while training."""
+    relabel_fraction: float = 0.0
+    """Fraction of each SESN mini-batch relabelled with a fresh w (0 = the paper's: none)."""
+    checkpoint_minutes: float = 5.0
+    """Write checkpoint.pt (and the replay buffer) at least this often."""
+    save_buffer: bool = True
+    """Include the replay buffer in checkpoints so --resume continues with it."""
+    log_every_steps: int = 5000
+    """Write CSV / TensorBoard scalars every this many environment steps."""
+    torch_threads: int = 1
+    """torch.set_num_threads for the learner (the machine has 2 cores)."""
+
+
+@dataclass
+class TrainConfig:
+    """Everything ``sesn train`` reads from its --config file."""
+
+    env: EnvConfig = field(default_factory=EnvConfig)
+    """The training worlds."""
+    td3: TD3Config = field(default_factory=TD3Config)
+    """TD3 / SESN hyper-parameters."""
+    ddpg: DDPGConfig = field(
+        default_factory=lambda: DDPGConfig(NetworkConfig(use_preference=False))
+    )
+    """DDPG hyper-parameters."""
+    curriculum: CurriculumConfig = field(default_factory=CurriculumConfig)
+    """The automatic curriculum."""
+    run: RunConfig = field(default_factory=RunConfig)
+    """Run length and bookkeeping."""
+
+    def __post_init__(self) -> None:
+        if self.env.preference_sampling not in PREFERENCE_SAMPLING:
+            raise ConfigError(
+                f"env.preference_sampling must be one of {PREFERENCE_SAMPLING}, "
+                f"got '{self.env.preference_sampling}'"
+            )
+        if self.env.num_envs < 1:
+            raise ConfigError(f"env.num_envs must be at least 1, got {self.env.num_envs}")
+        if not 0.0 <= self.run.relabel_fraction <= 1.0:
+            raise ConfigError(
+                f"run.relabel_fraction must be in [0, 1], got {self.run.relabel_fraction}"
+            )
+
+
+def resolve_config_path(name: str | Path) -> Path:
+    """A path as given, or the name of a shipped config (``fast``, ``paper.yaml``)."""
+    p = Path(name)
+    if p.is_file():
+        return p
+    for cand in (CONFIG_DIR / p.name, CONFIG_DIR / f"{p.name}.yaml"):
+        if cand.is_file():
+            return cand
+    shipped = ", ".join(sorted(x.stem for x in CONFIG_DIR.glob("*.yaml")))
+    raise ConfigError(f"config '{name}' not found (shipped configs: {shipped})")
+
+
+def load_config(name: str | Path) -> TrainConfig:
+    """Read a training config file (yaml.safe_load) into a TrainConfig."""
+    path = resolve_config_path(name)
+    try:
+        data = yaml.safe_load(path.read_text()) or {}
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{path}: not valid YAML ({exc})") from exc
+    return config_from_dict(data, str(path))
+
+
+def config_from_dict(data: dict[str, Any], where: str = "config") -> TrainConfig:
+    """A TrainConfig from a plain dict (as stored in checkpoints)."""
+    return from_dict(TrainConfig, data, where)
+
+
+def config_to_dict(cfg: TrainConfig) -> dict[str, Any]:
+    """The plain-dict form of a TrainConfig."""
+    return to_dict(cfg)

@@ -1,0 +1,358 @@
+"""The training loop: vectorised worlds, replay, agent updates, curriculum, checkpoints.
+
+Files in the run directory ``out``:
+
+    checkpoint.pt   agent + trainer state, written atomically every ``checkpoint_minutes``
+    replay.npz      the replay buffer, written just before checkpoint.pt (if ``save_buffer``)
+    final.pt        the checkpoint at the end of the run; policy.pt its actor-only export
+    progress.csv    scalars every ``log_every_steps`` (also in tb/ as TensorBoard events)
+    episodes.csv    one row per finished training episode
+    run.json        method, seed, command, config
+
+``resume=True`` continues from checkpoint.pt: counters, networks, optimisers, RNG states,
+curriculum and (if saved) the replay buffer. Episodes in flight when the run stopped are lost: the
+resumed run starts fresh episodes, its worlds seeded with (seed, number of resumes), so a resumed
+run is repeatable but not identical to an uninterrupted one. Transitions gathered after the last
+checkpoint are lost too.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+import time
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from sesn.agents import METHODS, Agent, make_agent, uses_preference
+from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
+from sesn.agents.networks import OBS_DIM
+from sesn.agents.policy import export_policy
+from sesn.curriculum import Curriculum
+from sesn.evaluation import Task, make_vector_env, run_tasks
+from sesn.preferences import (
+    BASELINE_PREFERENCE,
+    sample_paper_preference,
+    sample_simplex_preference,
+)
+from sesn.training.buffer import ReplayBuffer
+from sesn.training.config import TrainConfig, config_from_dict, config_to_dict
+from sesn.training.logger import RunLogger
+
+CHECKPOINT = "checkpoint.pt"
+BUFFER = "replay.npz"
+
+
+def preference_sampler(method: str, mode: str) -> Any:
+    """rng -> w for each training episode: the fixed baseline w, or SESN's sampling mode."""
+    if not uses_preference(method):
+        return lambda rng: np.array(BASELINE_PREFERENCE)
+    if mode == "paper":
+        return sample_paper_preference
+    if mode == "simplex":
+        return sample_simplex_preference
+    return lambda rng: (sample_paper_preference(rng) if rng.random() < 0.5
+                        else sample_simplex_preference(rng))
+
+
+def batch_sampler(one: Any) -> Any:
+    """(rng, n) -> (n, 3) from a one-preference sampler (for relabelling)."""
+    return lambda rng, n: np.stack([one(rng) for _ in range(n)])
+
+
+def terminal_bonus(outcome: str, params: dict[str, Any]) -> np.ndarray:
+    """Vector reward added at the end of an episode: the learner's shaping on top of eq. 13."""
+    bonus = np.zeros(3, np.float32)
+    if outcome == "success":
+        bonus[1] += float(params.get("success_bonus", 0.0))
+    elif outcome == "collision":
+        bonus[0] += float(params.get("collision_penalty", 0.0))
+    return bonus
+
+
+ENV_REWARD_KEYS = ("d_c", "d_s", "v_min", "v_c", "phi_c", "gamma_g")
+LEARNER_REWARD_KEYS = ("success_bonus", "collision_penalty")
+
+
+@dataclass
+class Counters:
+    """Progress counters of a run (checkpointed)."""
+
+    env_steps: int = 0
+    episodes: int = 0
+    updates: int = 0
+    elapsed: float = 0.0
+    resumes: int = 0
+
+
+class Trainer:
+    """``sesn train``: see the module docstring."""
+
+    def __init__(self, cfg: TrainConfig, method: str, seed: int, out: Path,
+                 resume: bool = False, progress: bool = True, command: str = "") -> None:
+        if method not in METHODS:
+            raise ValueError(f"unknown method '{method}'; choose one of {', '.join(METHODS)}")
+        self.out = Path(out)
+        self.out.mkdir(parents=True, exist_ok=True)
+        self.counters = Counters()
+        saved = None
+        if resume:
+            path = self.out / CHECKPOINT
+            if not path.exists():
+                raise CheckpointError(f"{path}: nothing to resume (no checkpoint in {self.out})")
+            saved = load_checkpoint(path)
+            if saved["method"] != method:
+                raise CheckpointError(
+                    f"{path}: run was started with --method {saved['method']}, not {method}")
+            cfg = config_from_dict(saved["trainer"]["config"], f"{path} config")
+            seed = int(saved["trainer"]["seed"])
+        self.cfg, self.method, self.seed = cfg, method, seed
+        torch.set_num_threads(max(1, cfg.run.torch_threads))
+        torch.manual_seed(seed)
+        self.rng = np.random.default_rng(seed)
+        unknown = set(cfg.env.reward_params) - set(ENV_REWARD_KEYS) - set(LEARNER_REWARD_KEYS)
+        if unknown:
+            raise ValueError(f"env.reward_params: unknown key(s) {sorted(unknown)}")
+        self.env_reward = {k: v for k, v in cfg.env.reward_params.items() if k in ENV_REWARD_KEYS}
+        self.learner_reward = {k: v for k, v in cfg.env.reward_params.items()
+                               if k in LEARNER_REWARD_KEYS}
+        self.agent: Agent = make_agent(method, cfg.td3, cfg.ddpg)
+        self.buffer = ReplayBuffer(cfg.run.buffer_capacity)
+        self.sample_w = preference_sampler(method, cfg.env.preference_sampling)
+        self.relabel = cfg.run.relabel_fraction if uses_preference(method) else 0.0
+        self.outcomes: deque[str] = deque(maxlen=100)
+        self.last_metrics: dict[str, float] = {}
+        if saved is not None:
+            self._restore(saved)
+        self.venv = self._make_env(seed + 1_000_003 * self.counters.resumes)
+        self.scenario = self.venv.scenario
+        self.curriculum: Curriculum | None = None
+        if method == "sesn":
+            self.curriculum = Curriculum.from_scenario(self.scenario, cfg.curriculum, seed)
+            if saved is not None and saved["trainer"].get("curriculum"):
+                self.curriculum.load_state_dict(saved["trainer"]["curriculum"])
+            self._set_goal(self.curriculum.goal)
+        self.test_env: Any = None
+        self.logger = RunLogger(self.out, cfg.run.total_env_steps, self.counters.env_steps,
+                                progress)
+        run_info = {"method": method, "seed": seed, "command": command,
+                    "config": config_to_dict(cfg), "resumes": self.counters.resumes}
+        (self.out / "run.json").write_text(json.dumps(run_info, indent=2))
+
+    # ------------------------------------------------------------------ set-up helpers
+    def _make_env(self, seed: int) -> Any:
+        kwargs: dict[str, Any] = {"preference_sampler": self.sample_w}
+        if self.env_reward:
+            from sesn.reward import RewardParams
+
+            kwargs["reward_params"] = RewardParams(**self.env_reward)
+        return make_vector_env(self.cfg.env.scenario, self.cfg.env.num_envs, seed, **kwargs)
+
+    def _set_goal(self, goal: tuple[float, float]) -> None:
+        for i in range(self.venv.num_envs):
+            self.venv.set_task(i, goal=goal)
+
+    def _restore(self, saved: dict[str, Any]) -> None:
+        path = self.out / CHECKPOINT
+        try:
+            self.agent.load_state_dict(saved["agent"])
+        except (RuntimeError, KeyError, ValueError) as exc:
+            raise CheckpointError(f"{path}: agent state does not match: {exc}") from exc
+        tr = saved["trainer"]
+        self.counters = Counters(**tr["counters"])
+        self.counters.resumes += 1
+        self.rng.bit_generator.state = tr["rng"]
+        torch.set_rng_state(tr["torch_rng"])
+        self.outcomes.extend(tr["outcomes"])
+        buf_path = self.out / BUFFER
+        if self.cfg.run.save_buffer and buf_path.exists():
+            self.buffer = ReplayBuffer.load(buf_path, self.cfg.run.buffer_capacity)
+        else:
+            print(f"sesn train: no replay buffer at {buf_path}; resuming with an empty one",
+                  file=sys.stderr)
+
+    # ------------------------------------------------------------------ curriculum tests
+    def _test_goals(self, goals: np.ndarray) -> list[list[Any]]:
+        """Algorithm 1 lines 13-19: M rollouts of the target actor on each goal."""
+        m = self.cfg.curriculum.tests
+        if self.test_env is None:
+            n = min(len(goals) * m, 3 * 11)
+            self.test_env = make_vector_env(self.cfg.env.scenario, n, self.seed + 7,
+                                            preference_sampler=self.sample_w)
+        tasks = [Task(goal=(float(g[0]), float(g[1])),
+                      preference=tuple(float(x) for x in self.sample_w(self.rng)))  # type: ignore[arg-type]
+                 for g in goals for _ in range(m)]
+        actor = self.agent.actor_target
+
+        def act(obs: np.ndarray) -> np.ndarray:
+            with torch.no_grad():
+                return actor(torch.from_numpy(obs.astype(np.float32))).numpy()
+
+        eps = run_tasks(act, tasks, venv=self.test_env, seed=int(self.rng.integers(1 << 30)))
+        return [eps[i * m:(i + 1) * m] for i in range(len(goals))]
+
+    # ------------------------------------------------------------------ checkpoints
+    def save(self, path: Path | None = None) -> Path:
+        """Write the replay buffer (optionally) and the checkpoint, both atomically."""
+        path = path or self.out / CHECKPOINT
+        if self.cfg.run.save_buffer and path.name == CHECKPOINT:
+            self.buffer.save(self.out / BUFFER)
+        cfg = self.cfg
+        agent_cfg = cfg.ddpg if self.method == "ddpg" else cfg.td3
+        sr = self.success_rate()
+        save_checkpoint(path, {
+            "method": self.method,
+            "obs_dim": OBS_DIM,
+            "agent_config": config_to_dict(agent_cfg),  # type: ignore[arg-type]
+            "normalisation": {"diff_scale": agent_cfg.network.diff_scale,
+                              "reward_scale": cfg.env.reward_scale},
+            "agent": self.agent.state_dict(),
+            "trainer": {
+                "config": config_to_dict(cfg),
+                "seed": self.seed,
+                "counters": vars(self.counters).copy(),
+                "rng": self.rng.bit_generator.state,
+                "torch_rng": torch.get_rng_state(),
+                "outcomes": list(self.outcomes),
+                "curriculum": self.curriculum.state_dict() if self.curriculum else None,
+                "summary": {"env_steps": self.counters.env_steps,
+                            "episodes": self.counters.episodes,
+                            "updates": self.counters.updates,
+                            "wall_time_s": self.counters.elapsed,
+                            "train_sr100": sr},
+            },
+        })
+        return path
+
+    def success_rate(self) -> float:
+        """Success rate over the last 100 training episodes (NaN before the first)."""
+        if not self.outcomes:
+            return float("nan")
+        return sum(o == "success" for o in self.outcomes) / len(self.outcomes)
+
+    # ------------------------------------------------------------------ the loop
+    def done(self) -> bool:
+        run, c = self.cfg.run, self.counters
+        return ((run.total_env_steps > 0 and c.env_steps >= run.total_env_steps)
+                or (run.max_episodes > 0 and c.episodes >= run.max_episodes)
+                or (run.max_minutes > 0 and c.elapsed >= 60.0 * run.max_minutes))
+
+    def train(self) -> dict[str, Any]:
+        """Run until a stop criterion holds; returns a summary."""
+        cfg, run, c = self.cfg, self.cfg.run, self.counters
+        n = self.venv.num_envs
+        relabel_sampler = batch_sampler(self.sample_w)
+        obs = self.venv.reset(seed=self.seed + c.resumes)
+        episodes_file = open(self.out / "episodes.csv", "a", newline="")  # noqa: SIM115
+        ep_writer = csv.writer(episodes_file)
+        if episodes_file.tell() == 0:
+            ep_writer.writerow(["episode", "env_steps", "outcome", "steps", "goal_x", "goal_y",
+                                "stage", "w_s", "w_e", "w_m", "ret_s", "ret_e", "ret_m"])
+        t_start = time.perf_counter() - c.elapsed
+        last_ckpt = time.perf_counter()
+        last_log_step, last_log_time, last_log_updates = c.env_steps, time.perf_counter(), c.updates
+        credit = 0.0
+        metric_sums: dict[str, float] = {}
+        metric_count = 0
+        try:
+            while not self.done():
+                if c.env_steps < run.random_steps:
+                    action = self.rng.uniform(-1.0, 1.0, size=(n, 2)).astype(np.float32)
+                else:
+                    with torch.no_grad():
+                        action = self.agent.actor(torch.from_numpy(obs)).numpy()
+                    action = action + self.rng.normal(0.0, run.exploration_noise, size=action.shape)
+                    action = np.clip(action, -1.0, 1.0).astype(np.float32)
+                next_obs, rvec, terminated, truncated, info = self.venv.step(action)
+                ended = terminated | truncated
+                real_next = next_obs.copy()
+                rvec = rvec.astype(np.float32, copy=True)
+                if ended.any():
+                    real_next[ended] = info["final_obs"][ended]
+                for i, ep in enumerate(info["episodes"]):
+                    if ep is None:
+                        continue
+                    rvec[i] += terminal_bonus(ep.outcome, self.learner_reward)
+                    self._episode_end(ep, ep_writer)
+                self.buffer.add(obs, action, rvec, real_next, terminated)
+                obs = next_obs
+                c.env_steps += n
+
+                if c.env_steps >= run.learning_starts and len(self.buffer) >= run.batch_size:
+                    credit += n * run.updates_per_step
+                    while credit >= 1.0:
+                        credit -= 1.0
+                        batch = self.buffer.sample(run.batch_size, self.rng, cfg.env.reward_scale,
+                                                   self.relabel, relabel_sampler)
+                        for k, v in self.agent.update(batch).items():
+                            metric_sums[k] = metric_sums.get(k, 0.0) + v
+                        metric_count += 1
+                        c.updates += 1
+
+                if self.curriculum is not None and self.curriculum.ready:
+                    old = self.curriculum.goal
+                    goal = self.curriculum.next_goal(self._test_goals)
+                    self._set_goal(goal)
+                    self.logger.write(
+                        f"curriculum stage {self.curriculum.stage}: goal ({old[0]:.1f}, "
+                        f"{old[1]:.1f}) -> ({goal[0]:.1f}, {goal[1]:.1f}) "
+                        f"[{self.curriculum.last_selection.get('rule')}] "
+                        f"at {c.env_steps} steps, {c.episodes} episodes")
+
+                now = time.perf_counter()
+                c.elapsed = now - t_start
+                if c.env_steps - last_log_step >= run.log_every_steps:
+                    dt = max(now - last_log_time, 1e-9)
+                    values = {"episodes": float(c.episodes), "updates": float(c.updates),
+                              "wall_time_s": c.elapsed, "sr100": self.success_rate(),
+                              "env_steps_per_s": (c.env_steps - last_log_step) / dt,
+                              "updates_per_s": (c.updates - last_log_updates) / dt,
+                              "stage": float(self.curriculum.stage if self.curriculum else 0)}
+                    if metric_count:
+                        values.update({k: v / metric_count for k, v in metric_sums.items()})
+                    self.logger.scalars(c.env_steps, values)
+                    metric_sums, metric_count = {}, 0
+                    last_log_step, last_log_time, last_log_updates = c.env_steps, now, c.updates
+                self.logger.progress(n, {
+                    "ep": c.episodes,
+                    "sr100": f"{self.success_rate():.2f}",
+                    "stage": self.curriculum.stage if self.curriculum else "-",
+                    "upd": c.updates,
+                })
+                if now - last_ckpt >= 60.0 * run.checkpoint_minutes:
+                    self.save()
+                    last_ckpt = time.perf_counter()
+        except KeyboardInterrupt:
+            c.elapsed = time.perf_counter() - t_start
+            self.save()
+            self.logger.close()
+            raise
+        finally:
+            episodes_file.close()
+        c.elapsed = time.perf_counter() - t_start
+        self.save()
+        final = self.save(self.out / "final.pt")
+        export_policy(final, self.out / "policy.pt")
+        self.logger.close()
+        return {"env_steps": c.env_steps, "episodes": c.episodes, "updates": c.updates,
+                "wall_time_s": c.elapsed, "train_sr100": self.success_rate(),
+                "stage": self.curriculum.stage if self.curriculum else None,
+                "checkpoint": str(final)}
+
+    def _episode_end(self, ep: Any, writer: Any) -> None:
+        c = self.counters
+        c.episodes += 1
+        self.outcomes.append(ep.outcome)
+        if self.curriculum is not None:  # episodes begun before a goal change are ignored
+            self.curriculum.observe(ep.outcome, ep.goal)
+        w, r = ep.preference, ep.vector_return
+        writer.writerow([c.episodes, c.env_steps, ep.outcome, ep.steps,
+                         f"{ep.goal[0]:.2f}", f"{ep.goal[1]:.2f}",
+                         self.curriculum.stage if self.curriculum else 0,
+                         *(f"{x:.3f}" for x in w), *(f"{x:.2f}" for x in r)])

@@ -1,0 +1,86 @@
+"""Checkpoint round trip, the policy API, and clear errors for bad files."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from sesn.agents import TD3, CheckpointError, NetworkConfig, TD3Config, load_policy
+from sesn.agents.checkpoint import load_checkpoint, save_checkpoint
+from sesn.agents.networks import OBS_DIM
+from sesn.agents.policy import export_policy
+from sesn.training.dataclass_io import to_dict
+
+NET = NetworkConfig(hidden=(32, 32), scan_features=8, scan_pool=4)
+
+
+def _save(path, agent, **over):
+    payload = {"method": "sesn", "obs_dim": OBS_DIM, "agent_config": to_dict(agent.cfg),
+               "normalisation": {"diff_scale": 10.0, "reward_scale": 1.0},
+               "agent": agent.state_dict(), "git_commit": "test"}
+    payload.update(over)
+    save_checkpoint(path, payload)
+
+
+def test_round_trip_restores_networks_and_optimisers(tmp_path):
+    torch.manual_seed(0)
+    agent = TD3(TD3Config(network=NET))
+    obs = torch.rand(3, OBS_DIM)
+    agent.actor_opt.step()  # give the optimiser some state
+    _save(tmp_path / "c.pt", agent)
+    data = load_checkpoint(tmp_path / "c.pt")
+    other = TD3(TD3Config(network=NET))
+    other.load_state_dict(data["agent"])
+    assert torch.equal(other.act(obs), agent.act(obs))
+    assert other.critic_opt.state_dict()["param_groups"] == agent.critic_opt.state_dict()[
+        "param_groups"]
+    policy = load_policy(tmp_path / "c.pt")
+    np.testing.assert_allclose(policy.act(obs.numpy()), agent.act(obs).numpy(), atol=1e-6)
+    single = policy.act(obs[0].numpy())
+    assert single.shape == (2,)
+    # a small policy-only export acts the same
+    export_policy(tmp_path / "c.pt", tmp_path / "p.pt")
+    small = load_policy(tmp_path / "p.pt")
+    np.testing.assert_array_equal(small.act(obs.numpy()), policy.act(obs.numpy()))
+    assert (tmp_path / "p.pt").stat().st_size < (tmp_path / "c.pt").stat().st_size
+    with pytest.raises(ValueError, match="shape"):
+        policy.act(np.zeros(10))
+
+
+def test_corrupt_and_mismatched_files_name_the_file(tmp_path):
+    missing = tmp_path / "nope.pt"
+    with pytest.raises(CheckpointError, match="nope.pt.*not found"):
+        load_policy(missing)
+    corrupt = tmp_path / "corrupt.pt"
+    corrupt.write_bytes(b"\x80\x02garbage" * 10)
+    with pytest.raises(CheckpointError, match="corrupt.pt.*not a readable"):
+        load_policy(corrupt)
+    torch.save({"some": torch.zeros(2)}, tmp_path / "foreign.pt")
+    with pytest.raises(CheckpointError, match="foreign.pt.*header"):
+        load_policy(tmp_path / "foreign.pt")
+    agent = TD3(TD3Config(network=NET))
+    _save(tmp_path / "dim.pt", agent, obs_dim=100)
+    with pytest.raises(CheckpointError, match="dim.pt.*length 100"):
+        load_policy(tmp_path / "dim.pt")
+    # weights that do not fit the stored network sizes
+    cfg = to_dict(agent.cfg)
+    cfg["network"]["hidden"] = [64, 64]
+    _save(tmp_path / "shape.pt", agent, agent_config=cfg)
+    with pytest.raises(CheckpointError, match="shape.pt.*actor weights do not match"):
+        load_policy(tmp_path / "shape.pt")
+    # truncated file
+    _save(tmp_path / "full.pt", agent)
+    raw = (tmp_path / "full.pt").read_bytes()
+    (tmp_path / "cut.pt").write_bytes(raw[: len(raw) // 2])
+    with pytest.raises(CheckpointError, match="cut.pt"):
+        load_policy(tmp_path / "cut.pt")
+    with pytest.raises(CheckpointError, match="method 'sesn', expected 'td3'"):
+        load_policy(tmp_path / "full.pt", expect_method="td3")
+
+
+def test_save_is_atomic_no_temp_left(tmp_path):
+    agent = TD3(TD3Config(network=NET))
+    _save(tmp_path / "a.pt", agent)
+    _save(tmp_path / "a.pt", agent)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.pt"]

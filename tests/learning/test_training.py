@@ -1,0 +1,189 @@
+"""Real training runs: every method runs, learning works on the empty room, runs are
+repeatable, and a run killed with kill -9 resumes from its last checkpoint."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from sesn.agents import load_policy
+from sesn.agents.checkpoint import load_checkpoint
+from sesn.evaluation import evaluate
+from sesn.training.config import TrainConfig, config_from_dict
+from sesn.training.trainer import Trainer
+
+
+def tiny_config(**run) -> TrainConfig:
+    cfg = config_from_dict({
+        "env": {"scenario": "empty", "num_envs": 4,
+                "reward_params": {"success_bonus": 100.0, "collision_penalty": -100.0}},
+        "td3": {"network": {"hidden": [64, 64], "scan_features": 16, "scan_pool": 4},
+                "actor_update_every": 2, "actor_target_every": 2, "critic_target_every": 2,
+                "tau": 0.01},
+        "ddpg": {"network": {"hidden": [64, 64], "scan_features": 16, "scan_pool": 4,
+                             "use_preference": False}},
+        "curriculum": {"candidates": 3, "tests": 2, "d_min": 1.0, "d_max": 2.0,
+                       "initial_goal_distance": 2.0, "final_radius": 3.0},
+        "run": {"total_env_steps": 400, "max_episodes": 0, "random_steps": 100,
+                "learning_starts": 100, "updates_per_step": 0.25, "batch_size": 32,
+                "buffer_capacity": 5000, "log_every_steps": 100, "checkpoint_minutes": 10.0,
+                **run},
+    })
+    return cfg
+
+
+@pytest.mark.parametrize("method", ["sesn", "sesn-no-acl", "td3", "ddpg"])
+def test_each_method_runs_a_few_hundred_steps(tmp_path, method):
+    summary = Trainer(tiny_config(), method, 0, tmp_path, progress=False).train()
+    assert summary["env_steps"] == 400
+    assert summary["updates"] == pytest.approx((400 - 100) * 0.25, abs=2)
+    data = load_checkpoint(tmp_path / "final.pt")
+    assert data["method"] == method
+    assert data["agent_config"]["network"]["use_preference"] == (method.startswith("sesn"))
+    policy = load_policy(tmp_path / "policy.pt")
+    assert policy.act(np.zeros(367, np.float32)).shape == (2,)
+    rows = (tmp_path / "progress.csv").read_text().splitlines()
+    assert rows[0].startswith("env_steps,") and len(rows) >= 4
+    assert list((tmp_path / "tb").iterdir())  # TensorBoard event file written
+
+
+def test_seeded_runs_are_repeatable(tmp_path):
+    a = Trainer(tiny_config(), "sesn", 7, tmp_path / "a", progress=False)
+    a.train()
+    b = Trainer(tiny_config(), "sesn", 7, tmp_path / "b", progress=False)
+    b.train()
+    for pa, pb in zip(a.agent.actor.parameters(), b.agent.actor.parameters(), strict=True):
+        assert torch.equal(pa, pb)
+    assert (tmp_path / "a" / "episodes.csv").read_text() == (
+        tmp_path / "b" / "episodes.csv").read_text()
+
+
+def test_resume_continues_counters_buffer_and_curriculum(tmp_path):
+    first = Trainer(tiny_config(), "sesn", 1, tmp_path, progress=False)
+    first.train()
+    saved = load_checkpoint(tmp_path / "checkpoint.pt")
+    assert saved["trainer"]["counters"]["env_steps"] == 400
+    cfg = tiny_config(total_env_steps=800)
+    second = Trainer(cfg, "sesn", 1, tmp_path, resume=True, progress=False)
+    assert second.counters.env_steps == 400 and second.counters.resumes == 1
+    assert len(second.buffer) == 400
+    assert second.curriculum is not None and first.curriculum is not None
+    assert second.curriculum.goal == first.curriculum.goal
+    for pa, pb in zip(first.agent.critic.parameters(), second.agent.critic.parameters(),
+                      strict=True):
+        assert torch.equal(pa, pb)
+    second.cfg.run.total_env_steps = 800  # the stored config said 400
+    summary = second.train()
+    assert summary["env_steps"] == 800 and len(second.buffer) == 800
+
+
+def test_resume_refuses_another_method(tmp_path):
+    Trainer(tiny_config(), "td3", 0, tmp_path, progress=False).train()
+    with pytest.raises(ValueError, match="--method td3, not ddpg"):
+        Trainer(tiny_config(), "ddpg", 0, tmp_path, resume=True, progress=False)
+
+
+@pytest.mark.slow
+def test_kill_9_then_resume_goes_on_from_last_checkpoint(tmp_path):
+    cfg_path = tmp_path / "cfg.yaml"
+    import yaml
+
+    from sesn.training.config import config_to_dict
+
+    cfg = config_to_dict(tiny_config(total_env_steps=200_000, checkpoint_minutes=0.02,
+                                     log_every_steps=400))
+    cfg_path.write_text(yaml.safe_dump(cfg))
+    out = tmp_path / "run"
+    cmd = [sys.executable, "-m", "sesn.cli", "train", "--method", "sesn", "--config",
+           str(cfg_path), "--seed", "3", "--out", str(out), "--no-progress"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 120
+        ckpt = out / "checkpoint.pt"
+        steps = 0
+        while time.monotonic() < deadline:
+            if ckpt.exists():
+                steps = load_checkpoint(ckpt)["trainer"]["counters"]["env_steps"]
+                if steps >= 2000:
+                    break
+            time.sleep(0.5)
+        assert steps >= 2000, "no checkpoint written in time"
+    finally:
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait()
+    at_kill = load_checkpoint(out / "checkpoint.pt")["trainer"]["counters"]["env_steps"]
+    assert not list(out.glob(".*.tmp"))  # no half-written checkpoint is left as the real one
+    resumed = subprocess.run(cmd + ["--resume", "--total-env-steps", str(at_kill + 800)],
+                             capture_output=True, text=True, timeout=300)
+    assert resumed.returncode == 0, resumed.stderr
+    summary = json.loads(resumed.stdout)
+    assert summary["env_steps"] == at_kill + 800
+    data = load_checkpoint(out / "final.pt")
+    assert data["trainer"]["counters"]["resumes"] == 1
+    assert json.loads((out / "run.json").read_text())["resumes"] == 1
+
+
+@pytest.mark.slow
+def test_learning_reaches_the_goal_in_the_empty_room(tmp_path):
+    """SESN without ACL, 40k steps on the empty room (goal 6.4 m away): the deterministic
+    policy must reach the goal in at least 80% of 20 evaluation episodes (an untrained actor
+    reaches it in none: checked below)."""
+    cfg = config_from_dict({
+        "env": {"scenario": "empty", "num_envs": 8,
+                "reward_params": {"success_bonus": 100.0, "collision_penalty": -100.0}},
+        "td3": {"network": {"hidden": [128, 128], "scan_features": 32, "scan_pool": 4},
+                "actor_update_every": 2, "actor_target_every": 2, "critic_target_every": 2,
+                "tau": 0.01},
+        "run": {"total_env_steps": 40_000, "max_episodes": 0, "random_steps": 2000,
+                "learning_starts": 2000, "updates_per_step": 0.125, "batch_size": 256,
+                "buffer_capacity": 100_000, "log_every_steps": 5000},
+    })
+    trainer = Trainer(cfg, "sesn-no-acl", 0, tmp_path, progress=False)
+    untrained = load_policy_from(trainer)
+    before, _ = evaluate(untrained, "empty", 20, (0.55, 0.35, 0.1), num_envs=10, seed=99)
+    assert before["sr"] == 0.0
+    trainer.train()
+    policy = load_policy(tmp_path / "policy.pt")
+    after, _ = evaluate(policy.act, "empty", 20, (0.55, 0.35, 0.1), num_envs=10, seed=99)
+    assert after["sr"] >= 0.8, after
+
+
+def load_policy_from(trainer: Trainer):
+    actor = trainer.agent.actor
+
+    def act(obs: np.ndarray) -> np.ndarray:
+        with torch.no_grad():
+            return actor(torch.from_numpy(obs.astype(np.float32))).numpy()
+
+    return act
+
+
+def test_shipped_configs_load():
+    from sesn.training.config import load_config
+
+    paper = load_config("paper")
+    assert paper.run.batch_size == 512 and paper.run.buffer_capacity == 1_500_000
+    assert paper.td3.actor_target_every == 5 and paper.td3.critic_target_every == 10
+    assert paper.run.max_episodes == 3000 and paper.td3.gamma == 0.99
+    fast = load_config("fast")
+    assert fast.env.scenario == "training"
+
+
+def test_bad_config_names_the_key(tmp_path):
+    from sesn.training.config import load_config
+    from sesn.training.dataclass_io import ConfigError
+
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("run: {batch_sise: 3}\n")
+    with pytest.raises(ConfigError, match=r"bad.yaml.run.*batch_sise"):
+        load_config(bad)
+    assert Path(bad).exists()
