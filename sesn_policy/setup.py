@@ -21,5 +21,5 @@ setup(
     maintainer_email="dev@sesn.invalid",
     description="ROS 2 policy node: the preference-conditioned SESN actor.",
     license="Apache-2.0",
-    entry_points={"console_scripts": []},
+    entry_points={"console_scripts": [f"policy_node = {PACKAGE}.policy_node:main"]},
 )

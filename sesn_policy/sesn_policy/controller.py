@@ -1,0 +1,138 @@
+"""The policy node's logic without ROS: inputs in SI units in, a (v, phi) command out.
+
+``Controller`` assembles the observation of ``sesn.env`` (scan, scan difference, goal in the
+robot frame, last applied command, preference) from what arrives on /scan, /odom, /goal_pose
+and /preference, and asks a ``sesn.agents.Policy`` for the action. Every setter validates its
+input first and raises ``ValueError`` (``PreferenceError`` for w) without touching the state, so
+a rejected message never corrupts it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from sesn import env as sesn_env
+from sesn.preferences import DEFAULT_PREFERENCE, validate_preference
+from sesn.world.lidar import LIDAR_RANGE, N_BEAMS
+from sesn.world.robot import PHI_MAX, V_MAX
+
+TELEPORT_DISTANCE = 3.0 * V_MAX * 0.1
+"""A pose jump larger than this between two odometry messages means a new episode began."""
+
+
+class PolicyLike(Protocol):
+    def act(self, obs: np.ndarray) -> np.ndarray: ...
+
+
+@dataclass(frozen=True)
+class Pose2D:
+    """Planar pose and the velocity the robot last applied (from /odom)."""
+
+    x: float
+    y: float
+    yaw: float
+    v: float
+    phi: float
+
+
+def check_ranges(ranges: Sequence[float] | np.ndarray) -> np.ndarray:
+    """Ranges (N_BEAMS,) in metres, +inf read as "no return" (LIDAR_RANGE); else ValueError."""
+    r = np.asarray(ranges, dtype=np.float64).reshape(-1)
+    if r.shape[0] != N_BEAMS:
+        raise ValueError(f"scan has {r.shape[0]} beams, expected {N_BEAMS}")
+    if np.isnan(r).any():
+        raise ValueError(f"scan has {int(np.isnan(r).sum())} NaN ranges")
+    if (r < 0.0).any():
+        raise ValueError(f"scan has negative ranges (min {float(r.min()):.3g})")
+    return np.minimum(r, LIDAR_RANGE)
+
+
+def check_pose(pose: Pose2D) -> Pose2D:
+    values = (pose.x, pose.y, pose.yaw, pose.v, pose.phi)
+    if not all(math.isfinite(v) for v in values):
+        raise ValueError(f"odometry has a non-finite value: {values}")
+    return pose
+
+
+def check_goal(goal: Sequence[float], bounds: Sequence[float] | None = None) -> tuple[float, float]:
+    gx, gy = float(goal[0]), float(goal[1])
+    if not (math.isfinite(gx) and math.isfinite(gy)):
+        raise ValueError(f"goal ({gx}, {gy}) is not finite")
+    if bounds is not None:
+        xmin, ymin, xmax, ymax = bounds
+        if not (xmin < gx < xmax and ymin < gy < ymax):
+            raise ValueError(f"goal ({gx:.2f}, {gy:.2f}) is outside the map "
+                             f"[{xmin}, {xmax}] x [{ymin}, {ymax}]")
+    return gx, gy
+
+
+def build_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None, pose: Pose2D,
+                      goal: tuple[float, float], w: np.ndarray) -> np.ndarray:
+    """The OBS_DIM float32 observation of sesn.env from SI inputs (layout in CONTRACT.md)."""
+    obs = np.zeros(sesn_env.OBS_DIM, dtype=np.float32)
+    obs[sesn_env.SCAN] = ranges / LIDAR_RANGE
+    if prev_ranges is not None:
+        obs[sesn_env.SCAN_DIFF] = (ranges - prev_ranges) / LIDAR_RANGE
+    dx, dy = goal[0] - pose.x, goal[1] - pose.y
+    dist = math.hypot(dx, dy)
+    angle = (math.atan2(dy, dx) - pose.yaw + math.pi) % (2.0 * math.pi) - math.pi
+    scale = sesn_env.GOAL_DIST_SCALE
+    obs[sesn_env.GOAL] = (min(dist, scale) / scale, angle / math.pi)
+    obs[sesn_env.VEL] = (pose.v / V_MAX, pose.phi / PHI_MAX)
+    obs[sesn_env.PREF] = w
+    return obs
+
+
+class Controller:
+    """State of the policy node: policy, preference, goal and the previous scan."""
+
+    def __init__(self, policy: PolicyLike | None,
+                 preference: Sequence[float] = DEFAULT_PREFERENCE,
+                 bounds: Sequence[float] | None = None) -> None:
+        self.policy = policy
+        self.preference = validate_preference(preference)
+        self.bounds = tuple(bounds) if bounds is not None else None
+        self.goal: tuple[float, float] | None = None
+        self.prev_ranges: np.ndarray | None = None
+        self.last_pose: Pose2D | None = None
+
+    def set_preference(self, w: Sequence[float]) -> bool:
+        """Validate and set w; True when it differs from the one in force."""
+        new = validate_preference(w)
+        changed = not np.allclose(new, self.preference, atol=1e-6)
+        self.preference = new
+        return changed
+
+    def set_goal(self, goal: Sequence[float]) -> bool:
+        """Validate and set the goal; True when it differs from the one in force."""
+        new = check_goal(goal, self.bounds)
+        changed = self.goal is None or math.dist(new, self.goal) > 1e-6
+        self.goal = new
+        return changed
+
+    def new_episode(self) -> None:
+        """Forget the previous scan: the next scan difference is zero (as after env.reset)."""
+        self.prev_ranges = None
+
+    def command(self, ranges: Sequence[float] | np.ndarray, pose: Pose2D) -> tuple[float, float]:
+        """(v, phi) for this step; (0, 0) without a goal or a policy. Raises on bad input."""
+        r = check_ranges(ranges)
+        check_pose(pose)
+        if self.last_pose is not None and math.dist(
+            (pose.x, pose.y), (self.last_pose.x, self.last_pose.y)
+        ) > TELEPORT_DISTANCE:
+            self.prev_ranges = None
+        prev = self.prev_ranges
+        self.prev_ranges = r
+        self.last_pose = pose
+        if self.goal is None or self.policy is None:
+            return 0.0, 0.0
+        obs = build_observation(r, prev, pose, self.goal, self.preference)
+        action = np.asarray(self.policy.act(obs), dtype=np.float64).reshape(-1)
+        v, phi = sesn_env.action_to_command(np.clip(action, -1.0, 1.0))
+        return float(v), float(phi)

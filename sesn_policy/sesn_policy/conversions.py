@@ -1,0 +1,53 @@
+"""Message <-> SI conversions of the policy node (the only module here that knows msg types)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import LaserScan
+
+from sesn_msgs.msg import Preference
+from sesn_policy.controller import Pose2D
+
+
+def yaw_from_quaternion(x: float, y: float, z: float, w: float) -> float:
+    """Heading (rotation about z) of a quaternion, REP 103."""
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def scan_ranges(msg: LaserScan) -> np.ndarray:
+    """The ranges as float64 (validation is the controller's job)."""
+    return np.asarray(msg.ranges, dtype=np.float64)
+
+
+def odom_pose(msg: Odometry) -> Pose2D:
+    q = msg.pose.pose.orientation
+    return Pose2D(
+        x=msg.pose.pose.position.x,
+        y=msg.pose.pose.position.y,
+        yaw=yaw_from_quaternion(q.x, q.y, q.z, q.w),
+        v=msg.twist.twist.linear.x,
+        phi=msg.twist.twist.angular.z,
+    )
+
+
+def goal_point(msg: PoseStamped) -> tuple[float, float]:
+    return msg.pose.position.x, msg.pose.position.y
+
+
+def preference_vector(msg: Preference) -> list[float]:
+    return [float(msg.safety), float(msg.efficiency), float(msg.smoothness)]
+
+
+def twist(v: float, phi: float) -> Twist:
+    msg = Twist()
+    msg.linear.x = float(v)
+    msg.angular.z = float(phi)
+    return msg
+
+
+def stamp_ns(stamp) -> int:  # builtin_interfaces/Time
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)

@@ -1,0 +1,335 @@
+"""sim_node: the factory world on the ROS graph (DESIGN.md section 4).
+
+Publishes /scan, /odom, /clock, /episode and /world_markers (+ /world_markers/static, latched);
+subscribes /cmd_vel, /goal_pose and /preference; serves /reset_episode and /set_goal.
+
+Timing (parameter ``mode``): ``rate`` steps the world on a wall-clock timer of DT / real_time_factor
+with the latest command (zero once it is older than ``cmd_timeout``); ``lockstep`` steps once per
+/cmd_vel received after an observation was published, so the graph runs as fast as messages flow.
+Episodes: with ``wait_for_goal`` the sim holds at the start pose (after start-up and after each
+episode end) until a goal arrives on /goal_pose or a reset is requested; sim time stands still
+while it holds. Logic lives in ``sesn_sim.session``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import rclpy
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock as ClockMsg
+from sensor_msgs.msg import LaserScan
+from visualization_msgs.msg import MarkerArray
+
+from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_preference
+from sesn.world.robot import DT
+from sesn.world.scenario import load_scenario
+from sesn_msgs.msg import EpisodeOutcome, Preference
+from sesn_msgs.srv import ResetEpisode, SetGoal
+from sesn_sim import conversions as conv
+from sesn_sim.session import SimSession
+
+LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                     reliability=ReliabilityPolicy.RELIABLE)
+STREAM = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+EPISODES = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+MODES = ("lockstep", "rate")
+
+
+class SimNode(Node):
+    def __init__(self, **kwargs) -> None:
+        super().__init__("sim_node", **kwargs)
+        self.declare_parameter("scenario", "difficult")
+        self.declare_parameter("mode", "lockstep")
+        self.declare_parameter("real_time_factor", 1.0)
+        self.declare_parameter("seed", 0)
+        self.declare_parameter("wait_for_goal", True)
+        self.declare_parameter("cmd_timeout", 0.5)
+        self.declare_parameter("kick_period", 1.0)
+        self.declare_parameter("markers_every", 5)
+        self.declare_parameter("preference", list(DEFAULT_PREFERENCE))
+        names = ("scenario", "mode", "real_time_factor", "seed", "wait_for_goal", "cmd_timeout",
+                 "kick_period", "markers_every", "preference")
+        reason = self._check([self.get_parameter(n) for n in names], startup=True)
+        if reason is not None:
+            raise ValueError(f"sim_node: bad parameter: {reason}")
+        self.mode = self.p("mode")
+        self.session = SimSession(self.p("scenario"), self.p("seed"), self.p("preference"))
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+
+        self.tick = 0                 # global step count: sim time = tick * DT
+        self.holding = False          # waiting for a goal before the episode starts
+        self.awaiting = False         # lockstep: an observation is out, one command may step
+        self.last_obs_wall = time.monotonic()
+        self.latest_cmd: tuple[float, float, float] | None = None  # (v, phi, wall time)
+        self.warned_clip = False
+        self.steps_total = 0
+        self.kicks = 0
+        self._last_reject = ("", 0.0)
+
+        self.scan_pub = self.create_publisher(LaserScan, "/scan", STREAM)
+        self.odom_pub = self.create_publisher(Odometry, "/odom", STREAM)
+        self.clock_pub = self.create_publisher(ClockMsg, "/clock", STREAM)
+        self.episode_pub = self.create_publisher(EpisodeOutcome, "/episode", EPISODES)
+        self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", STREAM)
+        self.markers_pub = self.create_publisher(MarkerArray, "/world_markers", STREAM)
+        self.static_pub = self.create_publisher(MarkerArray, "/world_markers/static", LATCHED)
+        self.create_subscription(Preference, "/preference", self._on_preference, LATCHED)
+        self.create_subscription(PoseStamped, "/goal_pose", self._on_goal, STREAM)
+        self.create_subscription(Twist, "/cmd_vel", self._on_cmd, STREAM)
+        self.create_service(ResetEpisode, "/reset_episode", self._on_reset)
+        self.create_service(SetGoal, "/set_goal", self._on_set_goal)
+        wall = Clock(clock_type=ClockType.STEADY_TIME)
+        self.rate_timer = self.create_timer(DT / self.p("real_time_factor"), self._on_rate_tick,
+                                            clock=wall, autostart=self.mode == "rate")
+        self.create_timer(0.1, self._on_kick_timer, clock=wall)
+
+        self.session.reset()
+        self.static_pub.publish(conv.static_markers(self.session.scenario, self.stamp))
+        self.holding = bool(self.p("wait_for_goal"))
+        self.get_logger().info(
+            f"scenario '{self.session.scenario.name}', mode {self.mode}, seed {self.p('seed')}"
+            + (": waiting for a goal on /goal_pose or /reset_episode" if self.holding else ""))
+        self._publish_clock()
+        if not self.holding:
+            self.goal_pub.publish(conv.goal_msg(self.session.goal, self.stamp))
+        self._publish_observation(scan=not self.holding)
+
+    def p(self, name: str):
+        return self.get_parameter(name).value
+
+    @property
+    def stamp(self):
+        return conv.sim_time(self.tick)
+
+    # -- parameters ------------------------------------------------------------------------------
+    def _check(self, params, startup: bool = False) -> str | None:
+        for p in params:
+            v = p.value
+            if p.name == "scenario":
+                if not startup:
+                    return "scenario is fixed after start; call /reset_episode with a scenario"
+                try:
+                    load_scenario(v)
+                except Exception as exc:
+                    return f"scenario: {exc}"
+            elif p.name == "mode" and (v not in MODES or not startup):
+                return f"mode must be one of {MODES} and is fixed after start"
+            elif p.name == "real_time_factor" and not (isinstance(v, float) and 0.0 < v <= 100.0):
+                return "real_time_factor must be a float in (0, 100]"
+            elif p.name in ("cmd_timeout", "kick_period") and not (
+                    isinstance(v, float) and v > 0.0):
+                return f"{p.name} must be a float > 0"
+            elif p.name == "markers_every" and not (isinstance(v, int) and v >= 0):
+                return "markers_every must be an integer >= 0 (0: no dynamic markers)"
+            elif p.name == "seed" and not isinstance(v, int):
+                return "seed must be an integer"
+            elif p.name == "preference":
+                try:
+                    validate_preference(list(v))
+                except PreferenceError as exc:
+                    return str(exc)
+        return None
+
+    def _on_set_parameters(self, params: list[Parameter]) -> SetParametersResult:
+        reason = self._check(params)
+        if reason is not None:
+            self.get_logger().error(f"rejected parameters: {reason}")
+            return SetParametersResult(successful=False, reason=reason)
+        for p in params:
+            if p.name == "real_time_factor":
+                self.rate_timer.timer_period_ns = int(DT / p.value * 1e9)
+                self.rate_timer.reset()
+            elif p.name == "preference":
+                self.session.set_preference(list(p.value))
+        return SetParametersResult(successful=True)
+
+    # -- publishing ------------------------------------------------------------------------------
+    def _publish_clock(self) -> None:
+        self.clock_pub.publish(conv.clock_msg(self.stamp))
+
+    def _publish_observation(self, scan: bool = True) -> None:
+        s = self.session
+        stamp = self.stamp
+        self.odom_pub.publish(conv.odom_msg(s.pose, s.command, stamp))
+        if scan:
+            self.scan_pub.publish(conv.scan_msg(s.ranges, stamp))
+            self.awaiting = True
+            self.last_obs_wall = time.monotonic()
+        every = self.p("markers_every")
+        if every and (len(s.path) - 1) % every == 0:
+            self.markers_pub.publish(conv.dynamic_markers(s.people, s.goal, s.path, stamp))
+
+    def _end_episode(self, metrics, episode: int | None = None) -> None:
+        index = self.session.episode if episode is None else episode
+        self.episode_pub.publish(conv.outcome_msg(metrics, index, self.stamp))
+        self.get_logger().info(
+            f"episode {index} {metrics.outcome}: {metrics.steps} steps, "
+            f"{metrics.path_length:.2f} m, goal ({metrics.goal[0]:.2f}, {metrics.goal[1]:.2f})")
+
+    def _start_episode(self, scenario=None, seed=None, start=None, goal=None) -> None:
+        """Reset the session (may raise ValueError before anything changed) and advance time."""
+        unstarted = self.holding or len(self.session.path) <= 1
+        self.session.reset(scenario, seed, start, goal, replace=unstarted)
+        self.tick += 1
+        self._publish_clock()
+
+    # -- stepping --------------------------------------------------------------------------------
+    def _step(self, v: float, phi: float) -> None:
+        s = self.session
+        result = s.step(v, phi)
+        self.steps_total += 1
+        if result.clipped and not self.warned_clip:
+            self.warned_clip = True
+            self.get_logger().warning(
+                f"command (v={v:.3g}, phi={phi:.3g}) is beyond the robot's limits: clipped "
+                "(logged once)")
+        self.tick += 1
+        self._publish_clock()
+        if result.metrics is None:
+            self._publish_observation()
+            return
+        self.awaiting = False
+        self.odom_pub.publish(conv.odom_msg(s.pose, s.command, self.stamp))  # the final pose
+        self._end_episode(result.metrics)
+        goal = s.goal
+        self._start_episode(goal=goal)
+        self.holding = bool(self.p("wait_for_goal"))
+        self._publish_observation(scan=not self.holding)
+
+    def _on_cmd(self, msg: Twist) -> None:
+        v, phi = conv.command(msg)
+        if not (math.isfinite(v) and math.isfinite(phi)):
+            self._reject(f"rejected /cmd_vel: not finite (v={v}, phi={phi})")
+            return
+        if self.mode == "rate":
+            self.latest_cmd = (v, phi, time.monotonic())
+            return
+        if self.holding or not self.awaiting:
+            return  # lockstep: no observation is waiting for this command
+        self.awaiting = False
+        self._step(v, phi)
+
+    def _reject(self, line: str) -> None:
+        """Log a rejection; the same line at most once a second."""
+        now = time.monotonic()
+        if line != self._last_reject[0] or now - self._last_reject[1] > 1.0:
+            self.get_logger().error(line)
+            self._last_reject = (line, now)
+
+    def _on_rate_tick(self) -> None:
+        if self.holding:
+            self._publish_observation()
+            return
+        v = phi = 0.0
+        if self.latest_cmd is not None and (
+                time.monotonic() - self.latest_cmd[2] <= self.p("cmd_timeout")):
+            v, phi = self.latest_cmd[0], self.latest_cmd[1]
+        self._step(v, phi)
+
+    def _on_kick_timer(self) -> None:
+        """Lockstep: re-send the observation when no command came for kick_period."""
+        if self.mode != "lockstep" or self.holding or not self.awaiting:
+            return
+        if time.monotonic() - self.last_obs_wall > self.p("kick_period"):
+            self.kicks += 1
+            self.get_logger().debug("no command since the last observation: re-sending it")
+            self.goal_pub.publish(conv.goal_msg(self.session.goal, self.stamp))
+            self._publish_observation()
+
+    # -- inputs ----------------------------------------------------------------------------------
+    def _on_preference(self, msg: Preference) -> None:
+        try:
+            self.session.set_preference(conv.preference_vector(msg))
+        except PreferenceError as exc:
+            self.get_logger().error(f"rejected /preference: {exc}")
+
+    def _on_goal(self, msg: PoseStamped) -> None:
+        goal = conv.goal_point(msg)
+        s = self.session
+        try:
+            s.check_goal(goal)
+        except ValueError as exc:
+            self.get_logger().error(f"rejected /goal_pose: {exc}; goal stays {s.goal}")
+            return
+        if self.holding:
+            if math.dist(goal, s.goal) > 1e-9:
+                s.set_goal(goal)
+            self.holding = False
+            self.get_logger().info(f"episode {s.episode}: goal ({goal[0]:.2f}, {goal[1]:.2f})")
+            self._publish_observation()
+        elif math.dist(goal, s.goal) > 1e-9:
+            s.set_goal(goal)
+            self.get_logger().info(f"goal changed to ({goal[0]:.2f}, {goal[1]:.2f})")
+
+    def _on_set_goal(self, request: SetGoal.Request, response: SetGoal.Response):
+        goal = (request.goal.x, request.goal.y)
+        try:
+            self.session.check_goal(goal)
+        except ValueError as exc:
+            response.success, response.message = False, str(exc)
+            self.get_logger().error(f"rejected /set_goal: {exc}")
+            return response
+        self.goal_pub.publish(conv.goal_msg(goal, self.stamp))  # the policy follows it
+        self.session.set_goal(goal)
+        was_holding = self.holding
+        self.holding = False
+        if was_holding:
+            self._publish_observation()
+        response.success, response.message = True, f"goal ({goal[0]:.2f}, {goal[1]:.2f})"
+        return response
+
+    def _on_reset(self, request: ResetEpisode.Request, response: ResetEpisode.Response):
+        s = self.session
+        start = None
+        if request.use_start:
+            q = request.start.orientation
+            yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+            start = (request.start.position.x, request.start.position.y, yaw)
+        goal = (request.goal.x, request.goal.y) if request.use_goal else None
+        running = s.running and not self.holding and len(s.path) > 1
+        previous = (s.episode, s.current_metrics("aborted")) if running else None
+        try:
+            self._start_episode(request.scenario or None, request.seed, start, goal)
+        except Exception as exc:  # bad scenario, start or goal: nothing has changed
+            response.success, response.message = False, f"reset rejected: {exc}"
+            self.get_logger().error(response.message)
+            return response
+        if previous is not None:
+            self._end_episode(previous[1], previous[0])
+        if request.scenario:
+            self.static_pub.publish(conv.static_markers(s.scenario, self.stamp))
+        self.holding = False
+        self.goal_pub.publish(conv.goal_msg(s.goal, self.stamp))
+        self._publish_observation()
+        response.success = True
+        response.goal.x, response.goal.y = s.goal
+        response.message = (f"episode {s.episode} on '{s.scenario.name}', seed {s.seed}, "
+                            f"goal ({s.goal[0]:.2f}, {s.goal[1]:.2f})")
+        return response
+
+
+def main(args: list[str] | None = None) -> None:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = SimNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,54 @@
+"""Helpers for the node graph tests: a checkpoint to drive with, and node factories."""
+
+from __future__ import annotations
+
+from dataclasses import asdict
+from pathlib import Path
+
+from rclpy.parameter import Parameter
+
+
+def policy_checkpoint(tmp_dir: Path) -> Path:
+    """The shipped default policy if present, else an untrained actor in the real format.
+
+    The untrained actor (fixed torch seed) drives forward at about half speed, enough to reach
+    a goal straight ahead; the tests that need a trained policy say so and skip without one.
+    """
+    from sesn.agents import DEFAULT_WEIGHTS
+
+    if DEFAULT_WEIGHTS.is_file():
+        return DEFAULT_WEIGHTS
+    return untrained_checkpoint(tmp_dir / "untrained.pt")
+
+
+def untrained_checkpoint(path: Path) -> Path:
+    import torch
+
+    from sesn.agents import TD3, TD3Config, save_checkpoint
+
+    if path.is_file():
+        return path
+    torch.manual_seed(0)
+    cfg = TD3Config()
+    agent = TD3(cfg)
+    save_checkpoint(path, {
+        "method": "sesn", "obs_dim": 367, "agent_config": asdict(cfg),
+        "normalisation": {"diff_scale": cfg.network.diff_scale, "reward_scale": 1.0},
+        "agent": {"actor": agent.actor.state_dict()}, "git_commit": "test",
+    })
+    return path
+
+
+def sim_node(context, **params):
+    from sesn_sim.sim_node import SimNode
+
+    return SimNode(context=context, parameter_overrides=[
+        Parameter(k, value=v) for k, v in params.items()])
+
+
+def policy_node(context, **params):
+    from sesn_policy.policy_node import PolicyNode
+
+    params.setdefault("use_sim_time", True)
+    return PolicyNode(context=context, parameter_overrides=[
+        Parameter(k, value=str(v) if isinstance(v, Path) else v) for k, v in params.items()])

@@ -1,0 +1,298 @@
+"""The sim and policy nodes in one in-process executor, exchanging real messages in lockstep."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import Odometry
+from nodes_helpers import policy_checkpoint, policy_node, sim_node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import LaserScan
+
+from sesn_msgs.msg import EpisodeOutcome, Preference
+from sesn_msgs.srv import ResetEpisode, SetGoal
+
+LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                     reliability=ReliabilityPolicy.RELIABLE)
+
+
+@pytest.fixture(scope="module")
+def checkpoint(tmp_path_factory):
+    return policy_checkpoint(tmp_path_factory.mktemp("ckpt"))
+
+
+def goal_pose(x: float, y: float) -> PoseStamped:
+    msg = PoseStamped()
+    msg.header.frame_id = "map"
+    msg.pose.position.x, msg.pose.position.y = x, y
+    msg.pose.orientation.w = 1.0
+    return msg
+
+
+class Probe:
+    """A test node that records /odom, /cmd_vel and /episode and can publish goals and w."""
+
+    def __init__(self, graph, name: str = "probe") -> None:
+        self.node = graph.node(name)
+        self.graph = graph
+        self.odom: list[Odometry] = []
+        self.cmds: list[Twist] = []
+        self.episodes: list[EpisodeOutcome] = []
+        self.node.create_subscription(Odometry, "/odom", self.odom.append, 100)
+        self.node.create_subscription(Twist, "/cmd_vel", self.cmds.append, 100)
+        self.node.create_subscription(EpisodeOutcome, "/episode", self.episodes.append, 100)
+        self.goal_pub = self.node.create_publisher(PoseStamped, "/goal_pose", 10)
+        self.pref_pub = self.node.create_publisher(Preference, "/preference", LATCHED)
+
+    def wait_connected(self, subscribers: int = 2) -> None:
+        assert self.graph.spin_until(lambda: self.goal_pub.get_subscription_count() >= subscribers)
+
+    def send_goal(self, x: float, y: float) -> None:
+        self.goal_pub.publish(goal_pose(x, y))
+
+
+def odom_track(msgs: list[Odometry]) -> list[tuple[int, float, float, float]]:
+    return [(m.header.stamp.sec * 10**9 + m.header.stamp.nanosec, m.pose.pose.position.x,
+             m.pose.pose.position.y, m.pose.pose.orientation.z) for m in msgs]
+
+
+def test_robot_reaches_a_near_goal_in_lockstep(ros_graph, checkpoint):
+    sim = ros_graph.add(sim_node(ros_graph.context, scenario="empty", seed=1))
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint))
+    probe = Probe(ros_graph)
+    probe.wait_connected()
+    probe.send_goal(4.0, 2.0)  # 2 m straight ahead of the start (2, 2, yaw 0)
+
+    assert ros_graph.spin_until(lambda: len(probe.episodes) >= 1, timeout=30)
+    outcome = probe.episodes[0]
+    assert outcome.status == EpisodeOutcome.SUCCESS
+    assert (outcome.goal.x, outcome.goal.y) == (4.0, 2.0)
+    assert outcome.scenario == "empty" and outcome.steps == sim.steps_total
+    assert outcome.path_length == pytest.approx(2.0, abs=0.6)
+    last = probe.odom[-1].pose.pose.position
+    assert math.hypot(last.x - 4.0, last.y - 2.0) < 0.6
+    # one command per observation: the policy acted once per world step
+    assert policy.steps >= sim.steps_total
+
+
+def run_seeded(graph, checkpoint, steps: int, switch_at: int | None = None,
+               name: str = "run") -> Probe:
+    sim = graph.add(sim_node(graph.context, scenario="simple", seed=7, markers_every=0))
+    policy = graph.add(policy_node(graph.context, checkpoint=checkpoint))
+    probe = Probe(graph, name)
+    probe.wait_connected()
+    probe.pref_pub.publish(Preference(safety=0.25, efficiency=0.625, smoothness=0.125))
+    assert graph.spin_until(lambda: policy.controller.preference[1] == 0.625)
+    switched = False
+
+    def switch() -> bool:
+        nonlocal switched
+        if switch_at is not None and not switched and len(probe.cmds) >= switch_at:
+            switched = True
+            probe.pref_pub.publish(Preference(safety=0.75, efficiency=0.125, smoothness=0.125))
+        return sim.steps_total >= steps or bool(probe.episodes)
+
+    probe.send_goal(20.0, 35.0)
+    assert graph.spin_until(switch, timeout=40)
+    for node in (sim, policy):
+        graph.executor.remove_node(node)
+        graph.nodes.remove(node)
+        node.destroy_node()
+    return probe
+
+
+def test_two_seeded_runs_give_identical_odometry(ros_graph, checkpoint):
+    a = odom_track(run_seeded(ros_graph, checkpoint, 120, name="run_a").odom)
+    b = odom_track(run_seeded(ros_graph, checkpoint, 120, name="run_b").odom)
+    n = min(len(a), len(b))
+    assert n >= 100
+    assert a[:n] == b[:n]
+    assert len({(x, y) for _, x, y, _ in a}) > 50  # the robot moved
+
+
+def test_new_preference_changes_commands_from_the_next_step(ros_graph, checkpoint):
+    base = [(c.linear.x, c.angular.z) for c in run_seeded(ros_graph, checkpoint, 80,
+                                                          name="base").cmds]
+    changed = [(c.linear.x, c.angular.z) for c in run_seeded(ros_graph, checkpoint, 80,
+                                                             switch_at=40, name="sw").cmds]
+    n = min(len(base), len(changed))
+    first_diff = next(i for i in range(n) if base[i] != changed[i])
+    assert first_diff in (40, 41)  # the command after the one that triggered the switch
+    assert all(base[i] != changed[i] for i in range(first_diff, min(first_diff + 10, n)))
+
+
+# -- bad input ------------------------------------------------------------------------------------
+def scan(ranges, stamp_sec: int = 1) -> LaserScan:
+    msg = LaserScan()
+    msg.header.stamp.sec = stamp_sec
+    msg.ranges = [float(r) for r in ranges]
+    return msg
+
+
+def odom(x: float, y: float, stamp_sec: int = 1) -> Odometry:
+    msg = Odometry()
+    msg.header.stamp.sec = stamp_sec
+    msg.pose.pose.position.x, msg.pose.pose.position.y = x, y
+    msg.pose.pose.orientation.w = 1.0
+    return msg
+
+
+def test_policy_rejects_bad_messages_and_keeps_its_state(ros_graph, checkpoint, capfd):
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint,
+                                       scenario="empty", use_sim_time=False,
+                                       stale_timeout=0.0))
+    probe = Probe(ros_graph)
+    scan_pub = probe.node.create_publisher(LaserScan, "/scan", 10)
+    odom_pub = probe.node.create_publisher(Odometry, "/odom", 10)
+    assert ros_graph.spin_until(lambda: scan_pub.get_subscription_count() == 1
+                                and probe.pref_pub.get_subscription_count() == 1)
+    probe.send_goal(5.0, 5.0)
+    scan_pub.publish(scan(np.full(180, 2.0)))
+    odom_pub.publish(odom(2.0, 2.0))
+    assert ros_graph.spin_until(lambda: len(probe.cmds) == 1)
+    ctrl = policy.controller
+    before = (ctrl.preference.copy(), ctrl.goal, ctrl.prev_ranges.copy(), policy.steps)
+
+    bad_scans = [np.r_[np.full(179, 2.0), np.nan], np.full(90, 2.0), np.r_[np.full(179, 2.0), -1]]
+    for k, ranges in enumerate(bad_scans, start=2):
+        scan_pub.publish(scan(ranges, k))
+        odom_pub.publish(odom(2.0, 2.0, k))
+    odom_pub.publish(odom(math.nan, 2.0, 9))
+    scan_pub.publish(scan(np.full(180, 2.0), 9))
+    for bad in ((-0.2, 1.0, 0.2), (0.5, 0.5, 0.5)):  # depth 1: one at a time
+        probe.pref_pub.publish(Preference(safety=bad[0], efficiency=bad[1], smoothness=bad[2]))
+        ros_graph.spin_until(lambda: False, timeout=0.3)
+    probe.send_goal(50.0, 5.0)  # outside the 10 x 10 m room
+    probe.send_goal(math.nan, 1.0)
+    ros_graph.spin_until(lambda: False, timeout=1.0)
+
+    after = (ctrl.preference, ctrl.goal, ctrl.prev_ranges, policy.steps)
+    np.testing.assert_array_equal(after[0], before[0])
+    assert after[1] == before[1] == (5.0, 5.0)
+    np.testing.assert_array_equal(after[2], before[2])
+    assert after[3] == before[3] and len(probe.cmds) == 1  # no command from bad input
+    err = capfd.readouterr().err
+    assert "scan has 90 beams, expected 180" in err
+    assert "NaN" in err and "negative ranges" in err and "non-finite" in err
+    assert "rejected /preference" in err and "safety is negative" in err
+    assert "sum to 1" in err
+    assert "outside the map" in err and "rejected /goal_pose" in err
+
+    # the node still works: a good pair gives a command
+    scan_pub.publish(scan(np.full(180, 2.0), 20))
+    odom_pub.publish(odom(2.0, 2.0, 20))
+    assert ros_graph.spin_until(lambda: len(probe.cmds) == 2)
+
+
+def test_policy_rejects_missing_or_corrupt_checkpoint_and_bad_parameters(
+        ros_graph, checkpoint, tmp_path):
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint))
+    actor = policy.controller.policy
+    corrupt = tmp_path / "corrupt.pt"
+    corrupt.write_bytes(b"not a checkpoint at all")
+    for path in (tmp_path / "missing.pt", corrupt):
+        result = policy.set_parameters([Parameter("checkpoint", value=str(path))])[0]
+        assert not result.successful and str(path) in result.reason
+        assert policy.controller.policy is actor
+    assert policy.get_parameter("checkpoint").value == str(checkpoint)
+    for name, value in (("preference", [0.9, 0.9, 0.9]), ("stale_timeout", -1.0),
+                        ("torch_threads", 0)):
+        assert not policy.set_parameters([Parameter(name, value=value)])[0].successful
+    assert policy.set_parameters([Parameter("preference", value=[0.5, 0.25, 0.25])])[0].successful
+    np.testing.assert_allclose(policy.controller.preference, [0.5, 0.25, 0.25])
+
+
+def test_policy_starts_without_a_readable_checkpoint_and_stands_still(ros_graph, tmp_path):
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=tmp_path / "none.pt"))
+    assert policy.controller.policy is None
+    policy.controller.set_goal((5.0, 5.0))
+    assert policy.controller.command(np.full(180, 2.0), _pose()) == (0.0, 0.0)
+
+
+def _pose():
+    from sesn_policy.controller import Pose2D
+
+    return Pose2D(2.0, 2.0, 0.0, 0.0, 0.0)
+
+
+def test_sim_rejects_bad_commands_goals_and_resets(ros_graph, capfd):
+    sim = ros_graph.add(sim_node(ros_graph.context, scenario="empty", wait_for_goal=False))
+    probe = Probe(ros_graph)
+    cmd_pub = probe.node.create_publisher(Twist, "/cmd_vel", 10)
+    reset = probe.node.create_client(ResetEpisode, "/reset_episode")
+    set_goal = probe.node.create_client(SetGoal, "/set_goal")
+    assert ros_graph.spin_until(lambda: cmd_pub.get_subscription_count() == 2  # sim, probe
+                                and reset.service_is_ready() and set_goal.service_is_ready())
+
+    def command(v: float, phi: float) -> None:
+        msg = Twist()
+        msg.linear.x, msg.angular.z = v, phi
+        cmd_pub.publish(msg)
+
+    command(0.5, 0.0)
+    assert ros_graph.spin_until(lambda: sim.steps_total == 1)
+    pose, tick = sim.session.pose, sim.tick
+    command(math.nan, 0.0)
+    command(0.5, math.inf)
+    ros_graph.spin_until(lambda: False, timeout=0.5)
+    assert (sim.steps_total, sim.session.pose, sim.tick) == (1, pose, tick)
+
+    command(5.0, -3.0)  # beyond the limits: clipped to (1, -1)
+    assert ros_graph.spin_until(lambda: sim.steps_total == 2)
+    assert sim.session.command == (1.0, -1.0)
+
+    probe.send_goal(42.0, 3.0)
+    goal_req = SetGoal.Request()
+    goal_req.goal.x, goal_req.goal.y = -1.0, 5.0
+    future = set_goal.call_async(goal_req)
+    assert ros_graph.spin_until(future.done)
+    assert not future.result().success and "outside the map" in future.result().message
+    reset_req = ResetEpisode.Request(scenario="no_such_map", seed=-1)
+    future = reset.call_async(reset_req)
+    assert ros_graph.spin_until(future.done)
+    assert not future.result().success
+    assert sim.session.goal == (7.0, 6.0) and sim.session.scenario.name == "empty"
+    assert sim.steps_total == 2 and sim.session.running
+
+    err = capfd.readouterr().err
+    assert "rejected /cmd_vel: not finite" in err
+    assert "beyond the robot's limits: clipped" in err
+    assert "rejected /goal_pose" in err and "outside the map" in err
+    assert not sim.set_parameters([Parameter("real_time_factor", value=-2.0)])[0].successful
+    assert not sim.set_parameters([Parameter("scenario", value="simple")])[0].successful
+
+    # a valid reset aborts the running episode (reported) and starts a new one
+    good = ResetEpisode.Request(seed=5, use_goal=True)
+    good.goal.x, good.goal.y = 3.0, 3.0
+    future = reset.call_async(good)
+    assert ros_graph.spin_until(future.done) and future.result().success
+    assert ros_graph.spin_until(lambda: len(probe.episodes) == 1)
+    assert probe.episodes[0].status == EpisodeOutcome.ABORTED and probe.episodes[0].steps == 2
+    assert sim.session.goal == (3.0, 3.0) and sim.session.seed == 5
+
+
+def test_stale_inputs_make_the_policy_stop_the_robot(ros_graph, checkpoint):
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint,
+                                       use_sim_time=False, stale_timeout=0.3))
+    probe = Probe(ros_graph)
+    scan_pub = probe.node.create_publisher(LaserScan, "/scan", 10)
+    odom_pub = probe.node.create_publisher(Odometry, "/odom", 10)
+    assert ros_graph.spin_until(lambda: scan_pub.get_subscription_count() == 1
+                                and probe.goal_pub.get_subscription_count() == 1)
+    probe.send_goal(8.0, 2.0)
+    ros_graph.spin_until(lambda: policy.controller.goal is not None)
+    for k in range(1, 4):
+        scan_pub.publish(scan(np.full(180, 3.0), k))
+        odom_pub.publish(odom(2.0, 2.0, k))
+        ros_graph.spin_until(lambda k=k: len(probe.cmds) == k)
+    assert probe.cmds[-1].linear.x > 0.0  # driving
+    assert ros_graph.spin_until(lambda: len(probe.cmds) >= 6, timeout=3.0)
+    assert policy.stale
+    assert all(c.linear.x == 0.0 and c.angular.z == 0.0 for c in probe.cmds[3:])
+    scan_pub.publish(scan(np.full(180, 3.0), 10))
+    odom_pub.publish(odom(2.0, 2.0, 10))
+    assert ros_graph.spin_until(lambda: not policy.stale)
