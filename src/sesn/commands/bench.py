@@ -194,6 +194,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--steps", type=int, default=1000, help="batch steps per measurement")
     parser.add_argument("--worlds", type=int, nargs="+", default=[1, 16, 64],
                         help="batch sizes to measure")
+    parser.add_argument("--expert-episodes", type=int, default=100,
+                        help="episodes of the scripted reference driver per test map (0: skip)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -259,4 +261,18 @@ def run(args: argparse.Namespace) -> int:
         after = _rss_mb()
         print(f"\n== memory: process RSS {after:.0f} MiB with 64 worlds "
               f"(+{after - before:.1f} MiB for the 64-world env)")
+
+    if args.expert_episodes > 0:
+        from sesn.metrics import aggregate
+        from sesn.world.expert import expert_rollouts
+
+        print(f"\n== scripted reference driver (grid planner + LiDAR braking), "
+              f"{args.expert_episodes} episodes per map")
+        print(f"{'map':>10} {'SR':>6} {'CR':>6} {'TR':>6} {'AT [s]':>14} {'AP [m]':>14} "
+              f"{'AC [rad/m]':>14}")
+        for name in ("simple", "difficult", "training"):
+            a = aggregate(expert_rollouts(name, args.expert_episodes))
+            print(f"{name:>10} {a['sr']:>6.2f} {a['cr']:>6.2f} {a['tr']:>6.2f} "
+                  f"{a['at']:>7.2f} ({a['at_std']:.2f}) {a['ap']:>7.2f} ({a['ap_std']:.2f}) "
+                  f"{a['ac']:>7.3f} ({a['ac_std']:.3f})")
     return 0

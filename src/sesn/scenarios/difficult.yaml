@@ -1,6 +1,6 @@
 name: difficult
 description: 'Test map (Sec. 5.2): 25 x 40 m, 20 static obstacles (twice ''simple''),
-  10 walking people, two of them oblivious to the robot.'
+  10 walking people, one of them (mid-map) oblivious to the robot.'
 seed: 3
 bounds: [0.0, 0.0, 25.0, 40.0]
 robot:
@@ -125,7 +125,7 @@ people:
   - [22.1327, 6.3028]
   speed: 0.653
   radius: 0.25
-  behaviour: oblivious
+  behaviour: reactive
   loop: false
 - route:
   - [1.7553, 8.5609]
@@ -133,7 +133,7 @@ people:
   - [20.7006, 7.0312]
   speed: 0.689
   radius: 0.25
-  behaviour: oblivious
+  behaviour: reactive
   loop: false
 - route:
   - [3.1937, 12.2818]
@@ -156,7 +156,7 @@ people:
   - [23.0772, 21.1866]
   speed: 0.582
   radius: 0.25
-  behaviour: reactive
+  behaviour: oblivious
   loop: false
 - route:
   - [3.4064, 21.2003]

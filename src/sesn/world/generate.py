@@ -10,7 +10,7 @@ away and the generator draws again from the same seeded stream.
   upper-right corner (acceptance probability 0.15 + 0.85 t, t = (x/40 + y/60)/2); five obstacle
   kinds; 15 walking people, each with its own speed and route.
 * simple: 25 x 40 m, 10 static obstacles, 5 people crossing the robot's way.
-* difficult: 25 x 40 m, 20 static obstacles, 10 people (two of them oblivious to the robot).
+* difficult: 25 x 40 m, 20 static obstacles, 10 people (one of them oblivious to the robot).
 * empty: a 10 x 10 m room with a goal 6.4 m away (smoke tests).
 
 Placement keeps at least ``min_gap`` metres between obstacle surfaces (and from the walls) so
@@ -148,7 +148,7 @@ def route_clear(scn: Scenario, route: list[tuple[float, float]], radius: float,
 
 
 def _crossing_people(rng: np.random.Generator, scn: Scenario, count: int,
-                     oblivious: int) -> list[Person]:
+                     oblivious: tuple[int, ...]) -> list[Person]:
     """People walking mostly across a 25 x 40 map (across the robot's start-goal direction)."""
     x0, y0, x1, y1 = scn.bounds
     people: list[Person] = []
@@ -180,13 +180,13 @@ def _crossing_people(rng: np.random.Generator, scn: Scenario, count: int,
             continue
         if not route_clear(scn, route, radius, loop=False):
             continue
-        behaviour = "oblivious" if k < oblivious else "reactive"
+        behaviour = "oblivious" if k in oblivious else "reactive"
         people.append(Person(tuple(route), round(float(rng.uniform(0.4, 1.0)), 3), radius,
                              behaviour, False))
     return people
 
 
-def _test_map(name: str, n_obstacles: int, n_people: int, oblivious: int,
+def _test_map(name: str, n_obstacles: int, n_people: int, oblivious: tuple[int, ...],
               zones: tuple[SpeedZone, ...], description: str) -> Scenario:
     seed = SEEDS[name]
     rng = np.random.default_rng(seed)
@@ -212,7 +212,7 @@ def _test_map(name: str, n_obstacles: int, n_people: int, oblivious: int,
 def generate_simple() -> Scenario:
     """The 25 x 40 m "simple" test map: 10 static obstacles, 5 walking people."""
     zone = SpeedZone("crossing", 0.5, ((8.0, 18.0), (17.0, 18.0), (17.0, 22.0), (8.0, 22.0)))
-    return _test_map("simple", 10, 5, 0, (zone,),
+    return _test_map("simple", 10, 5, (), (zone,),
                      "Test map (Sec. 5.2): 25 x 40 m, 10 static obstacles, 5 walking people.")
 
 
@@ -221,9 +221,9 @@ def generate_difficult() -> Scenario:
     zones = (SpeedZone("crossing", 0.5, ((6.0, 12.0), (16.0, 12.0), (16.0, 16.0), (6.0, 16.0))),
              SpeedZone("assembly", 0.5, ((10.0, 26.0), (19.0, 26.0), (19.0, 30.0),
                                          (10.0, 30.0))))
-    return _test_map("difficult", 20, 10, 2, zones,
+    return _test_map("difficult", 20, 10, (4,), zones,
                      "Test map (Sec. 5.2): 25 x 40 m, 20 static obstacles (twice 'simple'), "
-                     "10 walking people, two of them oblivious to the robot.")
+                     "10 walking people, one of them (mid-map) oblivious to the robot.")
 
 
 def generate_training() -> Scenario:

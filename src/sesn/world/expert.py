@@ -1,0 +1,133 @@
+"""A scripted reference driver (not learned): grid planner + pursuit + LiDAR braking.
+
+It certifies that a map is navigable in closed loop with moving people and measures what a
+simple, non-learned controller achieves (``sesn bench sim --expert-episodes N`` prints its SR).
+It uses privileged map knowledge for planning (the static obstacles) but only the LiDAR scan for
+people, like the learned policy.
+
+Planner: Dijkstra over an 8-connected grid (``resolution``) from the goal; cells closer than
+``inflation`` to a static obstacle are blocked. Every cell stores its lowest-cost neighbour,
+so following pointers from the robot's cell gives the planned path. Controller: aim at the
+point ``lookahead`` cells ahead on that path, turn rate 2 x heading error, speed reduced with
+the heading error, by the local speed limit and by the nearest LiDAR return in a +-40 degree
+front sector (stop below ``stop_distance``).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+import numpy as np
+
+from sesn.env import SCAN, command_to_action
+from sesn.metrics import EpisodeMetrics
+from sesn.world.lidar import LIDAR_RANGE, N_BEAMS
+from sesn.world.robot import CIRCUMRADIUS, PHI_MAX, V_MAX
+from sesn.world.scenario import Scenario
+
+_NEIGHBOURS = [(-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1)]
+
+
+class GridPlanner:
+    """Cost-to-go field and descent pointers towards one goal on a scenario's static map."""
+
+    def __init__(self, scenario: Scenario, goal: tuple[float, float], resolution: float = 0.2,
+                 inflation: float = CIRCUMRADIUS + 0.2) -> None:
+        self.res = resolution
+        x0, y0, x1, y1 = scenario.bounds
+        self.origin = (x0, y0)
+        self.xs = np.arange(x0 + resolution / 2, x1, resolution)
+        self.ys = np.arange(y0 + resolution / 2, y1, resolution)
+        gx, gy = np.meshgrid(self.xs, self.ys)
+        clearance = scenario.static_clearance(gx, gy)
+        free = clearance >= inflation
+        ny, nx = free.shape
+        # a small extra cost near obstacles keeps the path off the inflation border
+        penalty = np.clip(1.0 - (clearance - inflation) / 1.0, 0.0, 1.0)
+        cost = np.full((ny, nx), np.inf)
+        gi, gj = self.cell(goal[0], goal[1])
+        cost[gi, gj] = 0.0
+        heap = [(0.0, gi, gj)]
+        while heap:
+            c, i, j = heapq.heappop(heap)
+            if c > cost[i, j]:
+                continue
+            for di, dj in _NEIGHBOURS:
+                a, b = i + di, j + dj
+                if 0 <= a < ny and 0 <= b < nx and free[a, b]:
+                    nc = c + math.hypot(di, dj) * (1.0 + 2.0 * penalty[a, b])
+                    if nc < cost[a, b]:
+                        cost[a, b] = nc
+                        heapq.heappush(heap, (nc, a, b))
+        self.cost = cost
+        nxt = np.arange(ny * nx).reshape(ny, nx)
+        best = cost.copy()
+        padded = np.pad(cost, 1, constant_values=np.inf)
+        for di, dj in _NEIGHBOURS:
+            shifted = padded[1 + di:1 + di + ny, 1 + dj:1 + dj + nx]
+            better = shifted < best
+            best = np.where(better, shifted, best)
+            target = (np.arange(ny)[:, None] + di) * nx + (np.arange(nx)[None, :] + dj)
+            nxt = np.where(better, target, nxt)
+        self.next = nxt.ravel()
+        self.reachable = np.isfinite(cost)
+
+    def cell(self, x: float | np.ndarray, y: float | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Grid indices (row, column) of points, clipped to the grid."""
+        j = np.clip(((np.asarray(x) - self.origin[0]) / self.res).astype(int), 0, len(self.xs) - 1)
+        i = np.clip(((np.asarray(y) - self.origin[1]) / self.res).astype(int), 0, len(self.ys) - 1)
+        return i, j
+
+    def lookahead(self, x: np.ndarray, y: np.ndarray, steps: int) -> np.ndarray:
+        """Points (N, 2) ``steps`` cells ahead along the planned path from each (x, y)."""
+        i, j = self.cell(x, y)
+        flat = i * len(self.xs) + j
+        for _ in range(steps):
+            flat = self.next[flat]
+        return np.column_stack([self.xs[flat % len(self.xs)], self.ys[flat // len(self.xs)]])
+
+
+class ExpertDriver:
+    """Actions for N robots from their poses, observations and local speed limits."""
+
+    def __init__(self, planner: GridPlanner, goal: tuple[float, float], lookahead: int = 8,
+                 stop_distance: float = 0.55, slow_distance: float = 1.5) -> None:
+        self.planner = planner
+        self.goal = np.asarray(goal, dtype=np.float64)
+        self.lookahead = lookahead
+        self.stop = stop_distance
+        self.slow = slow_distance
+        ahead = np.abs(np.arange(N_BEAMS) - N_BEAMS // 2) <= 20  # +-40 degrees
+        self.front = np.flatnonzero(ahead)
+
+    def act(self, pose: np.ndarray, obs: np.ndarray, speed_limit: np.ndarray) -> np.ndarray:
+        """Actions (N, 2) in [-1, 1] for poses (N, 3), observations (N, D), limits (N,)."""
+        target = self.planner.lookahead(pose[:, 0], pose[:, 1], self.lookahead)
+        near = np.hypot(*(self.goal - pose[:, :2]).T) < self.lookahead * self.planner.res
+        target[near] = self.goal
+        err = np.arctan2(target[:, 1] - pose[:, 1], target[:, 0] - pose[:, 0]) - pose[:, 2]
+        err = (err + math.pi) % (2 * math.pi) - math.pi
+        phi = np.clip(2.0 * err, -PHI_MAX, PHI_MAX)
+        front = obs[:, SCAN][:, self.front].min(axis=1) * LIDAR_RANGE
+        brake = np.clip((front - self.stop) / (self.slow - self.stop), 0.0, 1.0)
+        v = V_MAX * np.clip(1.0 - np.abs(err) / 1.2, 0.0, 1.0) * brake
+        v = np.minimum(v, 0.95 * speed_limit)
+        return command_to_action(v, phi)
+
+
+def expert_rollouts(scenario: Scenario | str, episodes: int, num_envs: int = 16,
+                    seed: int = 0) -> list[EpisodeMetrics]:
+    """Run the expert for ``episodes`` episodes in a VectorFactoryNav; returns EpisodeMetrics."""
+    from sesn.env import VectorFactoryNav
+
+    venv = VectorFactoryNav(num_envs, scenario, seed=seed, record_trajectory=False)
+    scn = venv.scenario
+    driver = ExpertDriver(GridPlanner(scn, scn.goal), scn.goal)
+    obs = venv.reset()
+    done: list[EpisodeMetrics] = []
+    while len(done) < episodes:
+        acts = driver.act(venv.world.pose, obs, venv.world.speed_limit)
+        obs, _, _, _, info = venv.step(acts)
+        done.extend(e for e in info["episodes"] if e is not None)
+    return done[:episodes]
