@@ -31,6 +31,7 @@ person; checked first) or arrival (goal within GOAL_RADIUS of the robot centre);
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -299,6 +300,19 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
         self._done = False
         obs = core.first_observation(np.array([0]))[0]
         return obs, {"outcome": "running", "preference": pref.copy()}
+
+    def set_goal(self, goal: tuple[float, float] | np.ndarray) -> np.ndarray:
+        """Change the goal of the running episode (robot and people stay where they are).
+
+        r_g of the next step differences against the distance to the new goal; returns the
+        goal as an array. Raises ValueError for a goal outside the map.
+        """
+        core = self._core
+        g = core.check_goal(goal)
+        core.goal[0] = g
+        pose = core.world.pose[0]
+        core.dist[0] = math.hypot(g[0] - pose[0], g[1] - pose[1])
+        return g.copy()
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self._done:

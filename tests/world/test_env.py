@@ -249,3 +249,16 @@ def test_render_command_writes_a_png(tmp_path: Path) -> None:
     assert main(["render", "difficult", "--out", str(out), "--trajectory", str(traj)]) == 0
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 20_000
     assert main(["render", "no-such-map", "--out", str(out)]) == 2
+
+
+def test_set_goal_mid_episode() -> None:
+    env = FactoryNavEnv("empty")
+    env.reset(seed=0)
+    env.step(command_to_action(0.0, 0.0))
+    x, y, _ = env.world.pose[0]
+    env.set_goal((x + 0.3, y))  # right next to the robot
+    obs, _, term, _, info = env.step(command_to_action(0.0, 0.0))
+    assert term and info["outcome"] == "success"
+    assert info["episode"].goal == pytest.approx((x + 0.3, y))
+    with pytest.raises(ValueError, match="outside the map"):
+        env.set_goal((-5.0, 0.0))
