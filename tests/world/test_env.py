@@ -36,7 +36,7 @@ def _toward_goal(obs: np.ndarray, speed: float = 1.0) -> np.ndarray:
 
 
 def test_check_env_passes_unwrapped() -> None:
-    check_env(FactoryNavEnv("difficult"), skip_render_check=True)
+    check_env(FactoryNavEnv("difficult"))
 
 
 def test_gymnasium_make_and_spaces() -> None:

@@ -188,6 +188,33 @@ def component_split(scenario: str, n: int, steps: int = 300) -> dict[str, float]
     return {"people_s": people_s, "lidar_s": lidar_s}
 
 
+_MEMORY_PROBE = """
+import sys, numpy as np
+from sesn.commands.bench import _rss_mb, _wander
+from sesn.env import VectorFactoryNav
+import sesn.world.kernels, sesn.world.stepper
+before = _rss_mb()
+venv = VectorFactoryNav(int(sys.argv[2]), sys.argv[1], seed=3)
+venv.reset()
+acts = np.zeros((venv.num_envs, 2), np.float32)
+rng = np.random.default_rng(0)
+for _ in range(200):
+    acts = _wander(rng, venv.num_envs, acts)
+    venv.step(acts)
+print(before, _rss_mb())
+"""
+
+
+def _memory_of_worlds(scenario: str, n: int) -> tuple[float, float]:
+    """RSS (MiB) of a fresh interpreter after the imports, and after stepping n worlds."""
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-c", _MEMORY_PROBE, scenario, str(n)], check=True,
+                         capture_output=True, text=True).stdout.split()
+    return float(out[0]), float(out[1])
+
+
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("target", choices=["sim"], help="what to benchmark")
     parser.add_argument("--scenario", default="difficult", help="scenario name or file")
@@ -247,20 +274,9 @@ def run(args: argparse.Namespace) -> int:
             print(f"{name:<36} {t * 1e6:>8.2f} us {100 * t / per_step:>6.1f} %")
 
     if 64 in args.worlds:
-        from sesn.env import VectorFactoryNav
-
-        gc.collect()
-        before = _rss_mb()
-        venv = VectorFactoryNav(64, args.scenario, seed=3)
-        venv.reset()
-        acts = np.zeros((64, 2), np.float32)
-        rng = np.random.default_rng(0)
-        for _ in range(200):
-            acts = _wander(rng, 64, acts)
-            venv.step(acts)
-        after = _rss_mb()
-        print(f"\n== memory: process RSS {after:.0f} MiB with 64 worlds "
-              f"(+{after - before:.1f} MiB for the 64-world env)")
+        before, after = _memory_of_worlds(args.scenario, 64)
+        print(f"\n== memory (fresh process): {before:.0f} MiB RSS after imports, {after:.0f} MiB "
+              f"with 64 worlds stepped 200 times (+{after - before:.1f} MiB)")
 
     if args.expert_episodes > 0:
         from sesn.metrics import aggregate
