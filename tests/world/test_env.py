@@ -262,3 +262,14 @@ def test_set_goal_mid_episode() -> None:
     assert info["episode"].goal == pytest.approx((x + 0.3, y))
     with pytest.raises(ValueError, match="outside the map"):
         env.set_goal((-5.0, 0.0))
+
+
+def test_bench_command_runs(capsys: pytest.CaptureFixture[str]) -> None:
+    from sesn.cli import main
+
+    code = main(["bench", "sim", "--scenario", "simple", "--worlds", "1", "2", "--steps", "20",
+                 "--lidar-seconds", "0.02", "--expert-episodes", "2"])
+    out = capsys.readouterr().out
+    assert code == 0
+    for heading in ("env-steps per second", "LiDAR scans per second", "reference driver"):
+        assert heading in out

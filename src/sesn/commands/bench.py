@@ -221,6 +221,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--steps", type=int, default=1000, help="batch steps per measurement")
     parser.add_argument("--worlds", type=int, nargs="+", default=[1, 16, 64],
                         help="batch sizes to measure")
+    parser.add_argument("--lidar-seconds", type=float, default=1.0,
+                        help="seconds per LiDAR measurement")
     parser.add_argument("--expert-episodes", type=int, default=100,
                         help="episodes of the scripted reference driver per test map (0: skip)")
 
@@ -248,7 +250,7 @@ def run(args: argparse.Namespace) -> int:
           f"(FCL query every step, no distance gate)")
 
     print("\n== LiDAR scans per second (180 beams, 3.5 m, random free poses, people placed)")
-    lid = bench_lidar(args.scenario)
+    lid = bench_lidar(args.scenario, args.lidar_seconds)
     print(f"compiled kernel, one call per scan     : {lid['compiled']:>12,.0f}")
     print(f"compiled kernel, batch of 64 (serial)  : {lid['compiled_batch64']:>12,.0f}")
     print(f"compiled kernel, batch of 64 (parallel): {lid['compiled_batch64_parallel']:>12,.0f}")
