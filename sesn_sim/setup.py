@@ -21,5 +21,8 @@ setup(
     maintainer_email="dev@sesn.invalid",
     description="ROS 2 simulator node over the sesn core world.",
     license="Apache-2.0",
-    entry_points={"console_scripts": [f"sim_node = {PACKAGE}.sim_node:main"]},
+    entry_points={"console_scripts": [
+        f"sim_node = {PACKAGE}.sim_node:main",
+        f"recorder_node = {PACKAGE}.recorder_node:main",
+    ]},
 )

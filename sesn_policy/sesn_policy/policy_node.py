@@ -91,7 +91,9 @@ class PolicyNode(Node):
 
         self.cmd_pub = self.create_publisher(Twist, "/cmd_vel", STREAM)
         self.create_subscription(Preference, "/preference", self._on_preference, LATCHED)
+        # volatile for RViz-style publishers, transient-local for the goal the sim latches
         self.create_subscription(PoseStamped, "/goal_pose", self._on_goal, STREAM)
+        self.create_subscription(PoseStamped, "/goal_pose", self._on_goal, LATCHED)
         self.create_subscription(EpisodeOutcome, "/episode", self._on_episode, STREAM)
         self.create_subscription(Odometry, "/odom", self._on_odom, STREAM)
         self.create_subscription(LaserScan, "/scan", self._on_scan, STREAM)

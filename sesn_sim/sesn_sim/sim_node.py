@@ -79,7 +79,8 @@ class SimNode(Node):
         self.odom_pub = self.create_publisher(Odometry, "/odom", STREAM)
         self.clock_pub = self.create_publisher(ClockMsg, "/clock", STREAM)
         self.episode_pub = self.create_publisher(EpisodeOutcome, "/episode", EPISODES)
-        self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", STREAM)
+        # latched, so a policy node that starts late still learns the goal in force
+        self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", LATCHED)
         self.markers_pub = self.create_publisher(MarkerArray, "/world_markers", STREAM)
         self.static_pub = self.create_publisher(MarkerArray, "/world_markers/static", LATCHED)
         self.create_subscription(Preference, "/preference", self._on_preference, LATCHED)
@@ -168,9 +169,10 @@ class SimNode(Node):
         if every and (len(s.path) - 1) % every == 0:
             self.markers_pub.publish(conv.dynamic_markers(s.people, s.goal, s.path, stamp))
 
-    def _end_episode(self, metrics, episode: int | None = None) -> None:
+    def _end_episode(self, metrics, episode: int | None = None, stamp=None) -> None:
         index = self.session.episode if episode is None else episode
-        self.episode_pub.publish(conv.outcome_msg(metrics, index, self.stamp))
+        self.episode_pub.publish(conv.outcome_msg(metrics, index,
+                                                  self.stamp if stamp is None else stamp))
         self.get_logger().info(
             f"episode {index} {metrics.outcome}: {metrics.steps} steps, "
             f"{metrics.path_length:.2f} m, goal ({metrics.goal[0]:.2f}, {metrics.goal[1]:.2f})")
@@ -260,6 +262,8 @@ class SimNode(Node):
         except ValueError as exc:
             self.get_logger().error(f"rejected /goal_pose: {exc}; goal stays {s.goal}")
             return
+        if math.dist(goal, s.goal) > 1e-9:
+            self.goal_pub.publish(conv.goal_msg(goal, self.stamp))  # keep the latched one current
         if self.holding:
             if math.dist(goal, s.goal) > 1e-9:
                 s.set_goal(goal)
@@ -296,7 +300,7 @@ class SimNode(Node):
             start = (request.start.position.x, request.start.position.y, yaw)
         goal = (request.goal.x, request.goal.y) if request.use_goal else None
         running = s.running and not self.holding and len(s.path) > 1
-        previous = (s.episode, s.current_metrics("aborted")) if running else None
+        previous = (s.episode, s.current_metrics("aborted"), self.stamp) if running else None
         try:
             self._start_episode(request.scenario or None, request.seed, start, goal)
         except Exception as exc:  # bad scenario, start or goal: nothing has changed
@@ -304,7 +308,7 @@ class SimNode(Node):
             self.get_logger().error(response.message)
             return response
         if previous is not None:
-            self._end_episode(previous[1], previous[0])
+            self._end_episode(previous[1], previous[0], previous[2])  # stamped at its last step
         if request.scenario:
             self.static_pub.publish(conv.static_markers(s.scenario, self.stamp))
         self.holding = False

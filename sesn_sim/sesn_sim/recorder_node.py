@@ -1,0 +1,114 @@
+"""recorder_node: writes ROS topics to a rosbag2 bag (MCAP) with ``rosbags`` (no rosbag2 here).
+
+Subscriptions are raw (``raw=True``): the CDR bytes are written as received, stamped with their
+arrival time. Topics not in DEFAULT_TYPES get their type from the graph once they appear.
+The bag is closed (metadata.yaml written) on Ctrl-C, SIGTERM or node shutdown.
+Parameters: ``out`` (bag directory, must not exist), ``topics`` (list), ``storage`` (mcap|sqlite3).
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+import time
+
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from sesn.ros_bag import TRANSIENT_LOCAL_TOPICS, BagWriter
+
+DEFAULT_TYPES = {
+    "/scan": "sensor_msgs/msg/LaserScan",
+    "/odom": "nav_msgs/msg/Odometry",
+    "/cmd_vel": "geometry_msgs/msg/Twist",
+    "/goal_pose": "geometry_msgs/msg/PoseStamped",
+    "/preference": "sesn_msgs/msg/Preference",
+    "/episode": "sesn_msgs/msg/EpisodeOutcome",
+    "/clock": "rosgraph_msgs/msg/Clock",
+    "/world_markers": "visualization_msgs/msg/MarkerArray",
+    "/world_markers/static": "visualization_msgs/msg/MarkerArray",
+}
+DEFAULT_TOPICS = ["/scan", "/odom", "/cmd_vel", "/goal_pose", "/preference", "/episode",
+                  "/clock", "/world_markers/static"]
+
+
+def message_class(msgtype: str):
+    """The Python class of 'pkg/msg/Name'."""
+    pkg, kind, name = msgtype.split("/")
+    return getattr(importlib.import_module(f"{pkg}.{kind}"), name)
+
+
+class RecorderNode(Node):
+    def __init__(self, **kwargs) -> None:
+        super().__init__("recorder_node", **kwargs)
+        self.declare_parameter("out", "")
+        self.declare_parameter("topics", DEFAULT_TOPICS)
+        self.declare_parameter("storage", "mcap")
+        out = self.get_parameter("out").value
+        if not out:
+            raise ValueError("recorder_node: parameter 'out' (bag directory) is required")
+        topics = [t if t.startswith("/") else f"/{t}" for t in self.get_parameter("topics").value]
+        known = {t: DEFAULT_TYPES[t] for t in topics if t in DEFAULT_TYPES}
+        self.pending = [t for t in topics if t not in known]
+        self.writer = BagWriter(out, known, storage=self.get_parameter("storage").value)
+        for topic, msgtype in known.items():
+            self._subscribe(topic, msgtype, add=False)
+        if self.pending:
+            self.discovery = self.create_timer(0.5, self._discover)
+        self.get_logger().info(f"recording {topics} to {out}")
+
+    def _subscribe(self, topic: str, msgtype: str, add: bool = True) -> None:
+        latched = topic in TRANSIENT_LOCAL_TOPICS
+        qos = QoSProfile(depth=1 if latched else 100, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL if latched
+                         else DurabilityPolicy.VOLATILE)
+        if add:
+            self.writer.add_topic(topic, msgtype)
+        self.create_subscription(message_class(msgtype), topic,
+                                 lambda data, t=topic: self._write(t, data), qos, raw=True)
+
+    def _discover(self) -> None:
+        types = dict(self.get_topic_names_and_types())
+        for topic in list(self.pending):
+            if topic in types and types[topic]:
+                self.pending.remove(topic)
+                try:
+                    self._subscribe(topic, types[topic][0])
+                except Exception as exc:
+                    self.get_logger().error(f"cannot record {topic}: {exc}")
+        if not self.pending:
+            self.discovery.cancel()
+
+    def _write(self, topic: str, data: bytes) -> None:
+        if not self.writer.closed:
+            self.writer.write(topic, time.time_ns(), data)
+
+    def close(self) -> None:
+        if not self.writer.closed:
+            self.writer.close()
+            counts = ", ".join(f"{t} {n}" for t, n in self.writer.counts.items())
+            # the context may already be shut down (Ctrl-C): print, do not log to /rosout
+            unseen = f"; never seen: {', '.join(self.pending)}" if self.pending else ""
+            print(f"[recorder_node] bag {self.writer.path} closed: {counts}{unseen}",
+                  file=sys.stderr, flush=True)
+
+
+def main(args: list[str] | None = None) -> None:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = RecorderNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.close()
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,282 @@
+"""``sesn up``: start the sim, policy and curriculum nodes (and a recorder) as separate processes.
+
+    sesn up --scenario difficult --preference 0.2,0.7,0.1 --record out/run1
+
+This is the launch file that ROS 2 wheels cannot give us: each node runs from its installed
+entry script (``<prefix>/lib/<package>/<node>``, what ``ros2 run <package> <node>`` runs) with
+its installed params YAML (``<prefix>/share/<package>/config/<node>.yaml``) and ``-p``
+overrides; the output of each is prefixed with its name. Ctrl-C (or SIGTERM) is forwarded as
+SIGINT to every node, publishers first and the recorder last, so the bag is closed; a node that
+does not stop in time gets SIGTERM, then SIGKILL. Children also get SIGTERM if this process dies
+(PR_SET_PDEATHSIG), so no orphan is left behind. Exit status: 0 after a clean Ctrl-C, 1 when a
+node died on its own or had to be killed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import ctypes
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO, Any
+
+NODES: dict[str, tuple[str, str]] = {
+    "sim": ("sesn_sim", "sim_node"),
+    "policy": ("sesn_policy", "policy_node"),
+    "curriculum": ("sesn_curriculum", "curriculum_node"),
+    "recorder": ("sesn_sim", "recorder_node"),
+}
+"""Short name -> (ROS package, executable)."""
+STOP_ORDER = ("policy", "curriculum", "sim", "recorder")
+"""Publishers first, the recorder last (it must see everything and close the bag)."""
+
+
+def prefixes() -> list[Path]:
+    """Install prefixes to search: AMENT_PREFIX_PATH, then this interpreter's prefix (the venv)."""
+    found = [Path(p) for p in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep) if p]
+    if Path(sys.prefix) not in found:
+        found.append(Path(sys.prefix))
+    return found
+
+
+def entry_script(package: str, executable: str) -> Path:
+    """The installed entry script of a node, as ``ros2 run`` finds it."""
+    for prefix in prefixes():
+        path = prefix / "lib" / package / executable
+        if path.is_file() and os.access(path, os.X_OK):
+            return path
+    raise FileNotFoundError(f"no executable {package}/{executable} under lib/ of "
+                            f"{[str(p) for p in prefixes()]}: run `make setup`")
+
+
+def params_file(package: str, executable: str) -> Path | None:
+    for prefix in prefixes():
+        path = prefix / "share" / package / "config" / f"{executable}.yaml"
+        if path.is_file():
+            return path
+    return None
+
+
+def ros_value(value: Any) -> str:
+    """A parameter value as `-p name:=value` text (YAML)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (list, tuple)):
+        return "[" + ",".join(ros_value(v) for v in value) + "]"
+    if isinstance(value, str):
+        return f"'{value}'" if value == "" or value[0] in "[{" else value
+    return repr(value)
+
+
+def node_command(name: str, params: dict[str, Any]) -> list[str]:
+    package, executable = NODES[name]
+    cmd = [str(entry_script(package, executable)), "--ros-args"]
+    base = params_file(package, executable)
+    if base is not None:
+        cmd += ["--params-file", str(base)]
+    for key, value in params.items():
+        cmd += ["-p", f"{key}:={ros_value(value)}"]
+    return cmd
+
+
+def _die_with_parent() -> None:  # runs in the child between fork and exec
+    with contextlib.suppress(OSError):
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+
+
+@dataclass
+class Child:
+    name: str
+    cmd: list[str]
+    proc: subprocess.Popen
+    log: IO[str] | None = None
+    stopping: bool = False
+    thread: threading.Thread | None = None
+
+
+@dataclass
+class Stack:
+    """Node processes started from their entry scripts, with prefixed output."""
+
+    log_dir: Path | None = None
+    echo: bool = True
+    children: list[Child] = field(default_factory=list)
+    _print_lock: threading.Lock = field(default_factory=threading.Lock)
+
+    def start(self, name: str, params: dict[str, Any], env: dict[str, str] | None = None) -> Child:
+        cmd = node_command(name, params)
+        child_env = dict(os.environ if env is None else env)
+        child_env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+        child_env["PYTHONUNBUFFERED"] = "1"
+        child_env["RCUTILS_LOGGING_BUFFERED_STREAM"] = "1"
+        child_env.setdefault("RCUTILS_COLORIZED_OUTPUT", "0")
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                bufsize=1, env=child_env, start_new_session=True,
+                                preexec_fn=_die_with_parent)
+        log = None
+        if self.log_dir is not None:
+            self.log_dir.mkdir(parents=True, exist_ok=True)
+            log = open(self.log_dir / f"{name}.log", "w")  # noqa: SIM115 (closed in stop)
+        child = Child(name, cmd, proc, log)
+        child.thread = threading.Thread(target=self._pump, args=(child,), daemon=True)
+        child.thread.start()
+        self.children.append(child)
+        return child
+
+    def _pump(self, child: Child) -> None:
+        assert child.proc.stdout is not None
+        width = max(len(n) for n in NODES)
+        for line in child.proc.stdout:
+            if child.log is not None:
+                child.log.write(line)
+            if self.echo:
+                with self._print_lock:
+                    sys.stdout.write(f"[{child.name:<{width}}] {line}")
+                    sys.stdout.flush()
+
+    def died(self) -> list[Child]:
+        """Children that exited without being asked to."""
+        return [c for c in self.children if c.proc.poll() is not None and not c.stopping]
+
+    def wait_any(self, poll: float = 0.2) -> list[Child]:
+        """Block until a child exits on its own (returns those)."""
+        while True:
+            dead = self.died()
+            if dead:
+                return dead
+            time.sleep(poll)
+
+    def stop(self, timeout: float = 10.0) -> dict[str, int]:
+        """SIGINT every node (STOP_ORDER), escalate to SIGTERM/SIGKILL; name -> return code."""
+        order = sorted(self.children, key=lambda c: STOP_ORDER.index(c.name)
+                       if c.name in STOP_ORDER else -1)
+        codes: dict[str, int] = {}
+        for child in order:
+            child.stopping = True
+            if child.proc.poll() is None:
+                child.proc.send_signal(signal.SIGINT)
+                try:
+                    child.proc.wait(timeout)
+                except subprocess.TimeoutExpired:
+                    self._say(f"{child.name} did not stop after SIGINT: SIGTERM")
+                    child.proc.terminate()
+                    try:
+                        child.proc.wait(3.0)
+                    except subprocess.TimeoutExpired:
+                        self._say(f"{child.name} did not stop after SIGTERM: SIGKILL")
+                        child.proc.kill()
+                        child.proc.wait()
+            codes[child.name] = child.proc.returncode
+        for child in self.children:
+            if child.thread is not None:
+                child.thread.join(2.0)
+            if child.log is not None:
+                child.log.close()
+        return codes
+
+    def _say(self, text: str) -> None:
+        with self._print_lock:
+            print(f"sesn: {text}", flush=True)
+
+
+def parse_preference(text: str) -> list[float]:
+    from sesn.preferences import validate_preference
+
+    try:
+        values = [float(x) for x in text.split(",")]
+    except ValueError as exc:
+        raise ValueError(f"preference '{text}' is not three comma-separated numbers") from exc
+    return [float(x) for x in validate_preference(values)]
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--scenario", default="difficult",
+                        help="shipped scenario name or YAML path (default: difficult)")
+    parser.add_argument("--preference", default=None, metavar="S,E,M",
+                        help="initial preference w (until /preference says otherwise)")
+    parser.add_argument("--record", default=None, metavar="BAG",
+                        help="also record the default topics to this new bag directory")
+    parser.add_argument("--checkpoint", default="", help="policy checkpoint (default: shipped)")
+    parser.add_argument("--mode", choices=("rate", "lockstep"), default="rate",
+                        help="sim timing: rate (wall clock, default) or lockstep")
+    parser.add_argument("--real-time-factor", type=float, default=1.0,
+                        help="rate mode: run the world this many times faster than real time")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the sim's episodes")
+    parser.add_argument("--wait-for-goal", action="store_true",
+                        help="hold each episode until a goal arrives on /goal_pose")
+    parser.add_argument("--no-curriculum", action="store_true",
+                        help="do not start the curriculum node")
+
+
+def stack_params(args: argparse.Namespace) -> dict[str, dict[str, Any]]:
+    sim: dict[str, Any] = {"scenario": args.scenario, "mode": args.mode,
+                           "real_time_factor": float(args.real_time_factor), "seed": args.seed,
+                           "wait_for_goal": bool(args.wait_for_goal)}
+    policy: dict[str, Any] = {"checkpoint": args.checkpoint, "use_sim_time": True,
+                              "scenario": args.scenario}
+    if args.preference:
+        w = parse_preference(args.preference)
+        sim["preference"] = w
+        policy["preference"] = w
+    return {"sim": sim, "policy": policy}
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        params = stack_params(args)
+        if args.record and Path(args.record).exists():
+            raise ValueError(f"--record {args.record}: already exists")
+        for name in ("sim", "policy", "recorder"):
+            entry_script(*NODES[name])
+    except (ValueError, FileNotFoundError) as exc:
+        print(f"sesn up: {exc}", file=sys.stderr)
+        return 2
+    stack = Stack()
+    interrupted = threading.Event()
+
+    def on_term(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, on_term)
+    dead: Sequence[Child] = []
+    try:
+        if args.record:
+            stack.start("recorder", {"out": str(Path(args.record).resolve())})
+        stack.start("sim", params["sim"])
+        stack.start("policy", params["policy"])
+        if not args.no_curriculum:
+            try:
+                entry_script(*NODES["curriculum"])
+                stack.start("curriculum", {"scenario": args.scenario,
+                                           "checkpoint": args.checkpoint})
+            except FileNotFoundError as exc:
+                stack._say(f"curriculum node not started: {exc}")
+        stack._say("nodes started; Ctrl-C stops them")
+        dead = stack.wait_any()
+        for child in dead:
+            stack._say(f"{child.name} exited with status {child.proc.returncode}")
+    except KeyboardInterrupt:
+        interrupted.set()
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        codes = stack.stop()
+    stack._say("stopped: " + ", ".join(f"{n} {c}" for n, c in codes.items()))
+    if args.record:
+        from sesn.ros_bag import BagError, bag_summary
+
+        try:
+            summary = bag_summary(args.record)
+            stack._say(f"bag {args.record}: {summary['messages']} messages")
+        except BagError as exc:
+            stack._say(str(exc))
+            return 1
+    bad = [n for n, c in codes.items() if c != 0]
+    return 1 if dead or bad else 0

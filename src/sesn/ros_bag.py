@@ -1,0 +1,276 @@
+"""rosbag2 bags without ROS: writing raw CDR messages and reading episodes back (``rosbags``).
+
+A bag written here is a standard rosbag2 directory (``metadata.yaml`` plus one ``.mcap`` file by
+default, or ``.db3`` with ``storage="sqlite3"``) with the message definitions embedded, the
+custom ``sesn_msgs`` types included, so ``ros2 bag info`` / Foxglove / rosbags read it as is.
+
+    writer = BagWriter(path, {"/odom": "nav_msgs/msg/Odometry", ...})
+    writer.write("/odom", t_ns, cdr_bytes)      # from an rclpy subscription created raw=True
+    writer.close()
+
+    metrics_from_bag(path)  -> the ``sesn.metrics.aggregate`` dict of the episodes in the bag
+    episodes_from_bag(path) -> list[EpisodeMetrics] (each with its /odom trajectory)
+
+Time stamps: the bag time of a message is its arrival time at the recorder (wall clock, ns),
+as ``ros2 bag record`` does; episodes are cut from the /odom stream by /episode messages in
+arrival order. This module never imports rclpy.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sesn.metrics import EpisodeMetrics, aggregate
+
+STATUS_NAMES = {0: "success", 1: "collision", 2: "timeout", 3: "aborted"}
+"""sesn_msgs/msg/EpisodeOutcome status constants."""
+CUSTOM_TYPES = ("sesn_msgs/msg/Preference", "sesn_msgs/msg/EpisodeOutcome")
+TRANSIENT_LOCAL_TOPICS = ("/preference", "/world_markers/static")
+
+
+class BagError(RuntimeError):
+    """A bag that cannot be written or read; the message names the path and the problem."""
+
+
+# -- types -----------------------------------------------------------------------------------------
+def msg_definition_dirs() -> list[Path]:
+    """Where the sesn_msgs .msg files are: the ament prefixes, the venv, then the source tree."""
+    prefixes = [p for p in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep) if p]
+    prefixes.append(sys.prefix)
+    dirs = [Path(p) / "share" / "sesn_msgs" / "msg" for p in prefixes]
+    dirs.append(Path(__file__).resolve().parents[2] / "sesn_msgs" / "msg")
+    return [d for d in dirs if d.is_dir()]
+
+
+def typestore():
+    """A ROS 2 Jazzy typestore with the sesn_msgs types registered from their .msg text."""
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+    store = get_typestore(Stores.ROS2_JAZZY)
+    dirs = msg_definition_dirs()
+    if not dirs:
+        raise BagError("cannot find the sesn_msgs .msg files (share/sesn_msgs/msg)")
+    types: dict[str, Any] = {}
+    for name in CUSTOM_TYPES:
+        path = dirs[0] / f"{name.rsplit('/', 1)[1]}.msg"
+        types.update(get_types_from_msg(path.read_text(), name))
+    store.register(types)
+    return store
+
+
+def _qos(transient_local: bool):
+    from rosbags.interfaces import (
+        Qos,
+        QosDurability,
+        QosHistory,
+        QosLiveliness,
+        QosReliability,
+        QosTime,
+    )
+
+    infinite = QosTime(sec=9223372036, nsec=854775807)
+    return Qos(QosHistory.KEEP_LAST, 1 if transient_local else 10, QosReliability.RELIABLE,
+               QosDurability.TRANSIENT_LOCAL if transient_local else QosDurability.VOLATILE,
+               infinite, infinite, QosLiveliness.AUTOMATIC, infinite, False)
+
+
+# -- writing ---------------------------------------------------------------------------------------
+class BagWriter:
+    """A rosbag2 bag (version 9) open for writing raw CDR messages of the given topics."""
+
+    def __init__(self, path: str | Path, topics: Mapping[str, str], storage: str = "mcap") -> None:
+        from rosbags.rosbag2 import StoragePlugin, Writer
+
+        self.path = Path(path)
+        if self.path.exists():
+            raise BagError(f"{self.path}: already exists; choose a new bag directory")
+        plugins = {"mcap": StoragePlugin.MCAP, "sqlite3": StoragePlugin.SQLITE3}
+        if storage not in plugins:
+            raise BagError(f"storage must be one of {sorted(plugins)}, got '{storage}'")
+        self.store = typestore()
+        unknown = [t for t in topics.values() if t not in self.store.fielddefs]
+        if unknown:
+            raise BagError(f"unknown message types {unknown}")
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._writer = Writer(self.path, version=9, storage_plugin=plugins[storage])
+        self._writer.open()
+        self._connections = {
+            topic: self._writer.add_connection(
+                topic, msgtype, typestore=self.store,
+                offered_qos_profiles=[_qos(topic in TRANSIENT_LOCAL_TOPICS)])
+            for topic, msgtype in topics.items()
+        }
+        self.counts = dict.fromkeys(topics, 0)
+        self.closed = False
+
+    def add_topic(self, topic: str, msgtype: str) -> None:
+        """Add a connection while the bag is open (a topic whose type became known late)."""
+        if msgtype not in self.store.fielddefs:
+            raise BagError(f"unknown message type {msgtype}")
+        self._connections[topic] = self._writer.add_connection(
+            topic, msgtype, typestore=self.store,
+            offered_qos_profiles=[_qos(topic in TRANSIENT_LOCAL_TOPICS)])
+        self.counts[topic] = 0
+
+    def write(self, topic: str, t_ns: int, data: bytes | memoryview) -> None:
+        """Append one serialised message (CDR bytes as received) at bag time ``t_ns``."""
+        self._writer.write(self._connections[topic], int(t_ns), data)
+        self.counts[topic] += 1
+
+    def close(self) -> None:
+        """Finish the storage file and write metadata.yaml (idempotent)."""
+        if not self.closed:
+            self.closed = True
+            self._writer.close()
+
+    def __enter__(self) -> BagWriter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+# -- reading ---------------------------------------------------------------------------------------
+def read_messages(path: str | Path, topics: Sequence[str] | None = None
+                  ) -> Iterator[tuple[str, int, Any]]:
+    """(topic, bag time ns, decoded message) in bag-time order; BagError if unreadable."""
+    from rosbags.rosbag2 import Reader
+
+    path = Path(path)
+    if not (path / "metadata.yaml").is_file():
+        raise BagError(f"{path}: not a rosbag2 bag (no metadata.yaml)")
+    store = typestore()
+    try:
+        with Reader(path) as reader:
+            conns = [c for c in reader.connections if topics is None or c.topic in topics]
+            for conn, t, raw in reader.messages(connections=conns):
+                yield conn.topic, t, store.deserialize_cdr(raw, conn.msgtype)
+    except BagError:
+        raise
+    except Exception as exc:  # rosbags raises several types for broken files
+        raise BagError(f"{path}: cannot read the bag ({type(exc).__name__}: {exc})") from exc
+
+
+def bag_summary(path: str | Path) -> dict[str, Any]:
+    """Topics with type and message count, duration (s) and storage of a bag."""
+    import yaml
+    from rosbags.rosbag2 import Reader
+
+    try:
+        with Reader(Path(path)) as reader:
+            meta = yaml.safe_load((Path(path) / "metadata.yaml").read_text())
+            return {
+                "topics": {c.topic: {"type": c.msgtype, "count": c.msgcount}
+                           for c in reader.connections},
+                "duration_s": reader.duration / 1e9,
+                "messages": reader.message_count,
+                "storage": meta["rosbag2_bagfile_information"]["storage_identifier"],
+            }
+    except Exception as exc:
+        raise BagError(f"{path}: cannot read the bag ({type(exc).__name__}: {exc})") from exc
+
+
+@dataclass
+class BagEpisode:
+    """One episode as recorded: its outcome message values and the /odom track."""
+
+    metrics: EpisodeMetrics
+    episode: int
+    trajectory: np.ndarray
+    """(K, 2) robot positions from /odom during the episode (final pose included)."""
+    preferences: np.ndarray
+    """(K, 3) the preference in force (last /preference recorded) at each position."""
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+def _outcome_metrics(msg: Any) -> EpisodeMetrics:
+    pref = msg.preference
+    return EpisodeMetrics(
+        outcome=STATUS_NAMES.get(int(msg.status), f"status {msg.status}"),
+        steps=int(msg.steps), time=float(msg.time), path_length=float(msg.path_length),
+        avg_curvature=float(msg.average_curvature),
+        vector_return=np.asarray(msg.vector_return, dtype=np.float64).copy(),
+        goal=(float(msg.goal.x), float(msg.goal.y)),
+        preference=np.array([pref.safety, pref.efficiency, pref.smoothness], dtype=np.float64),
+        scenario=str(msg.scenario), seed=None if int(msg.seed) < 0 else int(msg.seed))
+
+
+def _stamp_ns(header: Any) -> int:
+    return int(header.stamp.sec) * 1_000_000_000 + int(header.stamp.nanosec)
+
+
+def recorded_episodes(path: str | Path, include_aborted: bool = False) -> list[BagEpisode]:
+    """The episodes of a bag, each with its /odom track.
+
+    The sim stamps /odom and /episode with sim time: an episode's track is the odometry
+    stamped after the previous /episode and up to its own (the final pose shares the stamp of
+    the /episode message). The preference at each pose is the last /preference recorded
+    before it (by bag time).
+    """
+    outcomes: list[tuple[int, Any]] = []
+    odom: dict[int, tuple[int, float, float]] = {}  # stamp -> (bag time, x, y)
+    prefs: list[tuple[int, np.ndarray]] = []
+    for topic, t, msg in read_messages(path, ("/odom", "/episode", "/preference")):
+        if topic == "/preference":
+            prefs.append((t, np.array([msg.safety, msg.efficiency, msg.smoothness],
+                                      dtype=np.float64)))
+        elif topic == "/odom":
+            p = msg.pose.pose.position
+            odom.setdefault(_stamp_ns(msg.header), (t, float(p.x), float(p.y)))
+        else:
+            outcomes.append((_stamp_ns(msg.header), msg))
+    outcomes.sort(key=lambda x: x[0])
+    stamps = np.array(sorted(odom), dtype=np.int64)
+    pref_times = np.array([t for t, _ in prefs], dtype=np.int64)
+    episodes: list[BagEpisode] = []
+    previous_end = -1
+    for end, msg in outcomes:
+        sel = stamps[(stamps > previous_end) & (stamps <= end)]
+        previous_end = end
+        xy = np.array([odom[s][1:] for s in sel], dtype=np.float64).reshape(-1, 2)
+        w = np.full((len(sel), 3), np.nan)
+        for k, s in enumerate(sel):
+            i = int(np.searchsorted(pref_times, odom[s][0], side="right")) - 1
+            if i >= 0:
+                w[k] = prefs[i][1]
+        m = _outcome_metrics(msg)
+        m.trajectory = xy
+        if include_aborted or m.outcome != "aborted":
+            episodes.append(BagEpisode(m, int(msg.episode), xy, w))
+    return episodes
+
+
+def episodes_from_bag(path: str | Path) -> list[EpisodeMetrics]:
+    """EpisodeMetrics of every finished (not aborted) episode in the bag."""
+    return [e.metrics for e in recorded_episodes(path)]
+
+
+def metrics_from_bag(path: str | Path) -> dict[str, Any]:
+    """``sesn.metrics.aggregate`` over the bag's finished episodes, plus provenance keys.
+
+    Aborted episodes (reset from outside) are not part of the table; their count is returned
+    as ``aborted``. Raises BagError when the bag is unreadable or holds no finished episode.
+    """
+    all_eps = recorded_episodes(path, include_aborted=True)
+    done = [e.metrics for e in all_eps if e.metrics.outcome != "aborted"]
+    if not done:
+        raise BagError(f"{path}: the bag holds no finished episode on /episode")
+    result: dict[str, Any] = dict(aggregate(done))
+    result["n"] = int(result["n"])
+    result["aborted"] = len(all_eps) - len(done)
+    result["scenarios"] = sorted({m.scenario for m in done})
+    result["bag"] = str(path)
+    return result
+
+
+def path_length_from_odom(xy: np.ndarray) -> float:
+    """Length of a recorded track (m), for cross-checking /episode against /odom."""
+    pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
+    return float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
