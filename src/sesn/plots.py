@@ -1,4 +1,5 @@
-"""Pictures of scenarios: obstacles by kind, speed zones, people's routes, start, goal, paths."""
+"""Pictures: maps (obstacle kinds, zones, routes, start, goal, paths), episodes on a map,
+learning curves with confidence bands, success bars and Pareto fronts (PNG via Agg)."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ import numpy as np  # noqa: E402
 from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.patches import Circle, Polygon, Rectangle  # noqa: E402
 
+from sesn.metrics import EpisodeMetrics  # noqa: E402
 from sesn.world.geometry import box_corners  # noqa: E402
 from sesn.world.scenario import Scenario  # noqa: E402
 
@@ -94,6 +96,119 @@ def plot_map(scenario: Scenario, out: str | Path,
                           f"{len(scenario.people)} walking people")
     _legend(ax)
     fig.tight_layout()
+    return _save(fig, out)
+
+
+OUTCOME_COLOURS = {"success": "#2ca02c", "collision": "#d62728", "timeout": "#ff7f0e",
+                   "running": "#7f7f7f"}
+"""Line colour of a trajectory by episode outcome."""
+
+
+def plot_episodes(scenario: Scenario, episodes: Sequence[EpisodeMetrics], out: str | Path,
+                  title: str | None = None) -> Path:
+    """Draw episodes' trajectories on the map, coloured by outcome (x marks a failure's end)."""
+    x0, y0, x1, y1 = scenario.bounds
+    fig, ax = plt.subplots(figsize=(8.0 * (x1 - x0) / (y1 - y0) + 3.5, 8.0))
+    draw_scenario(ax, scenario)
+    for e in episodes:
+        if e.trajectory is None or len(e.trajectory) == 0:
+            continue
+        t = np.asarray(e.trajectory)
+        colour = OUTCOME_COLOURS.get(e.outcome, "#7f7f7f")
+        ax.plot(t[:, 0], t[:, 1], lw=1.0, alpha=0.7, color=colour, label=f"path ({e.outcome})")
+        if e.outcome != "success":
+            ax.plot(*t[-1], marker="x", ms=7, color=colour)
+    ax.set_title(title or f"{scenario.name}: {len(episodes)} episodes")
+    _legend(ax)
+    fig.tight_layout()
+    return _save(fig, out)
+
+
+def plot_learning_curves(curves: dict[str, tuple[np.ndarray, np.ndarray]], out: str | Path,
+                         ylabel: str = "success rate", xlabel: str = "env steps",
+                         title: str | None = None) -> Path:
+    """Mean and 95 % band (mean +- 1.96 standard errors over runs) of each method's curve.
+
+    ``curves`` maps a label to (x (T,), values (runs, T)); one run draws a plain line.
+    """
+    fig, ax = plt.subplots(figsize=(7.0, 4.5))
+    for label, (x, values) in curves.items():
+        v = np.atleast_2d(np.asarray(values, dtype=np.float64))
+        mean = v.mean(axis=0)
+        (line,) = ax.plot(x, mean, label=f"{label} (n={v.shape[0]})")
+        if v.shape[0] > 1:
+            half = 1.96 * v.std(axis=0, ddof=1) / np.sqrt(v.shape[0])
+            ax.fill_between(x, mean - half, mean + half, color=line.get_color(), alpha=0.2)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(frameon=False)
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    return _save(fig, out)
+
+
+def plot_success_bars(rates: dict[str, dict[str, float]], out: str | Path,
+                      title: str | None = None) -> Path:
+    """Grouped bars: rates[method][map] = success rate (fraction)."""
+    methods = list(rates)
+    maps = sorted({m for r in rates.values() for m in r})
+    width = 0.8 / max(1, len(methods))
+    fig, ax = plt.subplots(figsize=(1.6 + 1.5 * len(maps) * max(1, len(methods)) / 2, 4.0))
+    for k, method in enumerate(methods):
+        xs = np.arange(len(maps)) + (k - (len(methods) - 1) / 2) * width
+        ys = [100.0 * rates[method].get(m, np.nan) for m in maps]
+        bars = ax.bar(xs, ys, width, label=method)
+        ax.bar_label(bars, fmt="%.0f", fontsize=8)
+    ax.set_xticks(np.arange(len(maps)), maps)
+    ax.set_ylabel("success rate [%]")
+    ax.set_ylim(0, 110)
+    ax.legend(frameon=False, fontsize=8)
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    return _save(fig, out)
+
+
+def plot_pareto(points: np.ndarray, out: str | Path, labels: Sequence[str] = (),
+                axes: tuple[int, int] = (0, 1),
+                names: Sequence[str] = ("safety return", "efficiency return",
+                                        "smoothness return"),
+                title: str | None = None) -> Path:
+    """Scatter of vector returns (K, 3) on two objectives, non-dominated points joined."""
+    p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    a, b = axes
+    fig, ax = plt.subplots(figsize=(5.5, 4.5))
+    ax.scatter(p[:, a], p[:, b], s=18, color="#1f77b4", label="policies / preferences")
+    for k, text in enumerate(labels[: len(p)]):
+        ax.annotate(text, (p[k, a], p[k, b]), fontsize=7, xytext=(3, 3),
+                    textcoords="offset points")
+    front = pareto_front(p[:, [a, b]])
+    f = p[front][np.argsort(p[front, a])]
+    ax.plot(f[:, a], f[:, b], "-o", color="#d62728", ms=4, label="non-dominated")
+    ax.set_xlabel(names[a])
+    ax.set_ylabel(names[b])
+    ax.grid(alpha=0.3)
+    ax.legend(frameon=False, fontsize=8)
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    return _save(fig, out)
+
+
+def pareto_front(points: np.ndarray) -> np.ndarray:
+    """Indices of the non-dominated rows of points (K, M), all objectives maximised."""
+    p = np.asarray(points, dtype=np.float64)
+    keep = []
+    for i in range(len(p)):
+        dominated = np.any(np.all(p >= p[i], axis=1) & np.any(p > p[i], axis=1))
+        if not dominated:
+            keep.append(i)
+    return np.array(keep, dtype=np.int64)
+
+
+def _save(fig: plt.Figure, out: str | Path) -> Path:
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=110)
