@@ -188,7 +188,11 @@ class _NavBatch:
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
                                                  np.ndarray, list[str]]:
         """Step all worlds: (obs, vector rewards (N,3), terminated, truncated, outcomes)."""
-        a = np.asarray(actions, dtype=np.float64).reshape(self.n, 2)
+        a = np.asarray(actions, dtype=np.float64)
+        if a.size != 2 * self.n:
+            raise ValueError(f"actions must have shape ({self.n}, 2) (one [a_v, a_phi] per world),"
+                             f" got shape {a.shape}")
+        a = a.reshape(self.n, 2)
         if not np.isfinite(a).all():
             raise ValueError(f"actions must be finite, got {a.tolist()}")
         v, phi = action_to_command(a)

@@ -273,3 +273,16 @@ def test_bench_command_runs(capsys: pytest.CaptureFixture[str]) -> None:
     assert code == 0
     for heading in ("env-steps per second", "LiDAR scans per second", "reference driver"):
         assert heading in out
+
+
+def test_bad_actions_are_rejected_clearly() -> None:
+    env = FactoryNavEnv("empty")
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=r"shape \(1, 2\)"):
+        env.step(np.zeros(3, np.float32))
+    with pytest.raises(ValueError, match="finite"):
+        env.step(np.array([np.nan, 0.0], np.float32))
+    venv = VectorFactoryNav(3, "empty")
+    venv.reset()
+    with pytest.raises(ValueError, match=r"shape \(3, 2\)"):
+        venv.step(np.zeros((2, 2), np.float32))
