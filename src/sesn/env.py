@@ -321,7 +321,7 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self._done:
             raise RuntimeError("step() called on a finished episode; call reset() first")
-        obs, r, term, trunc, outcomes = self._core.step(np.asarray(action).reshape(1, 2))
+        obs, r, term, trunc, outcomes = self._core.step(np.asarray(action))
         info: dict[str, Any] = {"vector_reward": r[0].astype(np.float64),
                                 "outcome": outcomes[0]}
         if term[0] or trunc[0]:
