@@ -1,0 +1,144 @@
+"""The nodes as separate processes started from their entry scripts; bags from the recorder."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from nodes_helpers import policy_checkpoint
+from rclpy.parameter import Parameter
+from sesn_sim.recorder_node import RecorderNode
+from sesn_sim.session import SimSession
+
+from sesn.commands.up import Stack
+from sesn.metrics import aggregate
+from sesn.ros_bag import bag_summary, metrics_from_bag, path_length_from_odom, recorded_episodes
+from sesn_msgs.msg import EpisodeOutcome
+from sesn_msgs.srv import ResetEpisode
+
+pytestmark = pytest.mark.slow
+
+
+def child_pids(pid: int) -> set[int]:
+    found = set()
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                stat = (entry / "stat").read_text()
+            except OSError:
+                continue
+            if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
+                found.add(int(entry.name))
+    return found
+
+
+def alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    stat = Path(f"/proc/{pid}/stat").read_text()
+    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+
+
+def test_two_processes_and_a_bag_agree_with_episode_messages(ros_graph, tmp_path):
+    checkpoint = policy_checkpoint(tmp_path)
+    stack = Stack(log_dir=tmp_path / "logs", echo=False)
+    stack.start("sim", {"scenario": "empty", "seed": 3, "wait_for_goal": True})
+    stack.start("policy", {"checkpoint": str(checkpoint), "use_sim_time": True})
+    bag = tmp_path / "bag"
+    recorder = ros_graph.add(RecorderNode(context=ros_graph.context, parameter_overrides=[
+        Parameter("out", value=str(bag))]))
+    probe = ros_graph.node("probe")
+    live: list[EpisodeOutcome] = []
+    probe.create_subscription(EpisodeOutcome, "/episode", live.append, 100)
+    reset = probe.create_client(ResetEpisode, "/reset_episode")
+    try:
+        # the recorder must hear the sim before the first episode starts
+        assert ros_graph.spin_until(lambda: reset.service_is_ready()
+                                    and probe.count_publishers("/cmd_vel") == 1
+                                    and probe.count_publishers("/odom") == 1, timeout=60)
+        for k, goal in enumerate([(4.0, 2.0), (5.0, 2.5), (3.5, 1.8)]):
+            request = ResetEpisode.Request(seed=10 + k, use_goal=True)
+            request.goal.x, request.goal.y = goal
+            future = reset.call_async(request)
+            assert ros_graph.spin_until(future.done) and future.result().success
+            assert ros_graph.spin_until(lambda k=k: len(live) == k + 1, timeout=30)
+        assert not stack.died()
+    finally:
+        codes = stack.stop()
+        recorder.close()
+    assert codes == {"policy": 0, "sim": 0}
+    assert all(not alive(c.proc.pid) for c in stack.children)
+
+    summary = bag_summary(bag)
+    assert summary["storage"] == "mcap" and (bag / "metadata.yaml").is_file()
+    assert summary["topics"]["/episode"]["type"] == "sesn_msgs/msg/EpisodeOutcome"
+    assert summary["topics"]["/episode"]["count"] == 3
+    episodes = recorded_episodes(bag)
+    assert [e.episode for e in episodes] == [m.episode for m in live]
+    for e, m in zip(episodes, live, strict=True):
+        assert (e.metrics.steps, e.metrics.path_length, e.metrics.seed) == (
+            m.steps, m.path_length, m.seed)
+        np.testing.assert_array_equal(e.metrics.vector_return, m.vector_return)
+        # the /odom track in the bag re-measures the path length the sim reported
+        assert path_length_from_odom(e.trajectory) == pytest.approx(m.path_length, rel=1e-6)
+    from_bag = metrics_from_bag(bag)
+    from_live = aggregate([SimSessionMetrics(m) for m in live])
+    for key in ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std"):
+        assert from_bag[key] == pytest.approx(from_live[key], nan_ok=True)
+    assert from_bag["n"] == 3
+
+
+class SimSessionMetrics:
+    """The EpisodeMetrics view of an /episode message received live (for aggregate)."""
+
+    def __init__(self, msg: EpisodeOutcome) -> None:
+        self.outcome = ["success", "collision", "timeout", "aborted"][msg.status]
+        self.time, self.path_length = msg.time, msg.path_length
+        self.avg_curvature = msg.average_curvature
+
+
+def test_sesn_up_forwards_ctrl_c_and_leaves_no_orphans(tmp_path):
+    checkpoint = policy_checkpoint(tmp_path)
+    bag = tmp_path / "upbag"
+    env = dict(os.environ)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "sesn.cli", "up", "--scenario", "empty", "--no-curriculum",
+         "--checkpoint", str(checkpoint), "--real-time-factor", "5", "--record", str(bag)],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    lines: list[str] = []
+    deadline = time.monotonic() + 60
+    assert proc.stdout is not None
+    while time.monotonic() < deadline:
+        line = proc.stdout.readline()
+        lines.append(line)
+        if "episode 0" in line:  # the robot has driven a whole episode
+            break
+    children = child_pids(proc.pid)
+    assert len(children) == 3, "".join(lines)
+    proc.send_signal(signal.SIGINT)
+    rest, _ = proc.communicate(timeout=30)
+    output = "".join(lines) + rest
+    assert proc.returncode == 0, output
+    assert "stopped: policy 0, sim 0, recorder 0" in output
+    assert not any(alive(pid) for pid in children)
+    assert bag_summary(bag)["topics"]["/odom"]["count"] > 10
+    assert metrics_from_bag(bag)["n"] >= 1
+
+
+def test_session_rejects_a_bad_reset_without_changing_state():
+    session = SimSession("empty", seed=0)
+    session.reset()
+    before = (session.episode, session.seed, session.goal, session.pose)
+    for kwargs in ({"goal": (50.0, 1.0)}, {"start": (5.0, 5.0, float("nan"))},
+                   {"scenario": "no_such_map"}):
+        with pytest.raises(Exception):  # noqa: B017 (ValueError or ScenarioError)
+            session.reset(**kwargs)
+    assert (session.episode, session.seed, session.goal, session.pose) == before
