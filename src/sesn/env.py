@@ -3,30 +3,7 @@
 Both run on ``_NavBatch``, which turns a ``sesn.world.sim.BatchWorld`` into episodes:
 observations, the vector reward, outcomes and per-episode metrics.
 
-Observation (float32, OBS_DIM = 367):
-
-=========  =========  ======================================================================
-slice      range      meaning
-=========  =========  ======================================================================
-SCAN       [0, 1]     LiDAR ranges / LIDAR_RANGE (180 beams, beam i at -pi + i 2pi/180)
-SCAN_DIFF  [-1, 1]    (ranges_t - ranges_{t-1}) / LIDAR_RANGE, zeros on the first step
-GOAL       [0,1]x     [min(d, GOAL_DIST_SCALE) / GOAL_DIST_SCALE, angle / pi], goal in the
-           [-1,1]     robot frame (angle 0 = straight ahead, positive = to the left)
-VEL        [0,1]x     [v / V_MAX, phi / PHI_MAX] of the last applied command
-           [-1,1]
-PREF       [0, 1]     w = [safety, efficiency, smoothness]
-=========  =========  ======================================================================
-
-Action: float32 in [-1, 1]^2 -> v = (a0 + 1) / 2 V_MAX, phi = a1 PHI_MAX (``action_to_command``).
-
-Reward: ``step`` returns w . r (eq. 20) and ``info["vector_reward"]`` = r = [r_s, r_e, r_m]
-(eqs. 13-19, ``sesn.reward``), with l_min the smallest noise-free range and the speed limit of
-the zone where the robot is after the step.
-
-Episode end: ``terminated`` on collision (FCL: the footprint touches an obstacle, wall or
-person; checked first) or arrival (goal within GOAL_RADIUS of the robot centre);
-``truncated`` at the scenario's step limit. ``info["outcome"]`` is "running", "success",
-"collision" or "timeout"; at the end ``info["episode"]`` is an ``EpisodeMetrics``.
+The observation, action, reward and episode-end spec is the docstring of ``FactoryNavEnv``.
 """
 
 from __future__ import annotations
@@ -235,7 +212,7 @@ def _resolve_scenario(scenario: str | Path | Scenario) -> Scenario:
 
 
 class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
-    """One robot in one factory scenario (see the module docstring for the full spec).
+    """One robot in one factory scenario; registered as ``sesn/FactoryNav-v0``.
 
     Args: scenario (shipped name, YAML path or Scenario), preference (fixed w, or None to
     sample from the paper range at every reset), reward_params, world_options, LiDAR noise
@@ -243,6 +220,48 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
 
     ``reset(seed=, options=)`` options: "scenario" (switches map), "goal" (x, y),
     "start" (x, y, yaw), "preference" w; they apply to that episode only.
+
+    Observation (float32, OBS_DIM = 367):
+
+    =========  =========  ==================================================================
+    slice      range      meaning
+    =========  =========  ==================================================================
+    SCAN       [0, 1]     LiDAR ranges / LIDAR_RANGE (180 beams, beam i at -pi + i 2pi/180)
+    SCAN_DIFF  [-1, 1]    (ranges_t - ranges_{t-1}) / LIDAR_RANGE, zeros on the first step
+    GOAL       [0,1]x     [min(d, GOAL_DIST_SCALE) / GOAL_DIST_SCALE, angle / pi], goal in the
+               [-1,1]     robot frame (angle 0 = straight ahead, positive = to the left)
+    VEL        [0,1]x     [v / V_MAX, phi / PHI_MAX] of the last applied command
+               [-1,1]
+    PREF       [0, 1]     w = [safety, efficiency, smoothness]
+    =========  =========  ==================================================================
+
+    Action: float32 in [-1, 1]^2 -> v = (a0 + 1) / 2 V_MAX, phi = a1 PHI_MAX
+    (``action_to_command``).
+
+    Reward: ``step`` returns w . r (eq. 20) and ``info["vector_reward"]`` = r = [r_s, r_e, r_m]
+    (eqs. 13-19, ``sesn.reward``), with l_min the smallest noise-free range and the speed limit of
+    the zone where the robot is after the step.
+
+    Episode end: ``terminated`` on collision (FCL: the footprint touches an obstacle, wall or
+    person; checked first) or arrival (goal within GOAL_RADIUS of the robot centre);
+    ``truncated`` at the scenario's step limit. ``info["outcome"]`` is "running", "success",
+    "collision" or "timeout"; at the end ``info["episode"]`` is an ``EpisodeMetrics``.
+
+    Reward terms (``sesn.reward``, thresholds in ``RewardParams``):
+
+    ====================  ==========================================================  ======
+    term                  value                                                       eq.
+    ====================  ==========================================================  ======
+    r_c                   -10 if l_min <= d_c; -10((d_s - l_min)/(d_s - d_c))^2 if    14
+                          l_min <= d_s; else 0
+    r_vl                  -10 if v > v_max of the zone where the robot is, else 0     15
+    r_p                   -1 every step                                               4.3
+    r_g                   gamma_g (d(t-1) - d(t))                                     16
+    r_ve                  -5 if v <= v_min, else 0                                    17
+    r_mv, r_mphi          -2 if abs(dv) > v_c, resp. abs(dphi) > phi_c, else 0        18, 19
+    r = [r_s, r_e, r_m]   [r_c + r_vl, r_p + r_g + r_ve, r_mv + r_mphi]               13
+    reward                w . r                                                       20
+    ====================  ==========================================================  ======
     """
 
     metadata: dict[str, Any] = {"render_modes": []}  # noqa: RUF012
