@@ -41,13 +41,14 @@ def _wander(rng: np.random.Generator, n: int, prev: np.ndarray) -> np.ndarray:
 
 
 def bench_env(scenario: str, n: int, steps: int, seed: int = 0, fcl_gate: bool = True,
-              parallel: bool = False) -> dict[str, float]:
+              parallel: bool = False, noise: float = 0.0) -> dict[str, float]:
     """env-steps/s of VectorFactoryNav(n) plus the in-run split kernel / FCL / rest."""
     from sesn.env import VectorFactoryNav
     from sesn.world.sim import WorldOptions
 
     opts = WorldOptions(fcl_gate=fcl_gate, parallel=parallel)
-    venv = VectorFactoryNav(n, scenario, seed=seed, world_options=opts)
+    venv = VectorFactoryNav(n, scenario, seed=seed, world_options=opts, lidar_noise_std=noise,
+                            lidar_dropout=noise)
     venv.reset()
     rng = np.random.default_rng(seed)
     acts = np.zeros((n, 2), np.float32)
@@ -91,6 +92,26 @@ def bench_env(scenario: str, n: int, steps: int, seed: int = 0, fcl_gate: bool =
             "kernel_s": kernel_time[0] - fcl, "fcl_s": fcl,
             "glue_s": total - kernel_time[0], "episodes": episodes,
             "fcl_queries_per_step": (world.fcl_queries - q0) / (n * steps)}
+
+
+def bench_gym_env(scenario: str, steps: int) -> float:
+    """Steps per second of the Gymnasium FactoryNavEnv (one world, resets included)."""
+    from sesn.env import FactoryNavEnv
+
+    env = FactoryNavEnv(scenario)
+    env.reset(seed=0)
+    rng = np.random.default_rng(0)
+    acts = np.zeros((1, 2), np.float32)
+    seq = []
+    for _ in range(steps):
+        acts = _wander(rng, 1, acts)
+        seq.append(acts[0])
+    t0 = time.perf_counter()
+    for a in seq:
+        _, _, term, trunc, _ = env.step(a)
+        if term or trunc:
+            env.reset()
+    return steps / (time.perf_counter() - t0)
 
 
 def _free_poses(scn: Scenario, rng: np.random.Generator, count: int) -> np.ndarray:
@@ -248,6 +269,11 @@ def run(args: argparse.Namespace) -> int:
     ungated = bench_env(args.scenario, 16, max(100, args.steps // 4), fcl_gate=False)
     print(f"{16:>6} {'serial':>9} {ungated['steps_per_s']:>12,.0f}   "
           f"(FCL query every step, no distance gate)")
+    noisy = bench_env(args.scenario, 16, max(100, args.steps // 4), noise=0.01)
+    print(f"{16:>6} {'serial':>9} {noisy['steps_per_s']:>12,.0f}   "
+          f"(LiDAR noise std 0.01 m and 1 % dropout)")
+    print(f"{1:>6} {'gym env':>9} {bench_gym_env(args.scenario, args.steps):>12,.0f}   "
+          f"(FactoryNavEnv.step, one world)")
 
     print("\n== LiDAR scans per second (180 beams, 3.5 m, random free poses, people placed)")
     lid = bench_lidar(args.scenario, args.lidar_seconds)
