@@ -268,6 +268,7 @@ def test_bench_command_runs(capsys: pytest.CaptureFixture[str]) -> None:
     from sesn.cli import main
 
     code = main(["bench", "sim", "--scenario", "simple", "--worlds", "1", "2", "--steps", "20",
+                 "--repeat", "1",
                  "--lidar-seconds", "0.02", "--expert-episodes", "2"])
     out = capsys.readouterr().out
     assert code == 0

@@ -242,6 +242,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--steps", type=int, default=1000, help="batch steps per measurement")
     parser.add_argument("--worlds", type=int, nargs="+", default=[1, 16, 64],
                         help="batch sizes to measure")
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="runs per env-steps measurement (the median is printed)")
     parser.add_argument("--lidar-seconds", type=float, default=1.0,
                         help="seconds per LiDAR measurement")
     parser.add_argument("--expert-episodes", type=int, default=100,
@@ -254,14 +256,18 @@ def run(args: argparse.Namespace) -> int:
     print(f"sesn bench sim: scenario {args.scenario}, {args.steps} batch steps per size, "
           f"numba threads {numba.get_num_threads()}")
     print("\n== env-steps per second (people moving, FCL on, obs + vector reward, auto-reset)")
-    print(f"{'worlds':>6} {'kernel':>9} {'env-steps/s':>12} {'episodes':>9} "
+    print(f"(median of {args.repeat} runs, min-max in brackets)")
+    print(f"{'worlds':>6} {'kernel':>9} {'env-steps/s':>12} {'min-max':>17} {'episodes':>9} "
           f"{'FCL queries/step':>17}")
     results = {}
     for n in args.worlds:
         steps = max(100, args.steps * 16 // n) if n > 16 else args.steps
-        r = bench_env(args.scenario, n, steps)
+        runs = sorted((bench_env(args.scenario, n, steps, seed=k) for k in range(args.repeat)),
+                      key=lambda r: r["steps_per_s"])
+        r = runs[len(runs) // 2]
         results[n] = r
-        print(f"{n:>6} {'serial':>9} {r['steps_per_s']:>12,.0f} {r['episodes']:>9} "
+        span = f"[{runs[0]['steps_per_s']:,.0f}-{runs[-1]['steps_per_s']:,.0f}]"
+        print(f"{n:>6} {'serial':>9} {r['steps_per_s']:>12,.0f} {span:>17} {r['episodes']:>9} "
               f"{r['fcl_queries_per_step']:>17.3f}")
     for n in [m for m in args.worlds if m > 1]:
         r = bench_env(args.scenario, n, max(50, args.steps * 4 // n), parallel=True)
