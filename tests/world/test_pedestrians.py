@@ -81,3 +81,23 @@ def test_route_point_at() -> None:
     route = np.array([[0.0, 0.0], [4.0, 0.0]])
     assert route_point_at(route, False, 0.25) == (2.0, 0.0, 1, 1)
     assert route_point_at(route, False, 0.75) == (2.0, 0.0, 0, -1)  # on the way back
+
+
+def test_parallel_kernel_equals_serial() -> None:
+    from sesn.world.sim import WorldOptions
+
+    scn = load_scenario("difficult")
+    worlds = [BatchWorld(scn, 3, WorldOptions(parallel=p)) for p in (False, True)]
+    rng = np.random.default_rng(0)
+    v = rng.uniform(0, 1, size=(50, 3))
+    phi = rng.uniform(-1, 1, size=(50, 3))
+    for w in worlds:
+        w.reset_worlds([0, 1, 2], [np.random.default_rng(i) for i in range(3)],
+                       [scn.start, (12.0, 20.0, 0.0), (20.0, 30.0, 2.0)])
+        for t in range(50):
+            w.step(v[t], phi[t])
+    a, b = worlds
+    np.testing.assert_array_equal(a.pose, b.pose)
+    np.testing.assert_array_equal(a.people_pos, b.people_pos)
+    np.testing.assert_array_equal(a.scans, b.scans)
+    np.testing.assert_array_equal(a.collided, b.collided)
