@@ -1,61 +1,68 @@
-# Fast default for a 2-core CPU (placeholder, replaced after measurement).
-# Values Table 1 does not give are marked "not in Table 1".
+# Fast default for a 2-core CPU: the config the shipped policy (src/sesn/weights/) was trained
+# with. Chosen by measurement (docs/learning.md): the learner's gradient step (~5 ms) costs far
+# more than a simulator step (~0.1 ms per world), so the config runs 8 worlds and makes one
+# update per vector step (update-to-data 1/8) with small networks and mini-batches.
+# Departures from Table 1 are listed in docs/learning.md; the main ones are marked below.
 env:
   scenario: training
-  num_envs: 1
-  preference_sampling: paper       # safety ~ U[0.45, 0.55], efficiency ~ U[0.35, 0.45]
-  reward_params: {}                # eqs. 13-19 only, no terminal reward (the paper gives none)
+  num_envs: 8                      # departure: 8 worlds side by side (paper: one Gazebo world)
+  preference_sampling: mixed       # departure: half paper range, half whole simplex
+  reward_params:
+    success_bonus: 100.0           # departure: + 100 on r_e when the goal is reached
+    collision_penalty: -100.0      # departure: - 100 on r_s on a collision
   reward_scale: 1.0
 td3:
   network:
-    hidden: [256, 256]             # not in Table 1
-    scan_features: 64              # not in Table 1
-    scan_pool: 1
+    hidden: [128, 128]             # departure (size not in Table 1): 2x faster than 256
+    scan_features: 32
+    scan_pool: 4                   # 180 beams min-pooled to 45 sectors
     diff_scale: 10.0
     use_preference: true
-  gamma: 0.99                      # Discount Factor
-  lr_actor: 0.0003                 # Learning Rate for A-network
-  lr_critic: 0.0003                # Learning Rate for C-network
-  tau: 0.005                       # not in Table 1
-  target_noise: 0.2                # Noise Scale Factor
-  noise_clip: 0.5                  # not in Table 1
-  actor_update_every: 5            # A-target Network Update Frequency (delayed actor)
-  actor_target_every: 5            # A-target Network Update Frequency
-  critic_target_every: 10          # C-target Network Update Frequency
+  gamma: 0.99
+  lr_actor: 0.0003
+  lr_critic: 0.0003
+  tau: 0.01                        # departure: with updates every 2 steps (TD3 paper's delay)
+  target_noise: 0.2
+  noise_clip: 0.5
+  actor_update_every: 2            # departure: Table 1's 5 / 10 target periods -> 2 / 2
+  actor_target_every: 2
+  critic_target_every: 2
 ddpg:
   network:
-    hidden: [256, 256]
-    scan_features: 64
-    scan_pool: 1
+    hidden: [128, 128]
+    scan_features: 32
+    scan_pool: 4
     diff_scale: 10.0
     use_preference: false
   gamma: 0.99
   lr_actor: 0.0003
   lr_critic: 0.0003
-  tau: 0.005
+  tau: 0.01
 curriculum:
-  window: 10                       # 8 successes in 10 consecutive episodes
+  window: 10
   successes: 8
   final_radius: 10.0
-  candidates: 10                   # K, not given in the paper
-  tests: 3                         # M, not given in the paper
+  candidates: 10
+  tests: 3
   d_min: 5.0
   d_max: 10.0
-  theta_max: 0.7853981633974483    # pi / 4
+  theta_max: 0.7853981633974483
   clearance: 0.6
   clusters: 3
   initial_goal_distance: 5.0
 run:
-  total_env_steps: 0
-  max_episodes: 3000               # Training Episodes (at most 1500 steps each: step_limit)
-  random_steps: 10000              # not in Table 1
-  learning_starts: 10000           # not in Table 1
-  updates_per_step: 1.0
-  batch_size: 512                  # Batch Size
-  buffer_capacity: 1500000         # Memory Pool Size
-  exploration_noise: 0.2           # Noise Scale Factor
-  relabel_fraction: 0.0
+  total_env_steps: 1200000         # ~35-45 min on 2 shared cores
+  max_episodes: 0
+  max_minutes: 0.0
+  random_steps: 10000
+  learning_starts: 10000
+  updates_per_step: 0.125          # departure: one update per 8 transitions (Table 1: 1)
+  batch_size: 256                  # departure: Table 1 has 512
+  buffer_capacity: 1000000         # departure: Table 1 has 1.5M (the run is 1.2M steps)
+  exploration_noise: 0.2
+  relabel_fraction: 0.5            # departure: half of each batch relabelled with a fresh w
   checkpoint_minutes: 10.0
   save_buffer: true
-  log_every_steps: 5000
+  log_every_steps: 10000
+  snapshot_every_steps: 50000
   torch_threads: 1

@@ -64,6 +64,8 @@ class RunConfig:
     save_buffer: bool = True
     """Include the replay buffer in checkpoints so --resume continues with it."""
     log_every_steps: int = 5000
+    snapshot_every_steps: int = 0
+    """Also keep the actor as snapshots/policy_<steps>.pt every this many steps (0 = never)."""
     """Write CSV / TensorBoard scalars every this many environment steps."""
     torch_threads: int = 1
     """torch.set_num_threads for the learner (the machine has 2 cores)."""

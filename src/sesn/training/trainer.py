@@ -6,6 +6,7 @@ Files in the run directory ``out``:
     replay.npz      the replay buffer, written just before checkpoint.pt (if ``save_buffer``)
     final.pt        the checkpoint at the end of the run; policy.pt its actor-only export
     progress.csv    scalars every ``log_every_steps`` (also in tb/ as TensorBoard events)
+    snapshots/      policy_<env steps>.pt every ``snapshot_every_steps`` (actor only)
     episodes.csv    one row per finished training episode
     run.json        method, seed, command, config
 
@@ -230,6 +231,26 @@ class Trainer:
         })
         return path
 
+    def snapshot(self) -> Path:
+        """An actor-only file snapshots/policy_<env steps>.pt (for learning-curve evaluation)."""
+        path = self.out / "snapshots" / f"policy_{self.counters.env_steps:09d}.pt"
+        agent_cfg = self.cfg.ddpg if self.method == "ddpg" else self.cfg.td3
+        save_checkpoint(path, {
+            "method": self.method,
+            "obs_dim": OBS_DIM,
+            "agent_config": config_to_dict(agent_cfg),  # type: ignore[arg-type]
+            "normalisation": {"diff_scale": agent_cfg.network.diff_scale,
+                              "reward_scale": self.cfg.env.reward_scale},
+            "agent": {"actor": self.agent.actor.state_dict()},
+            "trainer_summary": {"env_steps": self.counters.env_steps,
+                                "episodes": self.counters.episodes,
+                                "updates": self.counters.updates,
+                                "wall_time_s": self.counters.elapsed,
+                                "train_sr100": self.success_rate(),
+                                "stage": self.curriculum.stage if self.curriculum else 0},
+        })
+        return path
+
     def success_rate(self) -> float:
         """Success rate over the last 100 training episodes (NaN before the first)."""
         if not self.outcomes:
@@ -249,6 +270,7 @@ class Trainer:
         n = self.venv.num_envs
         relabel_sampler = batch_sampler(self.sample_w)
         obs = self.venv.reset(seed=self.seed + c.resumes)
+        torch.set_num_threads(max(1, run.torch_threads))
         episodes_file = open(self.out / "episodes.csv", "a", newline="")  # noqa: SIM115
         ep_writer = csv.writer(episodes_file)
         if episodes_file.tell() == 0:
@@ -256,6 +278,8 @@ class Trainer:
                                 "stage", "w_s", "w_e", "w_m", "ret_s", "ret_e", "ret_m"])
         t_start = time.perf_counter() - c.elapsed
         last_ckpt = time.perf_counter()
+        snap_every = run.snapshot_every_steps
+        next_snap = (c.env_steps // snap_every + 1) * snap_every if snap_every > 0 else 0
         last_log_step, last_log_time, last_log_updates = c.env_steps, time.perf_counter(), c.updates
         credit = 0.0
         metric_sums: dict[str, float] = {}
@@ -317,6 +341,9 @@ class Trainer:
                     if metric_count:
                         values.update({k: v / metric_count for k, v in metric_sums.items()})
                     self.logger.scalars(c.env_steps, values)
+                    # an OpenMP library shared with the simulator may have reset it
+                    torch.set_num_threads(max(1, run.torch_threads))
+                    episodes_file.flush()
                     metric_sums, metric_count = {}, 0
                     last_log_step, last_log_time, last_log_updates = c.env_steps, now, c.updates
                 self.logger.progress(n, {
@@ -325,6 +352,9 @@ class Trainer:
                     "stage": self.curriculum.stage if self.curriculum else "-",
                     "upd": c.updates,
                 })
+                if snap_every > 0 and c.env_steps >= next_snap:
+                    self.snapshot()
+                    next_snap += snap_every
                 if now - last_ckpt >= 60.0 * run.checkpoint_minutes:
                     self.save()
                     last_ckpt = time.perf_counter()

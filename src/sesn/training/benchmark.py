@@ -1,0 +1,125 @@
+"""Throughput benchmark of the learning side (speed is measured here, never in unit tests).
+
+    python -m sesn.training.benchmark --config fast [--seconds 10]
+
+Prints, for the config's networks and worlds: environment steps per second of the vectorised
+training worlds under random actions, gradient updates per second, the latency of
+``Policy.act`` on one observation, and the end-to-end throughput of the real trainer loop
+(env steps/s and updates/s), together with the machine's load average, since the 2 cores are
+shared with other work.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from sesn.training.config import TrainConfig
+
+
+def bench_env(cfg: TrainConfig, seconds: float) -> float:
+    from sesn.env import VectorFactoryNav
+
+    n = cfg.env.num_envs
+    venv = VectorFactoryNav(n, scenario=cfg.env.scenario, seed=0)
+    venv.reset(seed=0)
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        venv.step(rng.uniform(-1, 1, (n, 2)).astype(np.float32))
+    steps, t0 = 0, time.perf_counter()
+    while time.perf_counter() - t0 < seconds:
+        venv.step(rng.uniform(-1, 1, (n, 2)).astype(np.float32))
+        steps += n
+    return steps / (time.perf_counter() - t0)
+
+
+def bench_updates(cfg: TrainConfig, seconds: float) -> float:
+    from sesn.agents import make_agent
+    from sesn.training.buffer import ReplayBuffer
+
+    rng = np.random.default_rng(0)
+    buf = ReplayBuffer(20_000)
+    n = 20_000
+    buf.add(rng.random((n, 367), dtype=np.float32), rng.uniform(-1, 1, (n, 2)).astype(np.float32),
+            rng.normal(size=(n, 3)).astype(np.float32), rng.random((n, 367), dtype=np.float32),
+            rng.random(n) < 0.01)
+    agent = make_agent("sesn", cfg.td3, cfg.ddpg)
+    bs = cfg.run.batch_size
+    for _ in range(10):
+        agent.update(buf.sample(bs, rng))
+    k, t0 = 0, time.perf_counter()
+    while time.perf_counter() - t0 < seconds:
+        agent.update(buf.sample(bs, rng, relabel_fraction=0.0))
+        k += 1
+    return k / (time.perf_counter() - t0)
+
+
+def bench_act(cfg: TrainConfig) -> float:
+    from sesn.agents.networks import Actor
+    from sesn.agents.policy import Policy
+
+    policy = Policy(Actor(cfg.td3.network), "sesn")
+    obs = np.random.default_rng(0).random(367, dtype=np.float32)
+    for _ in range(100):
+        policy.act(obs)
+    n = 2000
+    t0 = time.perf_counter()
+    for _ in range(n):
+        policy.act(obs)
+    return (time.perf_counter() - t0) / n * 1e3
+
+
+def bench_trainer(cfg: TrainConfig, steps: int) -> dict[str, float]:
+    from sesn.training.trainer import Trainer
+
+    cfg.run.total_env_steps = steps
+    cfg.run.random_steps = min(cfg.run.random_steps, steps // 4)
+    cfg.run.learning_starts = cfg.run.random_steps
+    cfg.run.save_buffer = False
+    cfg.run.log_every_steps = steps + 1
+    with tempfile.TemporaryDirectory() as out:
+        trainer = Trainer(cfg, "sesn", 0, Path(out), progress=False)
+        t0 = time.perf_counter()
+        s = trainer.train()
+        dt = time.perf_counter() - t0
+    return {"env_steps_per_s": s["env_steps"] / dt, "updates_per_s": s["updates"] / dt,
+            "wall_s": dt, "env_steps": s["env_steps"], "updates": s["updates"]}
+
+
+def main(argv: list[str] | None = None) -> int:
+    from sesn.training.config import load_config
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--config", default="fast")
+    ap.add_argument("--seconds", type=float, default=10.0)
+    ap.add_argument("--trainer-steps", type=int, default=40_000)
+    args = ap.parse_args(argv)
+    cfg = load_config(args.config)
+    torch.set_num_threads(cfg.run.torch_threads)
+    result = {
+        "config": args.config,
+        "num_envs": cfg.env.num_envs,
+        "hidden": list(cfg.td3.network.hidden),
+        "batch_size": cfg.run.batch_size,
+        "torch_threads": cfg.run.torch_threads,
+        "load_average_before": os.getloadavg()[0],
+        "env_steps_per_s_random_actions": bench_env(cfg, args.seconds),
+        "updates_per_s": bench_updates(cfg, args.seconds),
+        "policy_act_ms_one_obs": bench_act(cfg),
+    }
+    if args.trainer_steps > 0:
+        result["trainer"] = bench_trainer(cfg, args.trainer_steps)
+    result["load_average_after"] = os.getloadavg()[0]
+    print(json.dumps(result, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
