@@ -54,11 +54,11 @@ def draw_scenario(ax: Axes, scenario: Scenario, people_xy: np.ndarray | None = N
     for i, p in enumerate(scenario.people):
         route = np.array(p.route + ((p.route[0],) if p.loop else ()))
         ax.plot(route[:, 0], route[:, 1], ls=":", lw=1.0,
-                color="#d62728" if p.behaviour == "oblivious" else "#2ca02c",
+                color="#d62728" if p.behaviour == "oblivious" else "#17becf",
                 label=f"route ({p.behaviour} person)")
-        ax.plot(*route[0], marker="o", ms=3, color="#2ca02c")
+        ax.plot(*route[0], marker="o", ms=3, color="#17becf")
         if people_xy is not None:
-            ax.add_patch(Circle(tuple(people_xy[i]), p.radius, fc="#2ca02c", ec="black"))
+            ax.add_patch(Circle(tuple(people_xy[i]), p.radius, fc="#17becf", ec="black"))
     sx, sy, syaw = scenario.start
     ax.plot(sx, sy, marker="s", ms=8, color="black", label="start")
     ax.arrow(sx, sy, 0.8 * math.cos(syaw), 0.8 * math.sin(syaw), width=0.05, color="black")
