@@ -21,5 +21,5 @@ setup(
     maintainer_email="dev@sesn.invalid",
     description="ROS 2 curriculum node: serves next goals from the sesn automatic curriculum.",
     license="Apache-2.0",
-    entry_points={"console_scripts": []},
+    entry_points={"console_scripts": [f"curriculum_node = {PACKAGE}.curriculum_node:main"]},
 )
