@@ -94,9 +94,9 @@ def test_three_nodes_in_lockstep_drive_to_the_curriculum_goal(ros_graph, tmp_pat
     future = reset.call_async(request)
     assert ros_graph.spin_until(future.done) and future.result().success
     # drive_sim: after the first episode the curriculum node resets the sim itself
-    assert ros_graph.spin_until(lambda: len(episodes) >= 2, timeout=60)
+    assert ros_graph.spin_until(lambda: len(episodes) >= 2 and len(curriculum.seen) >= 2,
+                                timeout=60)
     assert (episodes[0].goal.x, episodes[0].goal.y) == (goal.x, goal.y)
     assert (episodes[1].goal.x, episodes[1].goal.y) == curriculum.curriculum.goal
-    assert len(curriculum.seen) >= 2
     if DEFAULT_WEIGHTS.is_file():  # the shipped policy reaches the near first goal
         assert episodes[0].status == EpisodeOutcome.SUCCESS
