@@ -149,33 +149,50 @@ def _obstacle_push(px: float, py: float, room: np.ndarray, boxes: np.ndarray,
 
 @njit(cache=True, fastmath=False)
 def _obstacle_force(px: float, py: float, r: float, room: np.ndarray, boxes: np.ndarray,
-                    circles: np.ndarray, a: float, b: float, cutoff: float) -> tuple[float, float]:
-    """Sum of exponential repulsions of all obstacles and walls within the cutoff."""
+                    circles: np.ndarray, a: float, b: float,
+                    cutoff: float) -> tuple[float, float, float]:
+    """Sum of exponential repulsions of obstacles and walls within the cutoff, and a lower
+    bound of the distance to the nearest surface (exact when it is below the cutoff)."""
     fx = 0.0
     fy = 0.0
+    nearest = cutoff
     for d, nx, ny in ((px - room[0], 1.0, 0.0), (room[2] - px, -1.0, 0.0),
                       (py - room[1], 0.0, 1.0), (room[3] - py, 0.0, -1.0)):
         if d < cutoff:
+            nearest = min(nearest, d)
             m = a * math.exp((r - d) / b)
             fx += m * nx
             fy += m * ny
     for k in range(boxes.shape[0]):
         bx = boxes[k]
-        if math.hypot(px - bx[0], py - bx[1]) - bx[6] > cutoff:
+        dx = px - bx[0]
+        dy = py - bx[1]
+        reach = cutoff + bx[6]
+        if dx * dx + dy * dy > reach * reach:
             continue
         qx, qy, d = box_closest_point(px, py, bx)
-        if d < cutoff and d > 1e-12:
-            m = a * math.exp((r - d) / b)
-            fx += m * (px - qx) / d
-            fy += m * (py - qy) / d
+        if d < cutoff:
+            nearest = min(nearest, d)
+            if d > 1e-12:
+                m = a * math.exp((r - d) / b)
+                fx += m * (px - qx) / d
+                fy += m * (py - qy) / d
     for k in range(circles.shape[0]):
-        dc = math.hypot(px - circles[k, 0], py - circles[k, 1])
+        dx = px - circles[k, 0]
+        dy = py - circles[k, 1]
+        reach = cutoff + circles[k, 2]
+        d2 = dx * dx + dy * dy
+        if d2 > reach * reach:
+            continue
+        dc = math.sqrt(d2)
         d = dc - circles[k, 2]
-        if d < cutoff and dc > 1e-12:
-            m = a * math.exp((r - d) / b)
-            fx += m * (px - circles[k, 0]) / dc
-            fy += m * (py - circles[k, 1]) / dc
-    return fx, fy
+        if d < cutoff:
+            nearest = min(nearest, max(d, 0.0))
+            if dc > 1e-12:
+                m = a * math.exp((r - d) / b)
+                fx += m * dx / dc
+                fy += m * dy / dc
+    return fx, fy, nearest
 
 
 @njit(cache=True, fastmath=False)
@@ -233,6 +250,8 @@ def step_people(
     ocut = params[13]
     n = pos.shape[0]
     acc = np.zeros((n, 2))
+    clear = np.empty(n)
+    cut2 = cutoff * cutoff
     for i in range(n):
         px = pos[i, 0]
         py = pos[i, 1]
@@ -260,9 +279,10 @@ def step_people(
                 continue
             dx = px - pos[j, 0]
             dy = py - pos[j, 1]
-            d = math.hypot(dx, dy)
-            if d > cutoff or d < 1e-9:
+            d2 = dx * dx + dy * dy
+            if d2 > cut2 or d2 < 1e-18:
                 continue
+            d = math.sqrt(d2)
             nx = dx / d
             ny = dy / d
             w = lam + (1.0 - lam) * 0.5 * (1.0 - (nx * ex + ny * ey))
@@ -281,7 +301,8 @@ def step_people(
                 m = a_r * math.exp((radius[i] + r_robot - d) / b_r) * w
                 fx += m * (nx + side * ey)
                 fy += m * (ny - side * ex)
-        ox, oy = _obstacle_force(px, py, radius[i], room, boxes, circles, a_o, b_o, ocut)
+        ox, oy, clear[i] = _obstacle_force(px, py, radius[i], room, boxes, circles, a_o, b_o,
+                                           ocut)
         acc[i, 0] = fx + ox
         acc[i, 1] = fy + oy
     for i in range(n):
@@ -295,7 +316,9 @@ def step_people(
         nxp = pos[i, 0] + vx * dt
         nyp = pos[i, 1] + vy * dt
         r = radius[i]
-        if _overlaps_static(nxp, nyp, r, room, boxes, circles):
+        # the step moves the person by |v| dt, so it cannot reach an obstacle that is farther
+        if clear[i] - math.hypot(vx, vy) * dt <= r and _overlaps_static(nxp, nyp, r, room,
+                                                                         boxes, circles):
             d, nx, ny = _obstacle_push(nxp, nyp, room, boxes, circles, cutoff)
             if d < r and (nx != 0.0 or ny != 0.0):
                 push = r - d + 1e-4
