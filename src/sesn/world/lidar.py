@@ -36,13 +36,17 @@ _SIN = np.sin(BEAM_ANGLES)
 def _window(x: float, y: float, yaw: float, cx: float, cy: float, rb: float,
             max_range: float) -> tuple[int, int]:
     """Beam index window [lo, hi] (may wrap, hi - lo < N) that a bounding circle can touch."""
-    d = math.hypot(cx - x, cy - y)
-    if d - rb > max_range:
+    dx = cx - x
+    dy = cy - y
+    d2 = dx * dx + dy * dy
+    reach = max_range + rb
+    if d2 > reach * reach:  # beyond the range: no trigonometry needed
         return 0, -1
+    d = math.sqrt(d2)
     if d <= rb:
         return 0, N_BEAMS - 1
     half = math.asin(rb / d)
-    centre = math.atan2(cy - y, cx - x) - yaw + math.pi
+    centre = math.atan2(dy, dx) - yaw + math.pi
     lo = int(math.ceil((centre - half) / BEAM_STEP - 1e-9))
     hi = int(math.floor((centre + half) / BEAM_STEP + 1e-9))
     if hi - lo >= N_BEAMS:
