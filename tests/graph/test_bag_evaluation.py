@@ -1,0 +1,82 @@
+"""Metrics from a bag of graph episodes agree with the in-process runs of the same episodes."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from nodes_helpers import policy_checkpoint, policy_node, sim_node
+from rclpy.parameter import Parameter
+from sesn_sim.recorder_node import RecorderNode
+
+from sesn.agents import load_policy
+from sesn.env import FactoryNavEnv
+from sesn.metrics import aggregate
+from sesn.ros_bag import BagError, metrics_from_bag, recorded_episodes
+from sesn_msgs.msg import EpisodeOutcome, Preference
+from sesn_msgs.srv import ResetEpisode
+
+W = (0.5, 0.375, 0.125)  # exact in float32
+TASKS = [(21, (6.0, 8.0)), (22, (12.0, 10.0))]  # (seed, goal) on "simple"
+
+
+def in_process(checkpoint, seed: int, goal) -> object:
+    policy = load_policy(checkpoint)
+    env = FactoryNavEnv("simple", preference=W)
+    obs, _ = env.reset(seed=seed, options={"goal": goal})
+    while True:
+        obs, _, term, trunc, info = env.step(policy.act(obs))
+        if term or trunc:
+            return info["episode"]
+
+
+def test_bag_metrics_agree_with_in_process_evaluation(ros_graph, tmp_path):
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+    checkpoint = policy_checkpoint(tmp_path)
+    bag = tmp_path / "bag"
+    recorder = ros_graph.add(RecorderNode(context=ros_graph.context, parameter_overrides=[
+        Parameter("out", value=str(bag))]))
+    ros_graph.add(sim_node(ros_graph.context, scenario="simple", markers_every=0))
+    ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint))
+    probe = ros_graph.node("probe")
+    live: list[EpisodeOutcome] = []
+    probe.create_subscription(EpisodeOutcome, "/episode", live.append, 100)
+    latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                         reliability=ReliabilityPolicy.RELIABLE)
+    pref = probe.create_publisher(Preference, "/preference", latched)
+    reset = probe.create_client(ResetEpisode, "/reset_episode")
+    assert ros_graph.spin_until(lambda: reset.service_is_ready()
+                                and pref.get_subscription_count() == 3)
+    pref.publish(Preference(safety=W[0], efficiency=W[1], smoothness=W[2]))
+    ros_graph.spin_until(lambda: False, timeout=0.3)
+    for k, (seed, goal) in enumerate(TASKS):
+        request = ResetEpisode.Request(seed=seed, use_goal=True)
+        request.goal.x, request.goal.y = goal
+        future = reset.call_async(request)
+        assert ros_graph.spin_until(future.done) and future.result().success
+        assert ros_graph.spin_until(lambda k=k: len(live) == k + 1, timeout=30)
+    recorder.close()
+
+    graph = recorded_episodes(bag)
+    assert [e.metrics.seed for e in graph] == [s for s, _ in TASKS]
+    ref = [in_process(checkpoint, seed, goal) for seed, goal in TASKS]
+    for g, r in zip(graph, ref, strict=True):
+        # the graph carries ranges as float32 (LaserScan): allow for that rounding
+        assert g.metrics.outcome == r.outcome
+        assert abs(g.metrics.steps - r.steps) <= 1
+        assert g.metrics.path_length == pytest.approx(r.path_length, rel=1e-3, abs=1e-3)
+        np.testing.assert_allclose(g.metrics.preference, W, atol=1e-7)
+        np.testing.assert_allclose(g.metrics.vector_return, r.vector_return, rtol=1e-2, atol=0.5)
+    from_bag = metrics_from_bag(bag)
+    expected = aggregate(ref)
+    for key in ("sr", "cr", "tr"):
+        assert from_bag[key] == expected[key]
+    assert from_bag["n"] == len(TASKS)
+
+
+def test_unreadable_bags_raise_bag_error(tmp_path):
+    with pytest.raises(BagError, match="no metadata.yaml"):
+        metrics_from_bag(tmp_path)
+    (tmp_path / "metadata.yaml").write_text("rosbag2_bagfile_information: {version: 9}\n")
+    with pytest.raises(BagError, match="cannot read the bag"):
+        metrics_from_bag(tmp_path)
