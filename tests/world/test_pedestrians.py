@@ -101,3 +101,17 @@ def test_parallel_kernel_equals_serial() -> None:
     np.testing.assert_array_equal(a.people_pos, b.people_pos)
     np.testing.assert_array_equal(a.scans, b.scans)
     np.testing.assert_array_equal(a.collided, b.collided)
+
+
+def test_parameter_validation() -> None:
+    import pytest
+
+    from sesn.world.pedestrians import SocialForceParams
+    from sesn.world.sim import WorldOptions
+
+    with pytest.raises(ValueError, match="tau must be positive"):
+        SocialForceParams(tau=0.0)
+    with pytest.raises(ValueError, match="anisotropy"):
+        SocialForceParams(anisotropy=1.5)
+    with pytest.raises(ValueError, match="lidar_range"):
+        WorldOptions(lidar_range=-1.0)

@@ -72,6 +72,20 @@ class SocialForceParams:
     waypoint_tolerance: float = 0.4
     """Distance at which a waypoint counts as reached, m."""
 
+    def __post_init__(self) -> None:
+        for name in ("tau", "b_people", "b_obstacle", "b_robot", "cutoff", "speed_cap",
+                     "waypoint_tolerance", "obstacle_cutoff"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0.0):
+                raise ValueError(f"SocialForceParams.{name} must be positive, got {value!r}")
+        for name in ("a_people", "a_obstacle", "a_robot", "robot_radius", "side"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"SocialForceParams.{name} must not be negative, got {value!r}")
+        if not 0.0 <= self.anisotropy <= 1.0:
+            raise ValueError(f"SocialForceParams.anisotropy must be in [0, 1], got "
+                             f"{self.anisotropy!r}")
+
     def as_array(self) -> np.ndarray:
         """The parameters packed for the compiled kernel (order of the fields)."""
         return np.array([self.tau, self.a_people, self.b_people, self.a_obstacle,

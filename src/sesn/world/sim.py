@@ -42,6 +42,11 @@ class WorldOptions:
     a busy core stalls every parallel step (measured 30x slower under load, see docs/world.md);
     turn it on for large batches on idle cores."""
 
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.lidar_range) and self.lidar_range > 0.0):
+            raise ValueError(f"WorldOptions.lidar_range must be a positive number of metres, "
+                             f"got {self.lidar_range!r}")
+
 
 class BatchWorld:
     """N worlds of one scenario; ``step`` moves them all and fills ``scans``, ``collided``, ..."""
