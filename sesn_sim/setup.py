@@ -24,5 +24,6 @@ setup(
     entry_points={"console_scripts": [
         f"sim_node = {PACKAGE}.sim_node:main",
         f"recorder_node = {PACKAGE}.recorder_node:main",
+        f"graph_bench = {PACKAGE}.graph_bench:main",
     ]},
 )

@@ -8,6 +8,7 @@ velocity until they return. Logic lives in ``sesn_policy.controller``.
 
 from __future__ import annotations
 
+import sys
 import time
 from collections import deque
 from pathlib import Path
@@ -199,6 +200,17 @@ class PolicyNode(Node):
         self.latencies.append(time.perf_counter() - arrival)
         self.steps += 1
 
+    def latency_summary(self) -> str:
+        """One line: commands sent and the /scan -> /cmd_vel latency percentiles."""
+        import numpy as np
+
+        if not self.latencies:
+            return f"policy_node: {self.steps} commands"
+        ms = np.asarray(self.latencies) * 1e3
+        return (f"policy_node: {self.steps} commands; /scan -> /cmd_vel latency p50 "
+                f"{np.percentile(ms, 50):.3f} ms, p99 {np.percentile(ms, 99):.3f} ms, "
+                f"max {ms.max():.3f} ms")
+
     def _reject(self, line: str) -> None:
         """Log a rejection; the same line at most once a second (a broken sensor at 10 Hz)."""
         now = time.monotonic()
@@ -232,6 +244,7 @@ def main(args: list[str] | None = None) -> None:
         pass
     finally:
         if node is not None:
+            print(node.latency_summary(), file=sys.stderr, flush=True)
             node.destroy_node()
         rclpy.try_shutdown()
 
