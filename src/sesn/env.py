@@ -264,7 +264,7 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
     ====================  ==========================================================  ======
     """
 
-    metadata: dict[str, Any] = {"render_modes": []}  # noqa: RUF012
+    metadata: dict[str, Any] = {"render_modes": ["rgb_array"], "render_fps": 10}  # noqa: RUF012
 
     def __init__(self, scenario: str | Path | Scenario = "difficult",
                  preference: np.ndarray | tuple[float, float, float] | None = None,
@@ -272,9 +272,10 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
                  world_options: WorldOptions | None = None, lidar_noise_std: float = 0.0,
                  lidar_dropout: float = 0.0, goal_radius: float = GOAL_RADIUS,
                  record_trajectory: bool = True, render_mode: str | None = None) -> None:
-        if render_mode is not None:
-            raise ValueError(f"FactoryNavEnv has no render mode {render_mode!r}; use "
-                             "`sesn render` or sesn.plots for pictures")
+        if render_mode not in (None, "rgb_array"):
+            raise ValueError(f"FactoryNavEnv has no render mode {render_mode!r}; "
+                             "use 'rgb_array' (or `sesn render` for map pictures)")
+        self.render_mode = render_mode
         self._kwargs = dict(reward_params=reward_params or RewardParams(),
                             world_options=world_options or WorldOptions(),
                             lidar_noise_std=lidar_noise_std, lidar_dropout=lidar_dropout,
@@ -323,6 +324,16 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
         self._done = False
         obs = core.first_observation(np.array([0]))[0]
         return obs, {"outcome": "running", "preference": pref.copy()}
+
+    def render(self) -> np.ndarray | None:
+        """An RGB frame (480, 480, 3) around the robot when render_mode is "rgb_array"."""
+        if self.render_mode != "rgb_array":
+            return None
+        from sesn.plots import render_frame
+
+        w = self._core.world
+        return render_frame(self.scenario, w.pose[0], w.people_pos[0], w.scans[0],
+                            self._core.goal[0])
 
     def set_goal(self, goal: tuple[float, float] | np.ndarray) -> np.ndarray:
         """Change the goal of the running episode (robot and people stay where they are).

@@ -214,3 +214,38 @@ def _save(fig: plt.Figure, out: str | Path) -> Path:
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def render_frame(scenario: Scenario, pose: np.ndarray, people_xy: np.ndarray | None,
+                 ranges: np.ndarray | None, goal: tuple[float, float] | np.ndarray,
+                 footprint: tuple[float, float] = (0.5, 0.4), view: float = 8.0,
+                 pixels: int = 480) -> np.ndarray:
+    """An RGB frame (pixels, pixels, 3) uint8 of the robot's surroundings: map, people, the
+    footprint, the LiDAR returns and the goal, in a view x view metre window about the robot."""
+    from sesn.world.lidar import BEAM_ANGLES, LIDAR_RANGE
+
+    fig, ax = plt.subplots(figsize=(pixels / 100, pixels / 100), dpi=100)
+    draw_scenario(ax, scenario, people_xy)
+    x, y, yaw = (float(v) for v in pose)
+    if ranges is not None:
+        ang = yaw + BEAM_ANGLES
+        r = np.asarray(ranges, dtype=np.float64)
+        hit = r < LIDAR_RANGE - 1e-9  # beams that returned something
+        ax.scatter(x + r[hit] * np.cos(ang[hit]), y + r[hit] * np.sin(ang[hit]), s=3,
+                   color="#d62728", zorder=5)
+    corners = box_corners(x, y, yaw, footprint[0] / 2, footprint[1] / 2)
+    ax.add_patch(Polygon(corners, closed=True, fc="#1f77b4", ec="black", zorder=6))
+    ax.arrow(x, y, 0.4 * math.cos(yaw), 0.4 * math.sin(yaw), width=0.03, color="white",
+             zorder=7)
+    ax.plot(*goal, marker="*", ms=14, color="#e377c2", mec="black", zorder=6)
+    ax.set_xlim(x - view / 2, x + view / 2)
+    ax.set_ylim(y - view / 2, y + view / 2)
+    ax.set_xlabel("")
+    ax.set_ylabel("")
+    ax.set_xticks([])
+    ax.set_yticks([])
+    fig.subplots_adjust(0, 0, 1, 1)
+    fig.canvas.draw()
+    frame = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()  # type: ignore[attr-defined]
+    plt.close(fig)
+    return frame

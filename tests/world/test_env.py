@@ -287,3 +287,13 @@ def test_bad_actions_are_rejected_clearly() -> None:
     venv.reset()
     with pytest.raises(ValueError, match=r"shape \(3, 2\)"):
         venv.step(np.zeros((2, 2), np.float32))
+
+
+def test_rgb_array_render() -> None:
+    env = gym.make("sesn/FactoryNav-v0", scenario="simple", render_mode="rgb_array")
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.shape == (480, 480, 3) and frame.dtype == np.uint8
+    assert frame.std() > 10  # not a blank image
+    with pytest.raises(ValueError, match="render mode"):
+        FactoryNavEnv("simple", render_mode="human")
