@@ -88,8 +88,9 @@ def test_people_are_seen(fn) -> None:  # type: ignore[no-untyped-def]
     assert r[AHEAD] == pytest.approx(0.75)
 
 
-def test_kernel_matches_reference_on_random_poses() -> None:
-    scn = load_scenario("difficult")
+@pytest.mark.parametrize("name", ["difficult", "training"])
+def test_kernel_matches_reference_on_random_poses(name: str) -> None:
+    scn = load_scenario(name)
     rng = np.random.default_rng(7)
     room, boxes, circles = scn.room_array(), scn.boxes_array(), scn.circles_array()
     checked = 0
@@ -98,7 +99,7 @@ def test_kernel_matches_reference_on_random_poses() -> None:
         y = rng.uniform(*scn.bounds[1::2])
         if scn.static_clearance(x, y) <= 0.05:
             continue
-        people = rng.uniform([0, 0], [25, 40], size=(6, 2))
+        people = rng.uniform(scn.bounds[:2], scn.bounds[2:], size=(6, 2))
         pr = np.full(6, 0.25)
         if np.any(np.hypot(*(people - [x, y]).T) < 0.3):
             continue
