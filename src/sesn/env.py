@@ -218,8 +218,8 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
     sample from the paper range at every reset), reward_params, world_options, LiDAR noise
     (Gaussian std in m, dropout probability), goal_radius, record_trajectory.
 
-    ``reset(seed=, options=)`` options: "scenario" (switches map), "goal" (x, y),
-    "start" (x, y, yaw), "preference" w; they apply to that episode only.
+    ``reset(seed=, options=)`` options: "scenario" (switches the map, kept for later resets),
+    "goal" (x, y), "start" (x, y, yaw), "preference" w (these three: that episode only).
 
     Observation (float32, OBS_DIM = 367):
 

@@ -297,3 +297,12 @@ def test_rgb_array_render() -> None:
     assert frame.std() > 10  # not a blank image
     with pytest.raises(ValueError, match="render mode"):
         FactoryNavEnv("simple", render_mode="human")
+
+
+def test_reset_options_scope() -> None:
+    env = FactoryNavEnv("empty", preference=(0.5, 0.4, 0.1))
+    env.reset(seed=0, options={"scenario": "simple", "preference": (1.0, 0.0, 0.0)})
+    assert env.scenario.name == "simple"
+    obs, _ = env.reset(seed=0)
+    assert env.scenario.name == "simple"  # the map stays
+    np.testing.assert_allclose(obs[PREF], [0.5, 0.4, 0.1], atol=1e-6)  # the preference does not
