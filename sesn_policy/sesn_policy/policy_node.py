@@ -18,6 +18,7 @@ from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -94,7 +95,10 @@ class PolicyNode(Node):
         self.create_subscription(Preference, "/preference", self._on_preference, LATCHED)
         # volatile for RViz-style publishers, transient-local for the goal the sim latches
         self.create_subscription(PoseStamped, "/goal_pose", self._on_goal, STREAM)
-        self.create_subscription(PoseStamped, "/goal_pose", self._on_goal, LATCHED)
+        # (volatile publishers cannot serve it: that mismatch is expected, so no warning)
+        self.create_subscription(
+            PoseStamped, "/goal_pose", self._on_goal, LATCHED,
+            event_callbacks=SubscriptionEventCallbacks(incompatible_qos=lambda event: None))
         self.create_subscription(EpisodeOutcome, "/episode", self._on_episode, STREAM)
         self.create_subscription(Odometry, "/odom", self._on_odom, STREAM)
         self.create_subscription(LaserScan, "/scan", self._on_scan, STREAM)

@@ -1,6 +1,8 @@
 """``sesn up``: start the sim, policy and curriculum nodes (and a recorder) as separate processes.
 
     sesn up --scenario difficult --preference 0.2,0.7,0.1 --record out/run1
+    pref 0.7,0.2,0.1          <- typed while it runs: publishes /preference (latched)
+    goal 12,20                <- publishes /goal_pose
 
 This is the launch file that ROS 2 wheels cannot give us: each node runs from its installed
 entry script (``<prefix>/lib/<package>/<node>``, what ``ros2 run <package> <node>`` runs) with
@@ -17,6 +19,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import ctypes
+import importlib
 import os
 import signal
 import subprocess
@@ -187,6 +190,68 @@ class Stack:
             print(f"sesn: {text}", flush=True)
 
 
+class Operator:
+    """Publishes /preference (latched) and /goal_pose from this process: the stand-in for
+    `ros2 topic pub`, driven by lines on stdin ("pref S,E,M", "goal X,Y")."""
+
+    def __init__(self) -> None:
+        import rclpy
+        from geometry_msgs.msg import PoseStamped
+        from rclpy.context import Context
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        from rclpy.signals import SignalHandlerOptions
+
+        msgs = importlib.import_module("sesn_msgs.msg")
+        self.context = Context()
+        rclpy.init(context=self.context, signal_handler_options=SignalHandlerOptions.NO)
+        self.node = rclpy.create_node("sesn_operator", context=self.context)
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                             reliability=ReliabilityPolicy.RELIABLE)
+        self.Preference, self.PoseStamped = msgs.Preference, PoseStamped
+        self.pref_pub = self.node.create_publisher(msgs.Preference, "/preference", latched)
+        self.goal_pub = self.node.create_publisher(PoseStamped, "/goal_pose", 10)
+
+    def preference(self, w: Sequence[float]) -> None:
+        self.pref_pub.publish(self.Preference(safety=float(w[0]), efficiency=float(w[1]),
+                                              smoothness=float(w[2])))
+
+    def goal(self, x: float, y: float) -> None:
+        msg = self.PoseStamped()
+        msg.header.frame_id = "map"
+        msg.pose.position.x, msg.pose.position.y = x, y
+        msg.pose.orientation.w = 1.0
+        self.goal_pub.publish(msg)
+
+    def command(self, line: str) -> str:
+        """Execute one console line; returns what happened."""
+        words = line.replace(",", " ").split()
+        if not words:
+            return ""
+        try:
+            if words[0] in ("pref", "preference") and len(words) == 4:
+                w = parse_preference(",".join(words[1:]))
+                self.preference(w)
+                return f"published /preference {w}"
+            if words[0] == "goal" and len(words) == 3:
+                x, y = float(words[1]), float(words[2])
+                self.goal(x, y)
+                return f"published /goal_pose ({x}, {y})"
+        except ValueError as exc:
+            return f"not published: {exc}"
+        return "commands: 'pref S,E,M' (publish /preference), 'goal X,Y' (publish /goal_pose)"
+
+    def console(self, say: Any) -> None:
+        """Read commands from stdin until EOF (run in a daemon thread)."""
+        for line in sys.stdin:
+            answer = self.command(line)
+            if answer:
+                say(answer)
+
+    def close(self) -> None:
+        self.node.destroy_node()
+        self.context.try_shutdown()
+
+
 def parse_preference(text: str) -> list[float]:
     from sesn.preferences import validate_preference
 
@@ -247,6 +312,7 @@ def run(args: argparse.Namespace) -> int:
 
     previous = signal.signal(signal.SIGTERM, on_term)
     dead: Sequence[Child] = []
+    operator = None
     try:
         if args.record:
             stack.start("recorder", {"out": str(Path(args.record).resolve())})
@@ -259,7 +325,12 @@ def run(args: argparse.Namespace) -> int:
                                            "checkpoint": args.checkpoint})
             except FileNotFoundError as exc:
                 stack._say(f"curriculum node not started: {exc}")
-        stack._say("nodes started; Ctrl-C stops them")
+        operator = Operator()
+        if args.preference:
+            operator.preference(parse_preference(args.preference))
+        threading.Thread(target=operator.console, args=(stack._say,), daemon=True).start()
+        stack._say("nodes started; type 'pref S,E,M' or 'goal X,Y' + Enter to publish, "
+                   "Ctrl-C stops them")
         dead = stack.wait_any()
         for child in dead:
             stack._say(f"{child.name} exited with status {child.proc.returncode}")
@@ -267,6 +338,8 @@ def run(args: argparse.Namespace) -> int:
         interrupted.set()
     finally:
         signal.signal(signal.SIGTERM, previous)
+        if operator is not None:
+            operator.close()
         codes = stack.stop()
     stack._say("stopped: " + ", ".join(f"{n} {c}" for n, c in codes.items()))
     if args.record:
