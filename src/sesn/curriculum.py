@@ -14,7 +14,10 @@ all M test episodes (failed ones included, so a goal the policy never reaches st
 vector); a metric that is equal on all K + 1 points normalises to 0; when the difficulties have
 fewer distinct values than clusters, the distinct values are the clusters and the middle one is
 the lower middle ((n - 1) // 2 in ascending order, the easier of two); when no valid candidate
-can be drawn the goal stays and the success history restarts.
+can be drawn the goal stays and the success history restarts. The optional stall guard
+(``max_stage_episodes``, off by default and in paper.yaml) is our addition: a goal the policy
+cannot learn within that many episodes is abandoned and the selection is run again from the
+previous goal.
 
 The functions are pure; ``Curriculum`` holds the state (goal, stage, outcome history) and is used
 by the in-process trainer and by the ROS curriculum node alike.
@@ -69,6 +72,9 @@ class CurriculumConfig:
     """p_s: the first goal lies this far from the start towards the final target (m)."""
     max_draws: int = 200
     """Draws of eq. 21 per stage before giving up on finding K valid candidates."""
+    max_stage_episodes: int = 0
+    """Stall guard (not in the paper; 0 = off): after this many episodes on one goal without
+    the trigger, go back to the previous goal and select again from there."""
 
 
 # ---------------------------------------------------------------- pure functions of the paper
@@ -212,6 +218,8 @@ class Curriculum:
         self.goal = initial_goal(self.start, self.final, self.cfg.initial_goal_distance, is_valid)
         self.stage = 0
         self.history: deque[bool] = deque(maxlen=self.cfg.window)
+        self.previous_goal = self.goal
+        self.stage_episodes = 0
         self.last_selection: dict[str, Any] = {}
 
     @classmethod
@@ -245,16 +253,33 @@ class Curriculum:
         if goal is not None and math.dist(goal, self.goal) > 1e-6:
             return self.ready
         self.history.append(outcome == "success")
+        self.stage_episodes += 1
         return self.ready
+
+    @property
+    def stalled(self) -> bool:
+        """Whether the stall guard says to give up the current goal (see max_stage_episodes)."""
+        limit = self.cfg.max_stage_episodes
+        return (limit > 0 and self.stage_episodes >= limit and not self.ready
+                and not self.at_final and self.goal != self.previous_goal)
+
+    def reselect(self, test_fn: TestFn) -> tuple[float, float]:
+        """Stall guard: return to the previous goal and run the selection again from there."""
+        self.goal = self.previous_goal
+        goal = self.next_goal(test_fn)
+        self.last_selection["rule"] = f"stalled, reselected: {self.last_selection.get('rule')}"
+        return goal
 
     def next_goal(self, test_fn: TestFn) -> tuple[float, float]:
         """Advance one stage (Algorithm 1, lines 8-24) and return the new current goal."""
         cfg = self.cfg
         self.history.clear()
+        self.stage_episodes = 0
         if self.at_final:
             self.last_selection = {"rule": "final target reached; goal unchanged"}
             return self.goal
         if near_final(self.goal, self.final, cfg.final_radius):
+            self.previous_goal = self.goal
             self.goal = self.final
             self.stage += 1
             self.last_selection = {"rule": "within final_radius: final target"}
@@ -274,6 +299,7 @@ class Curriculum:
         diff = difficulties(normalise_min_max(eta))
         pick = select_moderate(diff, cfg.clusters, seed=int(self.rng.integers(1 << 31)))
         assert pick is not None  # cands is not empty
+        self.previous_goal = self.goal
         self.goal = (float(cands[pick, 0]), float(cands[pick, 1]))
         self.stage += 1
         self.last_selection = {
@@ -291,6 +317,8 @@ class Curriculum:
             "goal": list(self.goal),
             "stage": self.stage,
             "history": list(self.history),
+            "previous_goal": list(self.previous_goal),
+            "stage_episodes": self.stage_episodes,
             "rng": self.rng.bit_generator.state,
         }
 
@@ -299,3 +327,6 @@ class Curriculum:
         self.stage = int(state["stage"])
         self.history = deque((bool(x) for x in state["history"]), maxlen=self.cfg.window)
         self.rng.bit_generator.state = state["rng"]
+        prev = state.get("previous_goal", state["goal"])
+        self.previous_goal = (float(prev[0]), float(prev[1]))
+        self.stage_episodes = int(state.get("stage_episodes", 0))

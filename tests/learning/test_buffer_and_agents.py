@@ -130,3 +130,13 @@ def test_td3_delays_actor_and_targets():
     agent.update(_batch(rng))  # the 10th moves the critic target
     assert any(not torch.equal(a, b)
                for a, b in zip(ctarget0, agent.critic_target.parameters(), strict=True))
+
+
+def test_network_layout_matches_the_env_contract():
+    from sesn import env
+    from sesn.agents import networks
+
+    assert networks.OBS_DIM == env.OBS_DIM
+    for name in ("SCAN", "SCAN_DIFF", "PREF"):
+        assert getattr(networks, name) == getattr(env, name)
+    assert slice(env.GOAL.start, env.VEL.stop) == networks.GOAL_VEL

@@ -171,3 +171,36 @@ def test_curriculum_state_round_trip():
     other.load_state_dict(cur.state_dict())
     assert other.goal == cur.goal and list(other.history) == list(cur.history)
     assert other.rng.random() == cur.rng.random()
+
+
+def test_stall_guard_reselects_from_the_previous_goal():
+    cfg = CurriculumConfig(candidates=4, tests=1, max_stage_episodes=20)
+    cur = Curriculum((0.0, 0.0), (40.0, 0.0), lambda x, y: True, cfg, seed=5)
+
+    def test_fn(goals):
+        return [[Ep("success", math.dist(g, cur.goal), 1.0, 0.1)] for g in goals]
+
+    first = cur.goal
+    for _ in range(10):
+        cur.observe("success")
+    stuck = cur.next_goal(test_fn)
+    assert cur.previous_goal == first
+    for _ in range(19):
+        cur.observe("timeout")
+    assert not cur.stalled
+    cur.observe("timeout")
+    assert cur.stalled
+    new = cur.reselect(test_fn)
+    assert new != stuck and cur.previous_goal == first
+    assert 5.0 - 1e-9 <= math.dist(new, first) <= 10.0 + 1e-9
+    assert "stalled" in cur.last_selection["rule"] and not cur.stalled
+
+
+def test_stall_guard_off_by_default():
+    cur = _curriculum()
+    for _ in range(10):
+        cur.observe("success")
+    cur.next_goal(lambda goals: [[Ep("success", 1.0, 1.0, 0.1)] * 2 for _ in goals])
+    for _ in range(500):
+        cur.observe("timeout")
+    assert not cur.stalled

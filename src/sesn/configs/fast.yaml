@@ -6,7 +6,7 @@
 env:
   scenario: training
   num_envs: 8                      # departure: 8 worlds side by side (paper: one Gazebo world)
-  preference_sampling: mixed       # departure: half paper range, half whole simplex
+  preference_sampling: paper       # the paper's range (Sec. 4.2)
   reward_params:
     success_bonus: 100.0           # departure: + 100 on r_e when the goal is reached
     collision_penalty: -100.0      # departure: - 100 on r_s on a collision
@@ -47,18 +47,19 @@ curriculum:
   d_min: 5.0
   d_max: 10.0
   theta_max: 0.7853981633974483
-  clearance: 0.6
+  clearance: 1.0                   # candidates at least d_s = 1 m from obstacles
   clusters: 3
   initial_goal_distance: 5.0
+  max_stage_episodes: 80           # departure: stall guard (reselect after 80 episodes)
 run:
-  total_env_steps: 1200000         # ~35-45 min on 2 shared cores
+  total_env_steps: 800000          # ~15-30 min on 2 shared cores
   max_episodes: 0
   max_minutes: 0.0
   random_steps: 10000
   learning_starts: 10000
   updates_per_step: 0.125          # departure: one update per 8 transitions (Table 1: 1)
   batch_size: 256                  # departure: Table 1 has 512
-  buffer_capacity: 1000000         # departure: Table 1 has 1.5M (the run is 1.2M steps)
+  buffer_capacity: 800000          # departure: Table 1 has 1.5M (the run is 0.8M steps)
   exploration_noise: 0.2
   relabel_fraction: 0.5            # departure: half of each batch relabelled with a fresh w
   checkpoint_minutes: 10.0

@@ -43,6 +43,7 @@ curriculum:
   d_max: 10.0
   theta_max: 0.7853981633974483    # pi / 4
   clearance: 0.6
+  max_stage_episodes: 0            # the paper has no stall guard
   clusters: 3
   initial_goal_distance: 5.0
 run:

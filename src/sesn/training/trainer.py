@@ -319,9 +319,11 @@ class Trainer:
                         metric_count += 1
                         c.updates += 1
 
-                if self.curriculum is not None and self.curriculum.ready:
+                if self.curriculum is not None and (self.curriculum.ready
+                                                    or self.curriculum.stalled):
                     old = self.curriculum.goal
-                    goal = self.curriculum.next_goal(self._test_goals)
+                    goal = (self.curriculum.next_goal(self._test_goals) if self.curriculum.ready
+                            else self.curriculum.reselect(self._test_goals))
                     self._set_goal(goal)
                     self.logger.write(
                         f"curriculum stage {self.curriculum.stage}: goal ({old[0]:.1f}, "

@@ -1,0 +1,73 @@
+"""``sesn evaluate`` output (table row, --json keys, --sweep) and the task runner."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from sesn.agents import TD3, NetworkConfig, TD3Config
+from sesn.agents.checkpoint import save_checkpoint
+from sesn.agents.networks import OBS_DIM
+from sesn.cli import main
+from sesn.evaluation import Task, run_tasks
+from sesn.training.dataclass_io import to_dict
+
+
+@pytest.fixture
+def policy_file(tmp_path):
+    torch.manual_seed(0)
+    agent = TD3(TD3Config(network=NetworkConfig(hidden=(16,), scan_features=4, scan_pool=4)))
+    path = tmp_path / "p.pt"
+    save_checkpoint(path, {"method": "sesn", "obs_dim": OBS_DIM,
+                           "agent_config": to_dict(agent.cfg),
+                           "normalisation": {"diff_scale": 10.0, "reward_scale": 1.0},
+                           "agent": {"actor": agent.actor.state_dict()}, "git_commit": "t"})
+    return path
+
+
+def test_json_row_has_the_paper_metrics(policy_file, capsys):
+    assert main(["evaluate", str(policy_file), "--map", "empty", "--episodes", "4",
+                 "--num-envs", "2", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    for key in ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std"):
+        assert key in out
+    assert out["sr"] + out["cr"] + out["tr"] == pytest.approx(1.0)
+    assert out["n"] == 4 and out["preference"] == [0.55, 0.35, 0.1]
+
+
+def test_table_rows_per_preference_and_bad_preference(policy_file, capsys):
+    assert main(["evaluate", str(policy_file), "--map", "empty", "--episodes", "2",
+                 "--preference", "0.45,0.45,0.1", "--preference", "0.2,0.2,0.6"]) == 0
+    lines = [ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("| empty")]
+    assert len(lines) == 2 and "[0.20, 0.20, 0.60]" in lines[1]
+    assert main(["evaluate", str(policy_file), "--preference", "0.5,0.5,0.5"]) == 2
+    assert "sum to 1" in capsys.readouterr().err
+    assert main(["evaluate", str(policy_file.with_name("missing.pt"))]) == 2
+    assert "missing.pt" in capsys.readouterr().err
+
+
+def test_sweep_reports_multi_objective_quality(policy_file, capsys):
+    assert main(["evaluate", str(policy_file), "--map", "empty", "--episodes", "2",
+                 "--sweep", "0.5", "--num-envs", "2", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert len(out["rows"]) == 6 and out["preferences"] == 6
+    assert out["hypervolume"] > 0 and 1 <= out["cardinality"] <= 6
+    assert len(out["ref_point"]) == 3 and all(r < 0 for r in out["ref_point"])
+
+
+def test_run_tasks_gives_one_episode_per_task_in_order():
+    tasks = [Task(goal=(7.0, 6.0), preference=(0.5, 0.4, 0.1)),
+             Task(goal=(3.0, 3.0), preference=(0.2, 0.2, 0.6)),
+             Task(goal=(5.0, 8.0), preference=(0.3, 0.3, 0.4))] * 2
+
+    def go_straight(obs: np.ndarray) -> np.ndarray:
+        return np.tile(np.array([1.0, 0.0], np.float32), (len(obs), 1))
+
+    eps = run_tasks(go_straight, tasks, "empty", num_envs=2, seed=0)
+    assert len(eps) == 6
+    for task, ep in zip(tasks, eps, strict=True):
+        assert tuple(ep.goal) == pytest.approx(task.goal)
+        np.testing.assert_allclose(ep.preference, task.preference)
