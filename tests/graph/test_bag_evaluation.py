@@ -55,6 +55,7 @@ def test_bag_metrics_agree_with_in_process_evaluation(ros_graph, tmp_path):
         future = reset.call_async(request)
         assert ros_graph.spin_until(future.done) and future.result().success
         assert ros_graph.spin_until(lambda k=k: len(live) == k + 1, timeout=30)
+    assert ros_graph.spin_until(lambda: recorder.writer.counts["/episode"] == len(TASKS))
     recorder.close()
 
     graph = recorded_episodes(bag)

@@ -71,6 +71,7 @@ def test_two_processes_and_a_bag_agree_with_episode_messages(ros_graph, tmp_path
             assert ros_graph.spin_until(future.done) and future.result().success
             assert ros_graph.spin_until(lambda k=k: len(live) == k + 1, timeout=30)
         assert not stack.died()
+        assert ros_graph.spin_until(lambda: recorder.writer.counts["/episode"] == 3)
     finally:
         codes = stack.stop()
         recorder.close()
