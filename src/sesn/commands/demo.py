@@ -235,6 +235,7 @@ def run(args: argparse.Namespace) -> int:
             print(f"sesn demo: episode {k + 1}/{len(plan)} goal {goal}: "
                   f"{['success', 'collision', 'timeout', 'aborted'][outcome.status]} after "
                   f"{outcome.steps} steps", flush=True)
+        driver.spin_until(lambda: False, 0.5)  # let the recorder write the last messages
     except KeyboardInterrupt:
         failures.append("interrupted")
     finally:
