@@ -274,3 +274,46 @@ def path_length_from_odom(xy: np.ndarray) -> float:
     """Length of a recorded track (m), for cross-checking /episode against /odom."""
     pts = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
     return float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
+
+
+def bag_result(path: str | Path) -> dict[str, Any]:
+    """The `sesn evaluate --json` keys for the episodes of a bag (plus bag provenance)."""
+    episodes = episodes_from_bag(path)
+    metrics = metrics_from_bag(path)
+    prefs = sorted({tuple(round(float(x), 4) for x in e.preference) for e in episodes})
+    keys = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std")
+    return {
+        "checkpoint": None, "map": ",".join(metrics["scenarios"]), "episodes": len(episodes),
+        "seed": None, "preference": list(prefs[0]) if len(prefs) == 1 else None,
+        **{k: float(metrics[k]) for k in keys}, "n": int(metrics["n"]),
+        "vector_return": np.mean([e.vector_return for e in episodes], axis=0).tolist(),
+        "bag": str(path), "aborted": metrics["aborted"],
+        "preferences": [list(p) for p in prefs],
+        "per_episode": [e.as_dict() for e in episodes],
+    }
+
+
+def print_bag_metrics(path: str | Path, as_json: bool = False) -> int:
+    """`sesn evaluate --bag BAG [--json]`: the metrics table of a bag; 1 if it is unreadable."""
+    import json
+
+    from sesn.commands.evaluate import HEADER, format_row
+
+    try:
+        result = bag_result(path)
+    except BagError as exc:
+        print(f"sesn evaluate: {exc}", file=sys.stderr)
+        return 1
+    if as_json:
+        print(json.dumps(result, allow_nan=True))
+        return 0
+    print(HEADER)
+    for w in result["preferences"]:
+        eps = [e for e in episodes_from_bag(path)
+               if np.allclose(e.preference, w, atol=1e-4)]
+        print(format_row(result["map"], np.asarray(w), aggregate(eps)))
+    if len(result["preferences"]) > 1:
+        print(format_row(result["map"] + " (all)", np.full(3, np.nan), result))
+    print(f"{result['n']} episodes from {path}"
+          + (f" ({result['aborted']} aborted ones left out)" if result["aborted"] else ""))
+    return 0

@@ -143,3 +143,24 @@ def test_session_rejects_a_bad_reset_without_changing_state():
         with pytest.raises(Exception):  # noqa: B017 (ValueError or ScenarioError)
             session.reset(**kwargs)
     assert (session.episode, session.seed, session.goal, session.pose) == before
+
+
+def test_demo_writes_bag_metrics_and_picture(tmp_path):
+    import json
+
+    checkpoint = policy_checkpoint(tmp_path)
+    out = tmp_path / "demo"
+    proc = subprocess.run(
+        [sys.executable, "-m", "sesn.cli", "demo", "--out", str(out), "--scenario", "empty",
+         "--goals", "1", "--checkpoint", str(checkpoint)],
+        capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["n"] == 2 and metrics["episodes"] == 2  # one goal, two preferences
+    assert {"sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std"} <= set(metrics)
+    assert metrics["node_exit_codes"] == {"policy": 0, "sim": 0, "recorder": 0}
+    assert [p["preference"] for p in metrics["by_preference"]] == [[0.2, 0.7, 0.1],
+                                                                  [0.7, 0.2, 0.1]]
+    assert (out / "trajectories.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert metrics_from_bag(out / "bag")["n"] == 2
+    assert "metrics from the bag" in proc.stdout

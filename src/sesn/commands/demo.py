@@ -178,7 +178,7 @@ def run(args: argparse.Namespace) -> int:
     from sesn.agents import DEFAULT_WEIGHTS
     from sesn.commands.up import NODES, Stack, entry_script
     from sesn.metrics import aggregate
-    from sesn.ros_bag import BagError, metrics_from_bag, recorded_episodes
+    from sesn.ros_bag import BagError, bag_result, metrics_from_bag, recorded_episodes
     from sesn.world.scenario import ScenarioError, load_scenario
 
     t0 = time.monotonic()
@@ -273,11 +273,9 @@ def run(args: argparse.Namespace) -> int:
             by_pref.append({"preference": list(w), **{k: float(m[k]) for k in METRIC_KEYS},
                             "n": int(m["n"])})
     print("\nmetrics from the bag " + str(bag) + ":\n" + table(rows), flush=True)
-    result = {**{k: float(metrics[k]) for k in METRIC_KEYS}, "n": int(metrics["n"]),
-              "map": scenario.name, "checkpoint": checkpoint, "bag": str(bag),
-              "aborted": metrics["aborted"], "by_preference": by_pref,
-              "episodes": [e.metrics.as_dict() for e in episodes],
-              "node_exit_codes": codes, "wall_time_s": round(time.monotonic() - t0, 1)}
+    result = bag_result(bag)  # the keys of `sesn evaluate --json`, from the bag
+    result.update({"checkpoint": checkpoint, "seed": args.seed, "by_preference": by_pref,
+                   "node_exit_codes": codes, "wall_time_s": round(time.monotonic() - t0, 1)})
     (out / "metrics.json").write_text(json.dumps(result, indent=2, allow_nan=True) + "\n")
     plot_trajectories(scenario, episodes, out / "trajectories.png")
     print(f"sesn demo: wrote {out / 'metrics.json'}, {out / 'trajectories.png'} and {bag} "
