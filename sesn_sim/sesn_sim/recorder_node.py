@@ -61,7 +61,7 @@ class RecorderNode(Node):
 
     def _subscribe(self, topic: str, msgtype: str, add: bool = True) -> None:
         latched = topic in TRANSIENT_LOCAL_TOPICS
-        qos = QoSProfile(depth=1 if latched else 100, reliability=ReliabilityPolicy.RELIABLE,
+        qos = QoSProfile(depth=1 if latched else 1000, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL if latched
                          else DurabilityPolicy.VOLATILE)
         if add:

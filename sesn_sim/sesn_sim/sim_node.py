@@ -40,6 +40,8 @@ from sesn_sim.session import SimSession
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
                      reliability=ReliabilityPolicy.RELIABLE)
 STREAM = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+SENSORS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+"""Deep writer history: a recorder that lags behind in a burst still gets every message."""
 EPISODES = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
 MODES = ("lockstep", "rate")
 
@@ -75,9 +77,9 @@ class SimNode(Node):
         self.kicks = 0
         self._last_reject = ("", 0.0)
 
-        self.scan_pub = self.create_publisher(LaserScan, "/scan", STREAM)
-        self.odom_pub = self.create_publisher(Odometry, "/odom", STREAM)
-        self.clock_pub = self.create_publisher(ClockMsg, "/clock", STREAM)
+        self.scan_pub = self.create_publisher(LaserScan, "/scan", SENSORS)
+        self.odom_pub = self.create_publisher(Odometry, "/odom", SENSORS)
+        self.clock_pub = self.create_publisher(ClockMsg, "/clock", SENSORS)
         self.episode_pub = self.create_publisher(EpisodeOutcome, "/episode", EPISODES)
         # latched, so a policy node that starts late still learns the goal in force
         self.goal_pub = self.create_publisher(PoseStamped, "/goal_pose", LATCHED)

@@ -14,8 +14,12 @@ def policy_checkpoint(tmp_dir: Path) -> Path:
     The untrained actor (fixed torch seed) drives forward at about half speed, enough to reach
     a goal straight ahead; the tests that need a trained policy say so and skip without one.
     """
+    import os
+
     from sesn.agents import DEFAULT_WEIGHTS
 
+    if os.environ.get("SESN_GRAPH_TEST_CHECKPOINT"):  # e.g. a run's checkpoint, by hand
+        return Path(os.environ["SESN_GRAPH_TEST_CHECKPOINT"])
     if DEFAULT_WEIGHTS.is_file():
         return DEFAULT_WEIGHTS
     return untrained_checkpoint(tmp_dir / "untrained.pt")
