@@ -9,6 +9,8 @@ sim's /reset_episode with that goal after every finished episode.
 
 from __future__ import annotations
 
+import sys
+
 import rclpy
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.executors import ExternalShutdownException
@@ -150,15 +152,21 @@ class CurriculumNode(Node):
 def main(args: list[str] | None = None) -> None:
     rclpy.init(args=args)
     node = None
+    status = 0
     try:
         node = CurriculumNode()
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except ValueError as exc:  # a bad parameter value: one line naming it
+        print(exc, file=sys.stderr)
+        status = 2
     finally:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+    if status:
+        sys.exit(status)
 
 
 if __name__ == "__main__":

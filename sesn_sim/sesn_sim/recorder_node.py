@@ -98,16 +98,22 @@ class RecorderNode(Node):
 def main(args: list[str] | None = None) -> None:
     rclpy.init(args=args)
     node = None
+    status = 0
     try:
         node = RecorderNode()
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except ValueError as exc:  # a bad parameter value: one line naming it
+        print(exc, file=sys.stderr)
+        status = 2
     finally:
         if node is not None:
             node.close()
             node.destroy_node()
         rclpy.try_shutdown()
+    if status:
+        sys.exit(status)
 
 
 if __name__ == "__main__":

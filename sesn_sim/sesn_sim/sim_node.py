@@ -14,6 +14,7 @@ while it holds. Logic lives in ``sesn_sim.session``.
 from __future__ import annotations
 
 import math
+import sys
 import time
 
 import rclpy
@@ -326,15 +327,21 @@ class SimNode(Node):
 def main(args: list[str] | None = None) -> None:
     rclpy.init(args=args)
     node = None
+    status = 0
     try:
         node = SimNode()
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except ValueError as exc:  # a bad parameter value: one line naming it
+        print(exc, file=sys.stderr)
+        status = 2
     finally:
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
+    if status:
+        sys.exit(status)
 
 
 if __name__ == "__main__":

@@ -164,3 +164,16 @@ def test_demo_writes_bag_metrics_and_picture(tmp_path):
     assert (out / "trajectories.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert metrics_from_bag(out / "bag")["n"] == 2
     assert "metrics from the bag" in proc.stdout
+
+
+@pytest.mark.parametrize(("package", "node", "param", "complaint"), [
+    ("sesn_sim", "sim_node", "mode:=fast", "mode must be one of"),
+    ("sesn_policy", "policy_node", "stale_timeout:=-1.0", "stale_timeout must be >= 0"),
+])
+def test_entry_scripts_stop_with_one_line_on_a_bad_parameter(package, node, param, complaint):
+    from sesn.commands.up import entry_script
+
+    proc = subprocess.run([str(entry_script(package, node)), "--ros-args", "-p", param],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2
+    assert complaint in proc.stderr and "Traceback" not in proc.stderr
