@@ -17,7 +17,8 @@ the lower middle ((n - 1) // 2 in ascending order, the easier of two); when no v
 can be drawn the goal stays and the success history restarts. The optional stall guard
 (``max_stage_episodes``, off by default and in paper.yaml) is our addition: a goal the policy
 cannot learn within that many episodes is abandoned and the selection is run again from the
-previous goal.
+previous goal. So is ``replay_visited``: once the final target is the goal, the training
+episodes keep visiting the earlier stages' goals too, instead of only the final one.
 
 The functions are pure; ``Curriculum`` holds the state (goal, stage, outcome history) and is used
 by the in-process trainer and by the ROS curriculum node alike.
@@ -72,6 +73,12 @@ class CurriculumConfig:
     """p_s: the first goal lies this far from the start towards the final target (m)."""
     max_draws: int = 200
     """Draws of eq. 21 per stage before giving up on finding K valid candidates."""
+    replay_visited: bool = False
+    """After the final target is reached, draw each training episode's goal uniformly from all
+    goals of the curriculum so far, the final one included (not in the paper; False = off)."""
+    replay_fraction: float = 0.0
+    """Before the final target is reached, this fraction of training episodes draws its goal
+    from the earlier stages' goals instead of the current one (not in the paper; 0 = off)."""
     max_stage_episodes: int = 0
     """Stall guard (not in the paper; 0 = off): after this many episodes on one goal without
     the trigger, go back to the previous goal and select again from there."""
@@ -220,6 +227,7 @@ class Curriculum:
         self.history: deque[bool] = deque(maxlen=self.cfg.window)
         self.previous_goal = self.goal
         self.stage_episodes = 0
+        self.visited: list[tuple[float, float]] = [self.goal]
         self.last_selection: dict[str, Any] = {}
 
     @classmethod
@@ -256,6 +264,17 @@ class Curriculum:
         self.stage_episodes += 1
         return self.ready
 
+    def episode_goal(self, rng: np.random.Generator) -> tuple[float, float]:
+        """The goal of the next training episode: the current goal; with ``replay_visited``
+        after the final target was reached, a uniform draw from the visited goals; before it,
+        with probability ``replay_fraction``, a uniform draw from the earlier goals."""
+        if self.cfg.replay_visited and self.at_final and len(self.visited) > 1:
+            return self.visited[int(rng.integers(len(self.visited)))]
+        earlier = self.visited[:-1]
+        if self.cfg.replay_fraction > 0 and earlier and rng.random() < self.cfg.replay_fraction:
+            return earlier[int(rng.integers(len(earlier)))]
+        return self.goal
+
     @property
     def stalled(self) -> bool:
         """Whether the stall guard says to give up the current goal (see max_stage_episodes)."""
@@ -281,6 +300,7 @@ class Curriculum:
         if near_final(self.goal, self.final, cfg.final_radius):
             self.previous_goal = self.goal
             self.goal = self.final
+            self.visited.append(self.goal)
             self.stage += 1
             self.last_selection = {"rule": "within final_radius: final target"}
             return self.goal
@@ -301,6 +321,7 @@ class Curriculum:
         assert pick is not None  # cands is not empty
         self.previous_goal = self.goal
         self.goal = (float(cands[pick, 0]), float(cands[pick, 1]))
+        self.visited.append(self.goal)
         self.stage += 1
         self.last_selection = {
             "rule": "k-means middle cluster",
@@ -319,6 +340,7 @@ class Curriculum:
             "history": list(self.history),
             "previous_goal": list(self.previous_goal),
             "stage_episodes": self.stage_episodes,
+            "visited": [list(g) for g in self.visited],
             "rng": self.rng.bit_generator.state,
         }
 
@@ -330,3 +352,4 @@ class Curriculum:
         prev = state.get("previous_goal", state["goal"])
         self.previous_goal = (float(prev[0]), float(prev[1]))
         self.stage_episodes = int(state.get("stage_episodes", 0))
+        self.visited = [(float(g[0]), float(g[1])) for g in state.get("visited", [self.goal])]

@@ -204,3 +204,32 @@ def test_stall_guard_off_by_default():
     for _ in range(500):
         cur.observe("timeout")
     assert not cur.stalled
+
+
+def test_replay_visited_draws_from_all_stage_goals_after_the_final():
+    cfg = CurriculumConfig(candidates=3, tests=1, replay_visited=True, initial_goal_distance=25.0)
+    cur = Curriculum((0.0, 0.0), (40.0, 0.0), lambda x, y: True, cfg, seed=2)
+    rng = np.random.default_rng(0)
+    assert cur.episode_goal(rng) == cur.goal  # before the final target: the current goal
+    for _ in range(10):
+        cur.observe("success")
+    cur.next_goal(lambda goals: [[Ep("success", math.dist(g, cur.goal), 1.0, 0.1)] for g in goals])
+    for _ in range(10):
+        cur.observe("success")
+    assert cur.next_goal(lambda goals: pytest.fail("no test")) == (40.0, 0.0)
+    drawn = {cur.episode_goal(rng) for _ in range(200)}
+    assert drawn == set(cur.visited) and len(drawn) == 3
+
+
+def test_replay_fraction_mixes_earlier_goals_before_the_final():
+    cfg = CurriculumConfig(candidates=3, tests=1, replay_fraction=0.3)
+    cur = Curriculum((0.0, 0.0), (40.0, 0.0), lambda x, y: True, cfg, seed=2)
+    first = cur.goal
+    for _ in range(10):
+        cur.observe("success")
+    cur.next_goal(lambda goals: [[Ep("success", math.dist(g, cur.goal), 1.0, 0.1)] for g in goals])
+    rng = np.random.default_rng(0)
+    draws = [cur.episode_goal(rng) for _ in range(2000)]
+    share = sum(d == first for d in draws) / len(draws)
+    assert share == pytest.approx(0.3, abs=0.04)
+    assert set(draws) == {first, cur.goal}

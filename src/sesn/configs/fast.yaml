@@ -11,6 +11,7 @@ env:
     success_bonus: 100.0           # departure: + 100 on r_e when the goal is reached
     collision_penalty: -100.0      # departure: - 100 on r_s on a collision
   reward_scale: 1.0
+  random_start_yaw: true           # departure: random start heading each episode
 td3:
   network:
     hidden: [128, 128]             # departure (size not in Table 1): 2x faster than 256
@@ -51,15 +52,17 @@ curriculum:
   clusters: 3
   initial_goal_distance: 5.0
   max_stage_episodes: 80           # departure: stall guard (reselect after 80 episodes)
+  replay_fraction: 0.25            # departure: 1 in 4 episodes revisits an earlier goal
+  replay_visited: true             # departure: after the final target, all goals visited
 run:
-  total_env_steps: 800000          # ~15-30 min on 2 shared cores
+  total_env_steps: 500000          # ~10-25 min on 2 shared cores
   max_episodes: 0
   max_minutes: 0.0
   random_steps: 10000
   learning_starts: 10000
   updates_per_step: 0.125          # departure: one update per 8 transitions (Table 1: 1)
   batch_size: 256                  # departure: Table 1 has 512
-  buffer_capacity: 800000          # departure: Table 1 has 1.5M (the run is 0.8M steps)
+  buffer_capacity: 500000          # departure: Table 1 has 1.5M (the run is 0.5M steps)
   exploration_noise: 0.2
   relabel_fraction: 0.5            # departure: half of each batch relabelled with a fresh w
   checkpoint_minutes: 10.0

@@ -44,6 +44,8 @@ curriculum:
   theta_max: 0.7853981633974483    # pi / 4
   clearance: 0.6
   max_stage_episodes: 0            # the paper has no stall guard
+  replay_fraction: 0.0
+  replay_visited: false
   clusters: 3
   initial_goal_distance: 5.0
 run:

@@ -33,6 +33,9 @@ class EnvConfig:
     """Overrides of sesn.reward's parameters (e.g. terminal bonus), passed to the env."""
     reward_scale: float = 1.0
     """The learner multiplies the scalarised reward by this (a normalisation of its scale)."""
+    random_start_yaw: bool = False
+    """Start each training episode at the scenario's start position with a uniformly random
+    heading (not in the paper)."""
 
 
 @dataclass

@@ -159,6 +159,16 @@ class Trainer:
         for i in range(self.venv.num_envs):
             self.venv.set_task(i, goal=goal)
 
+    def _next_task(self, i: int) -> None:
+        """Queue world i's next-but-one episode (its next one has already been reset)."""
+        goal = self.curriculum.episode_goal(self.rng) if self.curriculum is not None else None
+        start = None
+        if self.cfg.env.random_start_yaw:
+            x, y = self.scenario.start[0], self.scenario.start[1]
+            start = (x, y, float(self.rng.uniform(-np.pi, np.pi)))
+        if goal is not None or start is not None:
+            self.venv.set_task(i, goal=goal, start=start)
+
     def _restore(self, saved: dict[str, Any]) -> None:
         path = self.out / CHECKPOINT
         try:
@@ -269,7 +279,11 @@ class Trainer:
         cfg, run, c = self.cfg, self.cfg.run, self.counters
         n = self.venv.num_envs
         relabel_sampler = batch_sampler(self.sample_w)
+        for i in range(n):
+            self._next_task(i)
         obs = self.venv.reset(seed=self.seed + c.resumes)
+        for i in range(n):
+            self._next_task(i)
         torch.set_num_threads(max(1, run.torch_threads))
         episodes_file = open(self.out / "episodes.csv", "a", newline="")  # noqa: SIM115
         ep_writer = csv.writer(episodes_file)
@@ -304,6 +318,7 @@ class Trainer:
                         continue
                     rvec[i] += terminal_bonus(ep.outcome, self.learner_reward)
                     self._episode_end(ep, ep_writer)
+                    self._next_task(i)
                 self.buffer.add(obs, action, rvec, real_next, terminated)
                 obs = next_obs
                 c.env_steps += n
