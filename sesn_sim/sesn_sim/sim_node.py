@@ -241,8 +241,17 @@ class SimNode(Node):
         self._step(v, phi)
 
     def _on_kick_timer(self) -> None:
-        """Lockstep: re-send the observation when no command came for kick_period."""
-        if self.mode != "lockstep" or self.holding or not self.awaiting:
+        """Lockstep: re-send the observation when no command came for kick_period; while
+        holding, re-send /clock and /odom (no scan: nothing is to be stepped) for late joiners."""
+        if self.mode != "lockstep":
+            return
+        if self.holding:
+            if time.monotonic() - self.last_obs_wall > self.p("kick_period"):
+                self.last_obs_wall = time.monotonic()
+                self._publish_clock()
+                self._publish_observation(scan=False)
+            return
+        if not self.awaiting:
             return
         if time.monotonic() - self.last_obs_wall > self.p("kick_period"):
             self.kicks += 1

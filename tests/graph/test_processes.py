@@ -60,10 +60,12 @@ def test_two_processes_and_a_bag_agree_with_episode_messages(ros_graph, tmp_path
     probe.create_subscription(EpisodeOutcome, "/episode", live.append, 100)
     reset = probe.create_client(ResetEpisode, "/reset_episode")
     try:
-        # the recorder must hear the sim before the first episode starts
+        # the recorder must hear the sim before the first episode starts (a holding sim
+        # re-sends /odom and /clock every kick_period)
         assert ros_graph.spin_until(lambda: reset.service_is_ready()
                                     and probe.count_publishers("/cmd_vel") == 1
-                                    and probe.count_publishers("/odom") == 1, timeout=60)
+                                    and recorder.writer.counts["/odom"] > 0
+                                    and recorder.writer.counts["/clock"] > 0, timeout=60)
         for k, goal in enumerate([(4.0, 2.0), (5.0, 2.5), (3.5, 1.8)]):
             request = ResetEpisode.Request(seed=10 + k, use_goal=True)
             request.goal.x, request.goal.y = goal

@@ -217,6 +217,7 @@ def run(args: argparse.Namespace) -> int:
         if not driver.spin_until(lambda: driver.reset.service_is_ready()
                                  and driver.pref_pub.get_subscription_count() >= 3, 60.0):
             failures.append("the nodes did not come up within 60 s")
+        driver.spin_until(lambda: False, 1.0)  # let the recorder match every publisher
         current = None
         for k, (goal, w) in enumerate(plan):
             if failures or stack.died():
