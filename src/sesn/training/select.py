@@ -1,0 +1,95 @@
+"""Model selection on validation maps, never on the test maps.
+
+    python -m sesn.training.select RUN_DIR [RUN_DIR ...] [--episodes 20] [--maps 2]
+
+Policy quality swings from snapshot to snapshot (TD3 with a constant learning rate), so the
+shipped policy is chosen among the snapshots (snapshots/policy_*.pt) and final policies of the
+given runs by their success rate on *validation* maps: difficult-like 25 x 40 m maps (20 static
+obstacles, 10 walking people, one oblivious) drawn by the world's generator with seeds 1001,
+1002, ... that neither training nor the test maps use. Ties go to the lower collision rate, then
+to the later snapshot. Writes selection.json into the first RUN_DIR and prints the ranking.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sesn.preferences import DEFAULT_PREFERENCE
+
+VALIDATION_SEEDS = (1001, 1002, 1003, 1004)
+
+
+def validation_map(seed: int) -> Any:
+    """A difficult-like map from the world generator's building blocks, with its own seed."""
+    from sesn.world import generate as g
+    from sesn.world.planning import path_exists
+    from sesn.world.scenario import Scenario, scenario_from_dict
+
+    rng = np.random.default_rng(seed)
+    bounds = (0.0, 0.0, 25.0, 40.0)
+    start, goal = (3.0, 1.5, math.pi / 2), (22.0, 38.5)
+    for _ in range(100):
+        obstacles = g.place_obstacles(rng, bounds, 20, [(start[0], start[1], 2.5),
+                                                        (goal[0], goal[1], 2.5)], 1.5)
+        scn = Scenario(f"validation-{seed}", bounds, start, goal, 1500, seed, tuple(obstacles))
+        try:
+            people = g._crossing_people(rng, scn, 10, (4,))
+        except RuntimeError:
+            continue
+        final = scenario_from_dict(replace(scn, people=tuple(people)).to_dict(),
+                                   where=f"validation map {seed}")
+        if path_exists(final, final.start, final.goal):
+            return final
+    raise RuntimeError(f"no navigable validation map for seed {seed}")
+
+
+def candidates(run_dirs: list[Path]) -> list[Path]:
+    out: list[Path] = []
+    for d in run_dirs:
+        out += sorted((d / "snapshots").glob("policy_*.pt"))
+        if (d / "policy.pt").exists():
+            out.append(d / "policy.pt")
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    from sesn.agents import load_policy
+    from sesn.evaluation import evaluate
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("run_dirs", nargs="+", type=Path)
+    ap.add_argument("--episodes", type=int, default=20, help="episodes per validation map")
+    ap.add_argument("--maps", type=int, default=2, help="number of validation maps")
+    args = ap.parse_args(argv)
+    maps = [validation_map(s) for s in VALIDATION_SEEDS[: args.maps]]
+    rows: list[dict[str, Any]] = []
+    for path in candidates(args.run_dirs):
+        policy = load_policy(path)
+        eps = []
+        for m in maps:
+            _, e = evaluate(policy.act, m, args.episodes, DEFAULT_PREFERENCE, 10, seed=777)
+            eps += e
+        sr = float(np.mean([e.outcome == "success" for e in eps]))
+        cr = float(np.mean([e.outcome == "collision" for e in eps]))
+        steps = int(policy.meta.get("trainer_summary", {}).get("env_steps") or 0)
+        rows.append({"path": str(path), "val_sr": sr, "val_cr": cr, "env_steps": steps})
+        print(f"{path}: validation SR {sr:.3f} CR {cr:.3f}", flush=True)
+    best = max(rows, key=lambda r: (r["val_sr"], -r["val_cr"], r["env_steps"]))
+    result = {"rule": "max validation SR, then min CR, then later snapshot",
+              "validation_seeds": list(VALIDATION_SEEDS[: args.maps]),
+              "episodes_per_map": args.episodes, "preference": list(DEFAULT_PREFERENCE),
+              "best": best, "rows": rows}
+    (args.run_dirs[0] / "selection.json").write_text(json.dumps(result, indent=2))
+    print(f"selected {best['path']}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
