@@ -56,8 +56,13 @@ class Probe:
 
 
 def odom_track(msgs: list[Odometry]) -> list[tuple[int, float, float, float]]:
-    return [(m.header.stamp.sec * 10**9 + m.header.stamp.nanosec, m.pose.pose.position.x,
-             m.pose.pose.position.y, m.pose.pose.orientation.z) for m in msgs]
+    """(stamp, x, y, qz) per stamp: a holding sim re-sends its /odom, as often as time allows."""
+    track: dict[int, tuple[int, float, float, float]] = {}
+    for m in msgs:
+        stamp = m.header.stamp.sec * 10**9 + m.header.stamp.nanosec
+        track.setdefault(stamp, (stamp, m.pose.pose.position.x, m.pose.pose.position.y,
+                                 m.pose.pose.orientation.z))
+    return list(track.values())
 
 
 def test_robot_reaches_a_near_goal_in_lockstep(ros_graph, checkpoint):
