@@ -100,3 +100,19 @@ def test_three_nodes_in_lockstep_drive_to_the_curriculum_goal(ros_graph, tmp_pat
     assert (episodes[1].goal.x, episodes[1].goal.y) == curriculum.curriculum.goal
     if DEFAULT_WEIGHTS.is_file():  # the shipped policy reaches the near first goal
         assert episodes[0].status == EpisodeOutcome.SUCCESS
+
+
+def test_tester_reloads_the_checkpoint_the_trainer_rewrote(tmp_path):
+    import os
+
+    from nodes_helpers import untrained_checkpoint
+    from sesn_curriculum.tester import CheckpointTester
+
+    path = untrained_checkpoint(tmp_path / "checkpoint.pt")
+    tester = CheckpointTester(str(path), "empty", tests=1, num_envs=1)
+    first = tester.current_policy()
+    assert tester.current_policy() is first  # unchanged file: no reload
+    os.utime(path, (path.stat().st_atime, path.stat().st_mtime + 5))  # "the trainer wrote it"
+    assert tester.current_policy() is not first
+    episodes = tester([[4.0, 2.0], [3.0, 2.0]])
+    assert [len(e) for e in episodes] == [1, 1]
