@@ -20,7 +20,7 @@ import numpy as np
 import yaml
 
 from sesn.agents import DEFAULT_WEIGHTS
-from sesn.agents.checkpoint import load_checkpoint
+from sesn.agents.checkpoint import git_commit, load_checkpoint
 from sesn.agents.policy import export_policy
 
 
@@ -31,6 +31,13 @@ def evaluate_json(weights: Path, scenario: str, episodes: int, preference: str) 
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
+def _full_run(run_dir: Path) -> dict | None:
+    final = run_dir / "final.pt"
+    if not final.exists():
+        return None
+    return dict(load_checkpoint(final)["trainer"]["summary"])
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run_dir", type=Path)
@@ -38,6 +45,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--episodes", type=int, default=100)
     ap.add_argument("--preference", default="0.55,0.35,0.1")
     ap.add_argument("--out", type=Path, default=DEFAULT_WEIGHTS)
+    ap.add_argument("--note", default="", help="free text recorded in the sidecar")
+    ap.add_argument("--selection", type=Path, default=None,
+                    help="selection.json of sesn.training.select, recorded in the sidecar")
     args = ap.parse_args(argv)
 
     ckpt = args.run_dir / args.checkpoint
@@ -72,10 +82,16 @@ def main(argv: list[str] | None = None) -> int:
         "updates": summary.get("updates"),
         "train_sr100": summary.get("train_sr100"),
         "checkpoint_shipped": args.checkpoint,
+        "note": args.note,
+        "wall_time_note": ("wall_time_s, env_steps, episodes and updates are the run's counters "
+                           "when the shipped checkpoint was written"),
+        "full_run": _full_run(args.run_dir),
+        "selection": (json.loads(args.selection.read_text()) if args.selection else None),
         "evaluation": {
             "command": (f"sesn evaluate {args.out.name} --map MAP --episodes {args.episodes} "
                         f"--preference {args.preference}"),
             "episodes": args.episodes,
+            "git_commit": git_commit(),
             "preference": [float(x) for x in args.preference.split(",")],
             "results": rows,
             "table": "\n".join(
