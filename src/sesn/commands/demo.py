@@ -193,9 +193,10 @@ def run(args: argparse.Namespace) -> int:
         print(f"sesn demo: {exc}", file=sys.stderr)
         return 2
     checkpoint = args.checkpoint or str(DEFAULT_WEIGHTS)
+    failures: list[str] = []
     if not Path(checkpoint).is_file():
-        print(f"sesn demo: warning: no policy at {checkpoint}; the robot will stand still",
-              file=sys.stderr)
+        failures.append(f"no policy at {checkpoint}: the robot stood still")
+        print(f"sesn demo: warning: {failures[-1]}", file=sys.stderr)
     bag = out / "bag"
     if bag.exists():
         shutil.rmtree(bag)
@@ -205,7 +206,7 @@ def run(args: argparse.Namespace) -> int:
 
     stack = Stack(log_dir=out / "logs")
     driver = None
-    failures: list[str] = []
+    give_up = False
     try:
         stack.start("recorder", {"out": str(bag.resolve())})
         stack.start("sim", {"scenario": args.scenario, "mode": "lockstep", "seed": args.seed,
@@ -217,10 +218,11 @@ def run(args: argparse.Namespace) -> int:
         if not driver.spin_until(lambda: driver.reset.service_is_ready()
                                  and driver.pref_pub.get_subscription_count() >= 3, 60.0):
             failures.append("the nodes did not come up within 60 s")
+            give_up = True
         driver.spin_until(lambda: False, 1.0)  # let the recorder match every publisher
         current = None
         for k, (goal, w) in enumerate(plan):
-            if failures or stack.died():
+            if give_up or stack.died():
                 break
             if w != current:
                 print(f"sesn demo: preference -> {list(w)} (safety, efficiency, smoothness)",
@@ -232,7 +234,8 @@ def run(args: argparse.Namespace) -> int:
             outcome = driver.episode(goal, args.seed + k, max(left, 1.0))
             if outcome is None:
                 failures.append(f"episode {k + 1} (goal {goal}) did not finish in time")
-                break
+                give_up = True
+                continue
             print(f"sesn demo: episode {k + 1}/{len(plan)} goal {goal}: "
                   f"{['success', 'collision', 'timeout', 'aborted'][outcome.status]} after "
                   f"{outcome.steps} steps", flush=True)
