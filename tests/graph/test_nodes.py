@@ -301,3 +301,23 @@ def test_stale_inputs_make_the_policy_stop_the_robot(ros_graph, checkpoint):
     scan_pub.publish(scan(np.full(180, 3.0), 10))
     odom_pub.publish(odom(2.0, 2.0, 10))
     assert ros_graph.spin_until(lambda: not policy.stale)
+
+
+def test_rate_mode_steps_on_the_clock_and_stops_on_stale_commands(ros_graph):
+    sim = ros_graph.add(sim_node(ros_graph.context, scenario="empty", mode="rate",
+                                 real_time_factor=10.0, wait_for_goal=False, cmd_timeout=0.3))
+    probe = Probe(ros_graph)
+    cmd_pub = probe.node.create_publisher(Twist, "/cmd_vel", 10)
+    assert ros_graph.spin_until(lambda: cmd_pub.get_subscription_count() == 2)
+    assert ros_graph.spin_until(lambda: sim.steps_total >= 3)  # the clock steps, no command
+    assert sim.session.position == (2.0, 2.0)
+    msg = Twist()
+    msg.linear.x = 0.8
+    cmd_pub.publish(msg)
+    assert ros_graph.spin_until(lambda: abs(sim.session.command[0] - 0.8) < 1e-6)
+    assert ros_graph.spin_until(lambda: sim.session.command == (0.0, 0.0), timeout=5.0)
+    x_stopped = sim.session.position[0]
+    assert x_stopped > 2.0  # it drove while the command was fresh
+    steps = sim.steps_total
+    assert ros_graph.spin_until(lambda: sim.steps_total >= steps + 3)
+    assert sim.session.position[0] == x_stopped  # and stands still on zero commands
