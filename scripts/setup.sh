@@ -44,7 +44,7 @@ repair_cmake_paths() {
     local pyinc npinc
     pyinc=$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')
     npinc=$("$VENV/bin/python" -c 'import numpy; print(numpy.get_include())')
-    grep -rl /opt/python/cp311-cp311 "$VENV/share" --include='*.cmake' | xargs -r sed -i \
+    { grep -rl /opt/python/cp311-cp311 "$VENV/share" --include='*.cmake' || true; } | xargs -r sed -i \
         -e "s#/opt/python/cp311-cp311/lib/python3.11/site-packages/numpy/_core/include#$npinc#g" \
         -e "s#/opt/python/cp311-cp311/include/python3.11#$pyinc#g"
 }
@@ -63,6 +63,12 @@ stage_ros() {
         --symlink-install --event-handlers console_cohesion- summary+ \
         --cmake-args -DPython3_EXECUTABLE="$venv_abs/bin/python" \
         || die "colcon build failed: see the log above and log/latest_build."
+    # --symlink-install leaves the ament_python packages (code symlinked, metadata in build/) on
+    # the path only for shells that source setup.bash; a .pth puts them on the venv's own path.
+    local site
+    site=$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+    printf '%s\n' "$PWD/build/sesn_sim" "$PWD/build/sesn_policy" "$PWD/build/sesn_curriculum" \
+        > "$site/sesn_ros_packages.pth"
 }
 
 stage_core() {
