@@ -15,12 +15,12 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE := LOCALHOST
 export ROS_DOMAIN_ID ?= $(shell echo $$(( $$$$ % 100 + 101 )))
 export AMENT_PREFIX_PATH := $(abspath $(VENV))
 
-.PHONY: setup test lint typecheck pytest demo bench clean lock help
+.PHONY: setup test lint typecheck pytest demo bench bench-graph clean lock help
 
 help:
 	@echo "make demo   - set up (once) and run the demo: shipped policy, difficult map, bag, metrics"
 	@echo "make test   - set up (once) and run ruff, mypy and pytest (what CI runs)"
-	@echo "make setup  - only the set-up; make bench - simulator benchmark; make clean"
+	@echo "make setup  - only the set-up; make bench / bench-graph - benchmarks; make clean"
 
 setup: $(STAMP)/deps $(STAMP)/ros $(STAMP)/core
 
@@ -52,6 +52,10 @@ demo: setup
 
 bench: setup
 	$(VENV)/bin/sesn bench sim
+
+# lockstep graph throughput and policy-node latency (sim + policy nodes, shipped weights)
+bench-graph: setup
+	$(VENV)/lib/sesn_sim/graph_bench
 
 # Re-pin every package from the current venv (after a deliberate upgrade).
 lock: setup

@@ -105,12 +105,7 @@ class SimSession:
     def set_goal(self, goal: Sequence[float]) -> tuple[float, float]:
         """Change the goal of the running episode, robot and people stay where they are."""
         g = self.check_goal(goal)
-        # FactoryNavEnv has no public "change the goal mid-episode" yet: retarget its core
-        # (goal and the distance that the progress reward r_g differences against).
-        core = self.env._core  # noqa: SLF001
-        core.goal[0] = g
-        pose = core.world.pose[0]
-        core.dist[0] = math.hypot(g[0] - pose[0], g[1] - pose[1])
+        self.env.set_goal(g)
         self.goal = g
         return g
 
@@ -138,7 +133,7 @@ class SimSession:
 
     def current_metrics(self, outcome: str = "aborted") -> EpisodeMetrics:
         """Metrics of the running episode so far, labelled ``outcome`` (no state change)."""
-        m = self.env._core.metrics(0, outcome)  # noqa: SLF001
+        m = self.env.episode_so_far(outcome)
         m.preference = self.preference.copy()
         return m
 

@@ -348,6 +348,10 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
         core.dist[0] = math.hypot(g[0] - pose[0], g[1] - pose[1])
         return g.copy()
 
+    def episode_so_far(self, outcome: str = "aborted") -> EpisodeMetrics:
+        """Metrics of the running episode up to now, labelled ``outcome`` (changes nothing)."""
+        return self._core.metrics(0, outcome)
+
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if self._done:
             raise RuntimeError("step() called on a finished episode; call reset() first")
