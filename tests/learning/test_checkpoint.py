@@ -84,3 +84,29 @@ def test_save_is_atomic_no_temp_left(tmp_path):
     _save(tmp_path / "a.pt", agent)
     _save(tmp_path / "a.pt", agent)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.pt"]
+
+
+def test_shipped_default_policy_and_sidecar():
+    import yaml
+
+    from sesn.agents import DEFAULT_WEIGHTS
+
+    policy = load_policy(DEFAULT_WEIGHTS)
+    assert policy.method == "sesn" and policy.uses_preference
+    assert policy.act(np.zeros((3, OBS_DIM), np.float32)).shape == (3, 2)
+    side = yaml.safe_load(DEFAULT_WEIGHTS.with_suffix(".yaml").read_text())
+    for key in ("command", "seed", "wall_time_s", "git_commit", "evaluation"):
+        assert side[key] not in (None, "")
+    assert side["command"].startswith("sesn train --method sesn --config fast")
+    assert set(side["evaluation"]["results"]) == {"simple", "difficult"}
+    assert DEFAULT_WEIGHTS.stat().st_size < 5_000_000
+
+
+def test_validation_maps_are_not_the_test_maps():
+    from sesn.training.select import validation_map
+    from sesn.world.scenario import load_scenario
+
+    val = validation_map(1001)
+    test = load_scenario("difficult")
+    assert len(val.obstacles) == len(test.obstacles) == 20
+    assert {(o.x, o.y) for o in val.obstacles}.isdisjoint({(o.x, o.y) for o in test.obstacles})
