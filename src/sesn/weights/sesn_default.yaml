@@ -33,96 +33,96 @@ selection:
   - 0.35
   - 0.1
   best:
-    path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000350000.pt
+    path: runs/sesn-fast-seed1/snapshots/policy_000350000.pt
     val_sr: 1.0
     val_cr: 0.0
     env_steps: 350000
   rows:
-  - path: /tmp/ship3/runs/sesn-fast-seed0/snapshots/policy_000050000.pt
+  - path: runs/sesn-fast-seed0/snapshots/policy_000050000.pt
     val_sr: 0.9
     val_cr: 0.1
     env_steps: 50000
-  - path: /tmp/ship3/runs/sesn-fast-seed0/snapshots/policy_000100000.pt
+  - path: runs/sesn-fast-seed0/snapshots/policy_000100000.pt
     val_sr: 0.925
     val_cr: 0.075
     env_steps: 100000
-  - path: /tmp/ship3/runs/sesn-fast-seed0/snapshots/policy_000150000.pt
+  - path: runs/sesn-fast-seed0/snapshots/policy_000150000.pt
     val_sr: 0.9
     val_cr: 0.075
     env_steps: 150000
-  - path: /tmp/ship3/runs/sesn-fast-seed0/snapshots/policy_000200000.pt
+  - path: runs/sesn-fast-seed0/snapshots/policy_000200000.pt
     val_sr: 1.0
     val_cr: 0.0
     env_steps: 200000
-  - path: /tmp/ship3/runs/sesn-fast-seed0/snapshots/policy_000250000.pt
+  - path: runs/sesn-fast-seed0/snapshots/policy_000250000.pt
     val_sr: 0.175
     val_cr: 0.825
     env_steps: 250000
-  - path: /tmp/ship3/runs/sesn-fast-seed0/snapshots/policy_000300000.pt
+  - path: runs/sesn-fast-seed0/snapshots/policy_000300000.pt
     val_sr: 0.175
     val_cr: 0.825
     env_steps: 300000
-  - path: /tmp/ship3/runs/sesn-fast-seed0/snapshots/policy_000350000.pt
+  - path: runs/sesn-fast-seed0/snapshots/policy_000350000.pt
     val_sr: 0.925
     val_cr: 0.075
     env_steps: 350000
-  - path: /tmp/ship3/runs/sesn-fast-seed0/snapshots/policy_000400000.pt
+  - path: runs/sesn-fast-seed0/snapshots/policy_000400000.pt
     val_sr: 0.0
     val_cr: 1.0
     env_steps: 400000
-  - path: /tmp/ship3/runs/sesn-fast-seed0/snapshots/policy_000450000.pt
+  - path: runs/sesn-fast-seed0/snapshots/policy_000450000.pt
     val_sr: 0.0
     val_cr: 1.0
     env_steps: 450000
-  - path: /tmp/ship3/runs/sesn-fast-seed0/snapshots/policy_000500000.pt
+  - path: runs/sesn-fast-seed0/snapshots/policy_000500000.pt
     val_sr: 0.875
     val_cr: 0.125
     env_steps: 500000
-  - path: /tmp/ship3/runs/sesn-fast-seed0/policy.pt
+  - path: runs/sesn-fast-seed0/policy.pt
     val_sr: 0.875
     val_cr: 0.125
     env_steps: 500000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000050000.pt
+  - path: runs/sesn-fast-seed1/snapshots/policy_000050000.pt
     val_sr: 1.0
     val_cr: 0.0
     env_steps: 50000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000100000.pt
+  - path: runs/sesn-fast-seed1/snapshots/policy_000100000.pt
     val_sr: 0.0
     val_cr: 0.1
     env_steps: 100000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000150000.pt
+  - path: runs/sesn-fast-seed1/snapshots/policy_000150000.pt
     val_sr: 0.975
     val_cr: 0.025
     env_steps: 150000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000200000.pt
+  - path: runs/sesn-fast-seed1/snapshots/policy_000200000.pt
     val_sr: 0.9
     val_cr: 0.1
     env_steps: 200000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000250000.pt
+  - path: runs/sesn-fast-seed1/snapshots/policy_000250000.pt
     val_sr: 0.8
     val_cr: 0.175
     env_steps: 250000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000300000.pt
+  - path: runs/sesn-fast-seed1/snapshots/policy_000300000.pt
     val_sr: 1.0
     val_cr: 0.0
     env_steps: 300000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000350000.pt
+  - path: runs/sesn-fast-seed1/snapshots/policy_000350000.pt
     val_sr: 1.0
     val_cr: 0.0
     env_steps: 350000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000400000.pt
+  - path: runs/sesn-fast-seed1/snapshots/policy_000400000.pt
     val_sr: 0.95
     val_cr: 0.05
     env_steps: 400000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000450000.pt
+  - path: runs/sesn-fast-seed1/snapshots/policy_000450000.pt
     val_sr: 0.875
     val_cr: 0.125
     env_steps: 450000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/snapshots/policy_000500000.pt
+  - path: runs/sesn-fast-seed1/snapshots/policy_000500000.pt
     val_sr: 0.925
     val_cr: 0.075
     env_steps: 500000
-  - path: /tmp/ship3/runs/sesn-fast-seed1/policy.pt
+  - path: runs/sesn-fast-seed1/policy.pt
     val_sr: 0.925
     val_cr: 0.075
     env_steps: 500000
