@@ -308,12 +308,12 @@ def print_bag_metrics(path: str | Path, as_json: bool = False) -> int:
         print(json.dumps(result, allow_nan=True))
         return 0
     print(HEADER)
+    episodes = episodes_from_bag(path)
     for w in result["preferences"]:
-        eps = [e for e in episodes_from_bag(path)
-               if np.allclose(e.preference, w, atol=1e-4)]
+        eps = [e for e in episodes if np.allclose(e.preference, w, atol=1e-4)]
         print(format_row(result["map"], np.asarray(w), aggregate(eps)))
     if len(result["preferences"]) > 1:
-        print(format_row(result["map"] + " (all)", np.full(3, np.nan), result))
+        print(format_row(result["map"], None, result))
     print(f"{result['n']} episodes from {path}"
           + (f" ({result['aborted']} aborted ones left out)" if result["aborted"] else ""))
     return 0

@@ -49,3 +49,34 @@ def test_short_training_run_over_the_graph(ros_graph, tmp_path):
     assert recomputed == pytest.approx(reported, abs=0.05)
     assert load_policy(out / "final.pt").method == "sesn"
     assert (out / "policy.pt").is_file()
+
+
+def test_sesn_train_backend_ros_runs_the_nodes_as_processes(tmp_path):
+    """`sesn train --backend ros`: sim and curriculum nodes started from their entry scripts."""
+    import subprocess
+    import sys
+
+    import yaml
+
+    from sesn.training.config import config_to_dict
+
+    cfg = TrainConfig()
+    cfg.env.scenario = "empty"
+    run = cfg.run
+    run.total_env_steps, run.random_steps, run.learning_starts = 300, 100, 100
+    run.batch_size, run.buffer_capacity, run.log_every_steps = 32, 10_000, 100
+    run.save_buffer, run.checkpoint_minutes = False, 60.0
+    config = tmp_path / "tiny.yaml"
+    config.write_text(yaml.safe_dump(config_to_dict(cfg)))
+    out = tmp_path / "run"
+
+    proc = subprocess.run(
+        [sys.executable, "-m", "sesn.cli", "train", "--backend", "ros", "--config", str(config),
+         "--seed", "3", "--out", str(out), "--no-progress"],
+        capture_output=True, text=True, timeout=240)
+
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert "nodes exited with" not in proc.stdout  # sim and curriculum stopped cleanly
+    assert load_policy(out / "final.pt").method == "sesn"
+    with open(out / "progress.csv") as f:
+        assert int(float(list(csv.DictReader(f))[-1]["env_steps"])) == 300

@@ -167,6 +167,19 @@ def test_demo_writes_bag_metrics_and_picture(tmp_path):
     assert metrics_from_bag(out / "bag")["n"] == 2
     assert "metrics from the bag" in proc.stdout
 
+    # `sesn evaluate --bag` reads the same bag back: the same figures as the demo wrote
+    evaluated = subprocess.run(
+        [sys.executable, "-m", "sesn.cli", "evaluate", "--bag", str(out / "bag"), "--json"],
+        capture_output=True, text=True, timeout=60)
+    assert evaluated.returncode == 0, evaluated.stderr[-2000:]
+    from_bag = json.loads(evaluated.stdout)
+    for key in ("sr", "cr", "tr", "at", "ap", "ac", "n"):
+        assert from_bag[key] == pytest.approx(metrics[key], nan_ok=True), key
+    table = subprocess.run(
+        [sys.executable, "-m", "sesn.cli", "evaluate", "--bag", str(out / "bag")],
+        capture_output=True, text=True, timeout=60)
+    assert table.returncode == 0 and "| empty | all |" in table.stdout, table.stdout
+
 
 @pytest.mark.parametrize(("package", "node", "param", "complaint"), [
     ("sesn_sim", "sim_node", "mode:=fast", "mode must be one of"),

@@ -43,6 +43,8 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=12345, help="seed of the evaluation worlds")
     parser.add_argument("--num-envs", type=int, default=10, help="worlds stepped side by side")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--bag", default=None, metavar="BAG",
+                        help="the metrics table of a recorded rosbag2 bag instead of rollouts")
 
 
 def parse_vector(text: str, what: str) -> np.ndarray:
@@ -55,12 +57,14 @@ def parse_vector(text: str, what: str) -> np.ndarray:
     return np.array(values)
 
 
-def format_row(name: str, w: np.ndarray, m: dict[str, float]) -> str:
+def format_row(name: str, w: np.ndarray | None, m: dict[str, float]) -> str:
+    """One table row; ``w`` None stands for episodes run under several preferences."""
+
     def f(key: str, digits: int) -> str:
         v, s = m[key], m[f"{key}_std"]
         return "-" if math.isnan(v) else f"{v:.{digits}f} ({s:.{digits}f})"
 
-    ws = "[" + ", ".join(f"{x:.2f}" for x in w) + "]"
+    ws = "all" if w is None else "[" + ", ".join(f"{x:.2f}" for x in w) + "]"
     return (f"| {name} | {ws} | {100 * m['sr']:.0f}% | {100 * m['cr']:.0f}% | "
             f"{100 * m['tr']:.0f}% | {f('at', 2)} | {f('ap', 2)} | {f('ac', 2)} |")
 
@@ -82,6 +86,10 @@ def default_ref_point(step_limit: int) -> np.ndarray:
 
 
 def run(args: argparse.Namespace) -> int:
+    if args.bag is not None:
+        from sesn.ros_bag import print_bag_metrics
+
+        return print_bag_metrics(args.bag, args.json)
     from sesn.agents import CheckpointError, load_policy
     from sesn.evaluation import evaluate
     from sesn.mo_metrics import (

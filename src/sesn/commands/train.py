@@ -31,6 +31,10 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-minutes", type=float, default=None,
                         help="override run.max_minutes (wall-clock stop)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--backend", choices=["process", "ros"], default="process",
+                        help="process: the in-process vectorised worlds (fast); ros: the sim node "
+                             "in lockstep with goals from the curriculum node (slow, the paper's "
+                             "setting; one world)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -46,6 +50,15 @@ def run(args: argparse.Namespace) -> int:
         if args.max_minutes is not None:
             cfg.run.max_minutes = args.max_minutes
         command = "sesn train " + shlex.join(sys.argv[2:] if len(sys.argv) > 2 else [])
+        if args.backend == "ros":
+            # the same learner fed over the ROS graph; imports rclpy, so only on request
+            from sesn_policy.graph_training import train_over_graph
+
+            summary = train_over_graph(cfg, args.method, args.seed, args.out,
+                                       resume=args.resume, progress=not args.no_progress,
+                                       command=command)
+            print(json.dumps(summary, indent=2))
+            return 0
         trainer = Trainer(cfg, args.method, args.seed, args.out, resume=args.resume,
                           progress=not args.no_progress, command=command)
         if args.resume and (args.total_env_steps is not None or args.max_minutes is not None):
