@@ -40,7 +40,7 @@ def validation_map(seed: int) -> Any:
                                                         (goal[0], goal[1], 2.5)], 1.5)
         scn = Scenario(f"validation-{seed}", bounds, start, goal, 1500, seed, tuple(obstacles))
         try:
-            people = g._crossing_people(rng, scn, 10, (4,))
+            people = g.crossing_people(rng, scn, 10, (4,))
         except RuntimeError:
             continue
         final = scenario_from_dict(replace(scn, people=tuple(people)).to_dict(),

@@ -147,8 +147,8 @@ def route_clear(scn: Scenario, route: list[tuple[float, float]], radius: float,
     return all(_leg_clear(scn, a, b, radius + 0.15) for a, b in legs)
 
 
-def _crossing_people(rng: np.random.Generator, scn: Scenario, count: int,
-                     oblivious: tuple[int, ...]) -> list[Person]:
+def crossing_people(rng: np.random.Generator, scn: Scenario, count: int,
+                    oblivious: tuple[int, ...]) -> list[Person]:
     """People walking mostly across a 25 x 40 map (across the robot's start-goal direction)."""
     x0, y0, x1, y1 = scn.bounds
     people: list[Person] = []
@@ -199,7 +199,7 @@ def _test_map(name: str, n_obstacles: int, n_people: int, oblivious: tuple[int, 
         scn = Scenario(name, bounds, start, goal, 1500, seed, tuple(obstacles), zones,
                        description=description)
         try:
-            people = _crossing_people(rng, scn, n_people, oblivious)
+            people = crossing_people(rng, scn, n_people, oblivious)
         except RuntimeError:
             continue
         scn = replace(scn, people=tuple(people))
