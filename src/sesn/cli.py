@@ -1,4 +1,4 @@
-"""The ``sesn`` command line: one subcommand per job, each implemented in its own module.
+"""The sesn command line: one subcommand per job, each implemented in its own module.
 
 Every command module exposes ``configure(parser)`` to add its arguments and
 ``run(args) -> int`` to do the work. Modules are imported only when their
@@ -14,7 +14,7 @@ import sys
 # command name -> (module, one-line help)
 COMMANDS: dict[str, tuple[str, str]] = {
     "render": ("sesn.commands.render", "draw a scenario (and trajectories) to a PNG"),
-    "bench": ("sesn.commands.bench", "benchmark the simulator or the ROS graph"),
+    "bench": ("sesn.commands.bench", "benchmark the simulator (the ROS graph: make bench-graph)"),
     "train": ("sesn.commands.train", "train a policy (SESN, SESN without ACL, TD3, DDPG)"),
     "evaluate": ("sesn.commands.evaluate", "evaluate a checkpoint or a recorded bag"),
     "record": ("sesn.commands.record", "record ROS topics to a rosbag2 bag"),
