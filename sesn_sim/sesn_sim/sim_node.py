@@ -342,6 +342,11 @@ def main(args: list[str] | None = None) -> None:
         rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RuntimeError:
+        # a SIGINT that lands inside a message take surfaces as a pybind11 RuntimeError;
+        # rclpy's handler has shut the context down by then, so it is the same clean stop
+        if rclpy.ok():
+            raise
     except ValueError as exc:  # a bad parameter value: one line naming it
         print(exc, file=sys.stderr)
         status = 2

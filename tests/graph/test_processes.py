@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -122,7 +123,7 @@ def test_sesn_up_forwards_ctrl_c_and_leaves_no_orphans(tmp_path):
     while time.monotonic() < deadline:
         line = proc.stdout.readline()
         lines.append(line)
-        if "episode 0" in line:  # the robot has driven a whole episode
+        if re.search(r"episode 0 (success|collision|timeout)", line):  # a whole episode driven
             break
     children = child_pids(proc.pid)
     assert len(children) == 3, "".join(lines)

@@ -40,6 +40,9 @@ NODES: dict[str, tuple[str, str]] = {
 """Short name -> (ROS package, executable)."""
 STOP_ORDER = ("policy", "curriculum", "sim", "recorder")
 """Publishers first, the recorder last (it must see everything and close the bag)."""
+RECORDER_DRAIN_S = 1.0
+"""Seconds the recorder keeps spinning after the publishers stopped: the last messages (an
+/episode published just before Ctrl-C) may still be on their way through DDS."""
 
 
 def prefixes() -> list[Path]:
@@ -165,6 +168,8 @@ class Stack:
         for child in order:
             child.stopping = True
             if child.proc.poll() is None:
+                if child.name == "recorder" and len(order) > 1:
+                    time.sleep(RECORDER_DRAIN_S)
                 child.proc.send_signal(signal.SIGINT)
                 try:
                     child.proc.wait(timeout)
