@@ -118,14 +118,17 @@ def test_sesn_up_forwards_ctrl_c_and_leaves_no_orphans(tmp_path):
          "--checkpoint", str(checkpoint), "--real-time-factor", "5", "--record", str(bag)],
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     lines: list[str] = []
-    deadline = time.monotonic() + 60
+    deadline = time.monotonic() + 90
     assert proc.stdout is not None
-    while time.monotonic() < deadline:
+    driven = False
+    while time.monotonic() < deadline and not driven:
         line = proc.stdout.readline()
         lines.append(line)
-        if re.search(r"episode 0 (success|collision|timeout)", line):  # a whole episode driven
-            break
+        driven = re.search(r"episode 0 (success|collision|timeout)", line) is not None
     children = child_pids(proc.pid)
+    if not driven:
+        proc.kill()
+    assert driven, "no whole episode within 90 s:\n" + "".join(lines)
     assert len(children) == 3, "".join(lines)
     proc.send_signal(signal.SIGINT)
     rest, _ = proc.communicate(timeout=30)

@@ -106,6 +106,9 @@ class Child:
     log: IO[str] | None = None
     stopping: bool = False
     thread: threading.Thread | None = None
+    ready_text: str | None = None
+    """A line containing this text marks the node as ready (see Stack.wait_ready)."""
+    ready: threading.Event = field(default_factory=threading.Event)
 
 
 @dataclass
@@ -117,7 +120,8 @@ class Stack:
     children: list[Child] = field(default_factory=list)
     _print_lock: threading.Lock = field(default_factory=threading.Lock)
 
-    def start(self, name: str, params: dict[str, Any], env: dict[str, str] | None = None) -> Child:
+    def start(self, name: str, params: dict[str, Any], env: dict[str, str] | None = None,
+              ready_text: str | None = None) -> Child:
         cmd = node_command(name, params)
         child_env = dict(os.environ if env is None else env)
         child_env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
@@ -131,7 +135,7 @@ class Stack:
         if self.log_dir is not None:
             self.log_dir.mkdir(parents=True, exist_ok=True)
             log = open(self.log_dir / f"{name}.log", "w")  # noqa: SIM115 (closed in stop)
-        child = Child(name, cmd, proc, log)
+        child = Child(name, cmd, proc, log, ready_text=ready_text)
         child.thread = threading.Thread(target=self._pump, args=(child,), daemon=True)
         child.thread.start()
         self.children.append(child)
@@ -141,12 +145,22 @@ class Stack:
         assert child.proc.stdout is not None
         width = max(len(n) for n in NODES)
         for line in child.proc.stdout:
+            if child.ready_text is not None and child.ready_text in line:
+                child.ready.set()
             if child.log is not None:
                 child.log.write(line)
             if self.echo:
                 with self._print_lock:
                     sys.stdout.write(f"[{child.name:<{width}}] {line}")
                     sys.stdout.flush()
+
+    def wait_ready(self, child: Child, timeout: float = 30.0) -> bool:
+        """Wait until ``child`` printed its ready text; False if it died or timed out."""
+        deadline = time.monotonic() + timeout
+        while not child.ready.wait(0.1):
+            if child.proc.poll() is not None or time.monotonic() > deadline:
+                return False
+        return True
 
     def died(self) -> list[Child]:
         """Children that exited without being asked to."""
@@ -320,25 +334,31 @@ def run(args: argparse.Namespace) -> int:
     operator = None
     try:
         if args.record:
-            stack.start("recorder", {"out": str(Path(args.record).resolve())})
-        stack.start("sim", params["sim"])
-        stack.start("policy", params["policy"])
-        if not args.no_curriculum:
-            try:
-                entry_script(*NODES["curriculum"])
-                stack.start("curriculum", {"scenario": args.scenario,
-                                           "checkpoint": args.checkpoint})
-            except FileNotFoundError as exc:
-                stack._say(f"curriculum node not started: {exc}")
-        operator = Operator()
-        if args.preference:
-            operator.preference(parse_preference(args.preference))
-        threading.Thread(target=operator.console, args=(stack._say,), daemon=True).start()
-        stack._say("nodes started; type 'pref S,E,M' or 'goal X,Y' + Enter to publish, "
-                   "Ctrl-C stops them")
-        dead = stack.wait_any()
-        for child in dead:
-            stack._say(f"{child.name} exited with status {child.proc.returncode}")
+            # the recorder subscribes before the sim starts, so the bag misses nothing
+            recorder = stack.start("recorder", {"out": str(Path(args.record).resolve())},
+                                   ready_text="recording ")
+            if not stack.wait_ready(recorder):
+                stack._say("the recorder did not come up: the other nodes are not started")
+                dead = [recorder]
+        if not dead:
+            stack.start("sim", params["sim"])
+            stack.start("policy", params["policy"])
+            if not args.no_curriculum:
+                try:
+                    entry_script(*NODES["curriculum"])
+                    stack.start("curriculum", {"scenario": args.scenario,
+                                               "checkpoint": args.checkpoint})
+                except FileNotFoundError as exc:
+                    stack._say(f"curriculum node not started: {exc}")
+            operator = Operator()
+            if args.preference:
+                operator.preference(parse_preference(args.preference))
+            threading.Thread(target=operator.console, args=(stack._say,), daemon=True).start()
+            stack._say("nodes started; type 'pref S,E,M' or 'goal X,Y' + Enter to publish, "
+                       "Ctrl-C stops them")
+            dead = stack.wait_any()
+            for child in dead:
+                stack._say(f"{child.name} exited with status {child.proc.returncode}")
     except KeyboardInterrupt:
         interrupted.set()
     finally:
