@@ -65,7 +65,7 @@ soak: setup
 # Re-pin every package from the current venv (after a deliberate upgrade).
 lock: setup
 	( echo "# Lock file: every package the venv holds, pinned. Regenerate with 'make lock'."; \
-	  $(PY) -m pip freeze --exclude-editable --all | grep -v -E '^(pip|sesn)[= ]' \
+	  $(PY) -m pip freeze --exclude-editable --all | grep -v -E '^(pip|sesn|sesn_msgs)[= ]' \
 	  | sed 's/^torch==2.13.0+cpu$$/torch==2.13.0/' ) > requirements/constraints.txt
 
 clean:

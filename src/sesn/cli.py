@@ -21,6 +21,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "train": ("sesn.commands.train", "train a policy (SESN, SESN without ACL, TD3, DDPG)"),
     "evaluate": ("sesn.commands.evaluate", "evaluate a checkpoint or a recorded bag"),
     "bag": ("sesn.commands.bag", "rosbag2 bag tools: reindex a bag whose recorder was killed"),
+    "sweep": ("sesn.commands.sweep", "train and evaluate methods x seeds as Ray tasks, resumably"),
 }
 PLUGIN_GROUP = "sesn.commands"
 

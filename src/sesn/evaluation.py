@@ -18,6 +18,9 @@ import numpy as np
 
 from sesn.metrics import EpisodeMetrics, aggregate
 
+ROW_KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std")
+"""The figures of one evaluation row (sesn.metrics.aggregate)."""
+
 ActFn = Callable[[np.ndarray], np.ndarray]
 """(N, OBS_DIM) observations -> (N, 2) actions in [-1, 1]."""
 
@@ -97,3 +100,41 @@ def evaluate(
     tasks = [Task(preference=w) for _ in range(episodes)]  # type: ignore[arg-type]
     eps = run_tasks(act, tasks, scenario, num_envs, seed)
     return aggregate(eps), eps
+
+
+def preference_rows(
+    act: ActFn,
+    scenario: Any,
+    preferences: Sequence[Sequence[float]],
+    episodes: int,
+    num_envs: int = 10,
+    seed: int = 0,
+    on_row: Callable[[dict[str, Any]], None] | None = None,
+) -> tuple[list[dict[str, Any]], list[list[EpisodeMetrics]]]:
+    """One row per preference (the ``sesn evaluate --json`` row: w, ROW_KEYS, n and the mean
+    undiscounted vector return) and each preference's episodes; ``on_row`` sees each row as it
+    is made."""
+    rows: list[dict[str, Any]] = []
+    per_pref: list[list[EpisodeMetrics]] = []
+    for w in preferences:
+        m, eps = evaluate(act, scenario, episodes, w, num_envs, seed)
+        vec = np.mean([e.vector_return for e in eps], axis=0)
+        rows.append({"preference": [float(x) for x in w], **{k: float(m[k]) for k in ROW_KEYS},
+                     "n": int(m["n"]), "vector_return": [float(x) for x in vec]})
+        per_pref.append(eps)
+        if on_row is not None:
+            on_row(rows[-1])
+    return rows, per_pref
+
+
+def default_ref_point(step_limit: int) -> np.ndarray:
+    """Hypervolume reference point: step_limit x the per-step minimum of [r_s, r_e, r_m]
+    (eqs. 14-19)."""
+    from sesn import reward
+    from sesn.world.robot import DT, V_MAX
+
+    params = reward.RewardParams()
+    r_s = reward.R_COLLISION + reward.R_SPEED_LIMIT
+    r_e = reward.R_LIVING + reward.R_SLOW - params.gamma_g * V_MAX * DT
+    r_m = 2 * reward.R_JERK
+    return step_limit * np.array([r_s, r_e, r_m])

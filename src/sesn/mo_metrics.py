@@ -14,6 +14,8 @@ All objectives are maximised (our vector returns are negative costs: closer to 0
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 
@@ -88,6 +90,16 @@ def expected_utility(front: np.ndarray, weights: np.ndarray) -> float:
 def cardinality(front: np.ndarray) -> int:
     """Number of points of the front."""
     return int(len(front))
+
+
+def front_quality(returns: np.ndarray, weights: np.ndarray, ref: np.ndarray) -> dict[str, Any]:
+    """Hypervolume, expected utility and cardinality of the Pareto front of ``returns`` (n, d)
+    obtained under ``weights`` (n, d), as ``sesn evaluate --sweep`` reports them."""
+    ref = np.asarray(ref, dtype=np.float64)
+    front = pareto_front(np.asarray(returns, dtype=np.float64))
+    return {"hypervolume": hypervolume(front, ref), "ref_point": ref.tolist(),
+            "expected_utility": expected_utility(front, np.asarray(weights, dtype=np.float64)),
+            "cardinality": cardinality(front), "preferences": len(weights)}
 
 
 def simplex_grid(step: float = 0.1, dim: int = 3) -> np.ndarray:

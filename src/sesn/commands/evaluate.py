@@ -23,9 +23,6 @@ from typing import Any
 
 import numpy as np
 
-KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std")
-
-
 def configure(parser: argparse.ArgumentParser) -> None:
     from sesn.agents import DEFAULT_WEIGHTS
 
@@ -73,32 +70,14 @@ HEADER = ("| map | preference | SR | CR | TR | AT s (std) | AP m (std) | AC rad/
           "|---|---|---|---|---|---|---|---|")
 
 
-def default_ref_point(step_limit: int) -> np.ndarray:
-    """step_limit x the per-step minimum of [r_s, r_e, r_m] (eqs. 14-19)."""
-    from sesn import reward
-    from sesn.world.robot import DT, V_MAX
-
-    params = reward.RewardParams()
-    r_s = reward.R_COLLISION + reward.R_SPEED_LIMIT
-    r_e = reward.R_LIVING + reward.R_SLOW - params.gamma_g * V_MAX * DT
-    r_m = 2 * reward.R_JERK
-    return step_limit * np.array([r_s, r_e, r_m])
-
-
 def run(args: argparse.Namespace) -> int:
     if args.bag is not None:
         from sesn.ros_bag import print_bag_metrics
 
         return print_bag_metrics(args.bag, args.json)
     from sesn.agents import CheckpointError, load_policy
-    from sesn.evaluation import evaluate
-    from sesn.mo_metrics import (
-        cardinality,
-        expected_utility,
-        hypervolume,
-        pareto_front,
-        simplex_grid,
-    )
+    from sesn.evaluation import default_ref_point, preference_rows
+    from sesn.mo_metrics import front_quality, simplex_grid
     from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_preference
     from sesn.world.scenario import ScenarioError, load_scenario
 
@@ -116,30 +95,21 @@ def run(args: argparse.Namespace) -> int:
         print(f"sesn evaluate: {exc}", file=sys.stderr)
         return 2
 
-    rows: list[dict[str, Any]] = []
-    returns = []
-    for w in prefs:
-        m, eps = evaluate(policy.act, scenario, args.episodes, w, args.num_envs, args.seed)
-        vec = np.mean([e.vector_return for e in eps], axis=0)
-        returns.append(vec)
-        rows.append({"preference": [float(x) for x in w],
-                     **{k: float(m[k]) for k in KEYS},
-                     "n": int(m["n"]), "vector_return": vec.tolist()})
+    def print_row(row: dict[str, Any]) -> None:
         if not args.json:
-            if len(rows) == 1:
-                print(HEADER)
-            print(format_row(scenario.name, np.asarray(w), m), flush=True)
+            print(format_row(scenario.name, np.asarray(row["preference"]), row), flush=True)
+
+    if not args.json:
+        print(HEADER)
+    rows, _ = preference_rows(policy.act, scenario, prefs, args.episodes, args.num_envs,
+                              args.seed, on_row=print_row)
 
     result: dict[str, Any] = {"checkpoint": args.checkpoint, "map": scenario.name,
                               "episodes": args.episodes, "seed": args.seed}
     if args.sweep is not None:
         ref = (parse_vector(args.ref_point, "--ref-point") if args.ref_point
                else default_ref_point(scenario.step_limit))
-        pts = np.array(returns)
-        front = pareto_front(pts)
-        mo = {"hypervolume": hypervolume(front, ref), "ref_point": ref.tolist(),
-              "expected_utility": expected_utility(front, np.array(prefs)),
-              "cardinality": cardinality(front), "preferences": len(prefs)}
+        mo = front_quality(np.array([r["vector_return"] for r in rows]), np.array(prefs), ref)
         result.update(mo)
         if not args.json:
             print(f"\nhypervolume {mo['hypervolume']:.6g} (reference point "

@@ -59,31 +59,54 @@ def candidates(run_dirs: list[Path]) -> list[Path]:
     return out
 
 
-def main(argv: list[str] | None = None) -> int:
+RULE = "max validation SR, then min CR, then later snapshot"
+
+
+def validate(paths: list[Path], maps: list[Any], episodes: int,
+             report: Any = None) -> list[dict[str, Any]]:
+    """Validation SR and CR of each policy file over ``maps`` (``episodes`` each, the default
+    w); ``report(row)`` sees each row as it is made."""
     from sesn.agents import load_policy
     from sesn.evaluation import evaluate
 
+    rows: list[dict[str, Any]] = []
+    for path in paths:
+        policy = load_policy(path)
+        eps = []
+        for m in maps:
+            _, e = evaluate(policy.act, m, episodes, DEFAULT_PREFERENCE, 10, seed=777)
+            eps += e
+        sr = float(np.mean([e.outcome == "success" for e in eps]))
+        cr = float(np.mean([e.outcome == "collision" for e in eps]))
+        summary = policy.meta.get("trainer_summary", {})
+        rows.append({"path": str(path), "val_sr": sr, "val_cr": cr,
+                     "env_steps": int(summary.get("env_steps") or 0),
+                     "wall_time_s": float(summary.get("wall_time_s") or float("nan"))})
+        if report is not None:
+            report(rows[-1])
+    return rows
+
+
+def choose(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """The row the selection rule (RULE) picks."""
+    return max(rows, key=lambda r: (r["val_sr"], -r["val_cr"], r["env_steps"]))
+
+
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run_dirs", nargs="+", type=Path)
     ap.add_argument("--episodes", type=int, default=20, help="episodes per validation map")
     ap.add_argument("--maps", type=int, default=2, help="number of validation maps")
     args = ap.parse_args(argv)
     maps = [validation_map(s) for s in VALIDATION_SEEDS[: args.maps]]
-    rows: list[dict[str, Any]] = []
-    for path in candidates(args.run_dirs):
-        policy = load_policy(path)
-        eps = []
-        for m in maps:
-            _, e = evaluate(policy.act, m, args.episodes, DEFAULT_PREFERENCE, 10, seed=777)
-            eps += e
-        sr = float(np.mean([e.outcome == "success" for e in eps]))
-        cr = float(np.mean([e.outcome == "collision" for e in eps]))
-        steps = int(policy.meta.get("trainer_summary", {}).get("env_steps") or 0)
-        rows.append({"path": str(path), "val_sr": sr, "val_cr": cr, "env_steps": steps})
-        print(f"{path}: validation SR {sr:.3f} CR {cr:.3f}", flush=True)
-    best = max(rows, key=lambda r: (r["val_sr"], -r["val_cr"], r["env_steps"]))
-    result = {"rule": "max validation SR, then min CR, then later snapshot",
-              "validation_seeds": list(VALIDATION_SEEDS[: args.maps]),
+
+    def show(row: dict[str, Any]) -> None:
+        print(f"{row['path']}: validation SR {row['val_sr']:.3f} CR {row['val_cr']:.3f}",
+              flush=True)
+
+    rows = validate(candidates(args.run_dirs), maps, args.episodes, show)
+    best = choose(rows)
+    result = {"rule": RULE, "validation_seeds": list(VALIDATION_SEEDS[: args.maps]),
               "episodes_per_map": args.episodes, "preference": list(DEFAULT_PREFERENCE),
               "best": best, "rows": rows}
     (args.run_dirs[0] / "selection.json").write_text(json.dumps(result, indent=2))
