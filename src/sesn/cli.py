@@ -22,6 +22,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "evaluate": ("sesn.commands.evaluate", "evaluate a checkpoint or a recorded bag"),
     "bag": ("sesn.commands.bag", "rosbag2 bag tools: reindex a bag whose recorder was killed"),
     "sweep": ("sesn.commands.sweep", "train and evaluate methods x seeds as Ray tasks, resumably"),
+    "report": ("sesn.commands.report", "the paper's tables and figures from a sweep directory"),
 }
 PLUGIN_GROUP = "sesn.commands"
 

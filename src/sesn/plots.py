@@ -126,8 +126,10 @@ def plot_episodes(scenario: Scenario, episodes: Sequence[EpisodeMetrics], out: s
 
 def plot_learning_curves(curves: dict[str, tuple[np.ndarray, np.ndarray]], out: str | Path,
                          ylabel: str = "success rate", xlabel: str = "env steps",
-                         title: str | None = None) -> Path:
-    """Mean and 95 % band (mean +- 1.96 standard errors over runs) of each method's curve.
+                         title: str | None = None, student_t: bool = False) -> Path:
+    """Mean and 95 % band (mean +- 1.96 standard errors over runs) of each method's curve;
+    with ``student_t`` the band is the Student t interval (n - 1 degrees of freedom), the right
+    one for a few seeds.
 
     ``curves`` maps a label to (x (T,), values (runs, T)); one run draws a plain line.
     """
@@ -135,9 +137,16 @@ def plot_learning_curves(curves: dict[str, tuple[np.ndarray, np.ndarray]], out: 
     for label, (x, values) in curves.items():
         v = np.atleast_2d(np.asarray(values, dtype=np.float64))
         mean = v.mean(axis=0)
-        (line,) = ax.plot(x, mean, label=f"{label} (n={v.shape[0]})")
+        # few points (snapshots) get markers, so that a single one is visible
+        (line,) = ax.plot(x, mean, label=f"{label} (n={v.shape[0]})",
+                          marker="o" if np.size(x) <= 20 else None, ms=3)
         if v.shape[0] > 1:
-            half = 1.96 * v.std(axis=0, ddof=1) / np.sqrt(v.shape[0])
+            z = 1.96
+            if student_t:
+                from scipy.stats import t
+
+                z = float(t.ppf(0.975, v.shape[0] - 1))
+            half = z * v.std(axis=0, ddof=1) / np.sqrt(v.shape[0])
             ax.fill_between(x, mean - half, mean + half, color=line.get_color(), alpha=0.2)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)

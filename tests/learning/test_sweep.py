@@ -4,9 +4,11 @@ while the others finish, and is then completed; bad requests fail with one line 
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -198,3 +200,45 @@ def test_a_directory_of_another_sweep_or_no_sweep_is_refused_untouched(tmp_path,
     res = run_cli("--out", str(other), "--no-progress")
     assert res.returncode == 2 and "is not a sweep directory" in res.stderr
     assert [p.name for p in other.iterdir() if p.name != ".sweep.lock"] == ["notes.txt"]
+
+
+def test_address_joins_a_running_cluster_with_nothing_else_changed(tmp_path, tiny_config):
+    """`ray start --head` as a user would type it, then the same sweep with --address."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    ray_bin = Path(sys.executable).with_name("ray")
+    head = subprocess.Popen([str(ray_bin), "start", "--head", "--port", str(port),
+                             "--num-cpus", "2", "--include-dashboard=false", "--block"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    try:
+        wait_for(lambda: _answers(port), 60, "the Ray head")
+        out = tmp_path / "sweep"
+        cmd = [sys.executable, "-m", "sesn.cli", "sweep", "--methods", "td3", "--seeds", "0",
+               "--config", str(tiny_config), "--total-env-steps", "1000", "--out", str(out),
+               "--maps", "empty", "--episodes", "2", "--validation-episodes", "1",
+               "--address", f"127.0.0.1:{port}", "--no-progress"]
+        res = subprocess.run(cmd, capture_output=True, text=True, timeout=180)
+        assert res.returncode == 0, res.stderr[-2000:]
+        data = SweepIndex.read(out).data
+        assert [i["address"] for i in data["invocations"]] == [f"127.0.0.1:{port}"]
+        assert {j["status"] for j in data["jobs"].values()} == {"done"}
+        assert len(data["jobs"]) == 3  # train, select, one evaluation
+    finally:
+        os.killpg(head.pid, signal.SIGTERM)
+        try:
+            head.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            os.killpg(head.pid, signal.SIGKILL)
+        time.sleep(2)
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(head.pid, signal.SIGKILL)  # what SIGTERM left of the head's processes
+
+
+def _answers(port: int) -> bool:
+    try:
+        with socket.create_connection(("127.0.0.1", port), timeout=1.0):
+            return True
+    except OSError:
+        return False

@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+
 def configure(parser: argparse.ArgumentParser) -> None:
     from sesn.agents import DEFAULT_WEIGHTS
 

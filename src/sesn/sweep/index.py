@@ -37,7 +37,7 @@ class SweepIndex:
                 data = json.loads(path.read_text())
             except (OSError, json.JSONDecodeError) as exc:
                 raise SweepError(f"{path}: not a readable sweep index ({exc})") from None
-            if data.get("format") != FORMAT:
+            if not isinstance(data, dict) or data.get("format") != FORMAT:
                 raise SweepError(f"{path}: not a sesn sweep index")
             diff = spec.differences(data.get("spec", {}))
             if diff:
@@ -63,7 +63,7 @@ class SweepIndex:
             raise SweepError(f"{root} is not a sweep directory (no {INDEX})") from None
         except (OSError, json.JSONDecodeError) as exc:
             raise SweepError(f"{path}: not a readable sweep index ({exc})") from None
-        if data.get("format") != FORMAT:
+        if not isinstance(data, dict) or data.get("format") != FORMAT:
             raise SweepError(f"{path}: not a sesn sweep index")
         return cls(root, data)
 

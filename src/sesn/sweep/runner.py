@@ -50,6 +50,11 @@ def lock_directory(root: Path) -> int:
     return fd
 
 
+def _token_available() -> bool:
+    return bool(os.environ.get("RAY_AUTH_TOKEN") or os.environ.get("RAY_AUTH_TOKEN_PATH")
+                or (Path.home() / ".ray" / "auth_token").is_file())
+
+
 class Runner:
     def __init__(self, spec: SweepSpec, root: Path, address: str | None = None,
                  num_cpus: int | None = None, cpus_per_run: float = 1.0,
@@ -105,6 +110,10 @@ class Runner:
 
     def _start_ray(self) -> Any:
         os.environ.setdefault("RAY_DEDUP_LOGS", "0")
+        if self.address and "RAY_AUTH_MODE" not in os.environ and _token_available():
+            # `ray start --head` turns token authentication on and keeps the token in
+            # ~/.ray/auth_token; a driver sends it only in token mode
+            os.environ["RAY_AUTH_MODE"] = "token"
         import ray
 
         kwargs: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
