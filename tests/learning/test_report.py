@@ -1,6 +1,7 @@
-"""``sesn report`` on a real tiny sweep (2 methods x 2 seeds, 3000 env steps, run here with
-sesn.sweep.runner.Runner): every table and figure is there, the confidence intervals are the
-Student-t ones, a missing result is a "-" and not a crash, and a non-sweep is exit 2."""
+"""``sesn report`` on a real tiny sweep (2 methods x 2 seeds, 2000 env steps, both shipped maps,
+run here with sesn.sweep.runner.Runner): every table and figure is there, the confidence
+intervals are the Student-t ones, a missing result is a "-" and not a crash, and a non-sweep is
+exit 2."""
 
 from __future__ import annotations
 
@@ -24,6 +25,9 @@ MAPS = ("simple", "difficult")
 T_975 = {1: 12.706204736174704, 2: 4.302652729911275}
 """Student t quantiles t(0.975, dof), from a table."""
 IMAGE = re.compile(r"!\[[^\]]*\]\(([^)]+)\)")
+METRICS = (("ac", 2, 1.0, ""), ("ap", 2, 1.0, ""), ("at", 2, 1.0, ""),
+           ("sr", 0, 100.0, " %"), ("cr", 0, 100.0, " %"), ("tr", 0, 100.0, " %"))
+"""Table 2 / 3's columns: metric, digits, scale, unit."""
 
 
 def tiny_config(path: Path) -> Path:
@@ -47,8 +51,10 @@ def sweep_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
     cfg = tiny_config(root / "tiny.yaml")
     spec = SweepSpec(methods=METHODS, seeds=(0, 1), config=str(cfg),
                      config_sha256=config_digest(config_to_dict(load_config(cfg))),
-                     total_env_steps=3000, maps=MAPS, episodes=3, grid_step=0.5,
+                     total_env_steps=2000, maps=MAPS, episodes=3, grid_step=0.5,
                      grid_map="difficult", grid_episodes=2, validation_episodes=2)
+    # Most of the cost is fixed (each process's imports, Ray): an evaluation's episodes run side
+    # by side, so fewer would not be cheaper; 2000 steps give two snapshots to select from.
     out = root / "sweep"
     assert Runner(spec, out, num_cpus=2, progress=False, say=lambda _: None).run() == 0
     return out
@@ -137,15 +143,37 @@ def test_pareto_numbers_are_the_mean_and_interval_over_the_seeds_grids(report: P
     assert f"| {eu.mean():.2f} ± {half:.2f} |" in text
 
 
+def by_hand(values: list[float | None], digits: int, scale: float = 1.0, unit: str = "") -> str:
+    """One of our cells over the two seeds: mean ± t(0.975, n-1) s / sqrt(n) of the values."""
+    x = np.array([v for v in values if v is not None], dtype=np.float64)
+    if len(x) == 0:
+        return "-"
+    text = f"{scale * x.mean():.{digits}f}"
+    if len(x) > 1:
+        text += f" ± {scale * T_975[len(x) - 1] * x.std(ddof=1) / math.sqrt(len(x)):.{digits}f}"
+    return text + unit + ("" if len(x) == 2 else f" (n={len(x)})")
+
+
 @pytest.mark.slow
-def test_table2_cells_are_means_over_the_seeds_evaluations(report: Path, sweep_dir: Path):
-    text = section((report / "README.md").read_text(), "## Table 2")
-    rows = [json.loads((sweep_dir / f"evals/td3-seed{s}/difficult__w0.55-0.35-0.10.json")
-                       .read_text()) for s in (0, 1)]
-    cr = np.array([r["cr"] for r in rows])
-    half = T_975[1] * cr.std(ddof=1) / math.sqrt(2)
-    line = next(x for x in text.splitlines() if x.startswith("| difficult | TD3 | ours"))
-    assert f"| {100 * cr.mean():.0f} ± {100 * half:.0f} % |" in line
+def test_table_cells_are_means_over_the_seeds_evaluations(report: Path, sweep_dir: Path):
+    text = (report / "README.md").read_text()
+    default = (0.55, 0.35, 0.10)
+    cases = [("## Table 2", scenario, method, default) for scenario in MAPS for method in METHODS]
+    cases += [("## Table 3", scenario, "sesn", w) for scenario in MAPS
+              for w in (*PAPER_PREFERENCES, *CORNERS)]
+    intervals = 0
+    for table, scenario, method, w in cases:
+        tag = "w" + "-".join(f"{x:.2f}" for x in w)
+        rows = [json.loads((sweep_dir / f"evals/{method}-seed{s}/{scenario}__{tag}.json")
+                           .read_text()) for s in (0, 1)]
+        expected = [by_hand([r[k] for r in rows], digits, scale, unit)
+                    for k, digits, scale, unit in METRICS]
+        ws = "" if table == "## Table 2" else "[" + ", ".join(f"{x:.2f}" for x in w) + "] | "
+        start = f"| {scenario} | {LABELS[method]} | {ws}ours"
+        line = next(x for x in section(text, table).splitlines() if x.startswith(start))
+        assert [c.strip() for c in line.strip("|").split("|")][-6:] == expected, line
+        intervals += sum("±" in c for c in expected)
+    assert intervals > 0  # the seeds differ somewhere, so the t quantile is checked here too
 
 
 @pytest.mark.slow

@@ -69,8 +69,8 @@ def _last_line(log: Path) -> str:
 
 
 def _die_with_parent() -> None:
-    """In the trainer child: get SIGINT (the trainer checkpoints and exits) if the Ray worker
-    that started it dies, so no orphan keeps writing into the run."""
+    """In the trainer child: get SIGINT if the Ray worker that started it dies without Ray
+    killing its children first, so no orphan keeps writing into the run."""
     with contextlib.suppress(OSError):
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGINT)  # PR_SET_PDEATHSIG
 
