@@ -8,6 +8,7 @@ cancel, pre-emption): the 5 Hz feedback then sees the drive whatever the machine
 from __future__ import annotations
 
 import math
+import time
 
 import pytest
 from action_msgs.msg import GoalStatus
@@ -184,11 +185,12 @@ def test_navigator_in_a_plain_script_spins_itself(tmp_path, checkpoint):
     try:
         with Navigator(server_timeout=60.0) as nav:
             assert nav.go_to(4.0, 2.0)
-            done = False
-            for _ in range(600):  # is_done() spins up to 0.1 s a call
-                if nav.is_done():
-                    done = True
-                    break
+            # a deadline in wall time: is_done() spins up to 0.1 s a call, less when the
+            # machine is loaded, so a count of calls was a shorter wait exactly then
+            deadline = time.monotonic() + 120.0
+            done = nav.is_done()
+            while not done and time.monotonic() < deadline:
+                done = nav.is_done()
             assert done and nav.status() == GoalStatus.STATUS_SUCCEEDED
             assert nav.result().outcome.path_length > 0.0
         assert not stack.died()
