@@ -114,7 +114,7 @@ def test_report_has_every_table_row(report: Path):
     table2 = section(text, "## Table 2")
     for scenario in MAPS:
         for method in METHODS:
-            assert f"| {scenario} | {LABELS[method]} | ours (2 seeds) |" in table2
+            assert f"| {scenario} | {LABELS[method]} | ours (2 seeds; SR per seed " in table2
     assert f"| difficult | SESN | {PAPER_LABEL} | 0.58 (0.05) | 43.34 (0.52) | 55.04 (1.78) " \
            "| 93 % | 7 % | 0 % |" in table2
     assert f"| simple | TD3 | {PAPER_LABEL} | 0.60 (0.16) |" in table2
@@ -122,7 +122,7 @@ def test_report_has_every_table_row(report: Path):
     for scenario in MAPS:
         for w in (*PAPER_PREFERENCES, *CORNERS):
             ws = "[" + ", ".join(f"{x:.2f}" for x in w) + "]"
-            assert f"| {scenario} | SESN | {ws} | ours (2 seeds) |" in table3
+            assert f"| {scenario} | SESN | {ws} | ours (2 seeds; SR per seed " in table3
     assert "| TD3 |" not in table3  # TD3 does not see w
     assert f"| difficult | SESN | [0.45, 0.45, 0.10] | {PAPER_LABEL} | 0.57 (0.05)" in table3
     assert "not part of this sweep" in text.lower()
@@ -172,6 +172,8 @@ def test_table_cells_are_means_over_the_seeds_evaluations(report: Path, sweep_di
         start = f"| {scenario} | {LABELS[method]} | {ws}ours"
         line = next(x for x in section(text, table).splitlines() if x.startswith(start))
         assert [c.strip() for c in line.strip("|").split("|")][-6:] == expected, line
+        per_seed = ", ".join(f"{100 * r['sr']:.0f}" for r in rows)
+        assert f"SR per seed {per_seed} %)" in line, line
         intervals += sum("±" in c for c in expected)
     assert intervals > 0  # the seeds differ somewhere, so the t quantile is checked here too
 
@@ -206,8 +208,8 @@ def test_missing_results_are_dashes_and_listed(sweep_dir: Path, tmp_path: Path, 
     (copy / "sweep.json").write_text(json.dumps(index))
     assert main(["report", str(copy)]) == 0  # --out defaults to DIR/report
     text = (copy / "report" / "README.md").read_text()
-    assert "| simple | TD3 | ours (0 seeds) | - | - | - | - | - | - |" in text
-    assert "| difficult | TD3 | ours (2 seeds) |" in text
+    assert "| simple | TD3 | ours (0 seeds; SR per seed -, - %) | - | - | - | - | - | - |" in text
+    assert "| difficult | TD3 | ours (2 seeds; SR per seed " in text
     pareto = section(text, "## Pareto front")
     assert "| 1 | - | - | - | - |" in pareto and "(n=1)" in pareto
     gaps = section(text, "## Missing results")

@@ -190,7 +190,10 @@ def paper_cells(p: PaperRow) -> str:
 
 
 def sources(rows: list[dict[str, Any] | None]) -> str:
-    return f"ours ({plural(sum(r is not None for r in rows), 'seed')})"
+    """"ours (n seeds; SR per seed)": with 3 seeds the interval is wide, the seeds show why."""
+    per_seed = ", ".join("-" if r is None or r.get("sr") is None else f"{100 * r['sr']:.0f}"
+                         for r in rows)
+    return f"ours ({plural(sum(r is not None for r in rows), 'seed')}; SR per seed {per_seed} %)"
 
 
 def table2(sweep: Sweep) -> list[str]:
