@@ -76,7 +76,7 @@ class SweepIndex:
 
     def record(self, job: Job, result: dict[str, Any], started: float) -> None:
         entry = {"kind": job.kind, "run": job.run, "status": result.get("status", "failed"),
-                 "result": result, "wall_s": round(time.time() - started, 1),
+                 "result": result, "since_submit_s": round(time.time() - started, 1),
                  "finished": _now()}
         self.data["jobs"][job.id] = entry
         if job.kind == "train":
