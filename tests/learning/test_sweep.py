@@ -28,11 +28,12 @@ TINY = {
                          "use_preference": False}},
     "curriculum": {"candidates": 2, "tests": 1, "d_min": 1.0, "d_max": 2.0,
                    "initial_goal_distance": 2.0, "final_radius": 3.0},
-    # a checkpoint every ~0.3 s, so the kill below always finds one to resume from
-    "run": {"total_env_steps": 3000, "max_episodes": 0, "random_steps": 300,
+    # a checkpoint every ~0.3 s, so the kill below always finds one to resume from, and runs
+    # long enough (several seconds) that none can finish between the kill and Ray's teardown
+    "run": {"total_env_steps": 20000, "max_episodes": 0, "random_steps": 300,
             "learning_starts": 300, "updates_per_step": 0.125, "batch_size": 32,
-            "buffer_capacity": 5000, "log_every_steps": 500, "checkpoint_minutes": 0.005,
-            "snapshot_every_steps": 1000},
+            "buffer_capacity": 25000, "log_every_steps": 2000, "checkpoint_minutes": 0.005,
+            "snapshot_every_steps": 5000},
 }
 METHODS, SEEDS = ("sesn", "td3"), (0, 1)
 
@@ -83,14 +84,15 @@ def test_killed_sweep_resumes_a_failed_run_is_kept_apart_and_a_rerun_completes(
     finally:
         os.kill(proc.pid, signal.SIGKILL)
         proc.wait()
-    interrupted = sorted(d for d in runs.glob("*") if not (d / "final.pt").exists())
-    assert len(interrupted) >= 2
     index = json.loads((out / "sweep.json").read_text())
     assert index["format"] == "sesn-sweep" and index["spec"]["methods"] == list(METHODS)
-    # the trainers left behind by the killed sweep stop (they checkpoint first) and let go
-    # of their runs; give them a moment so the corruption below is not overwritten
-    wait_for(lambda: not any(_trainer_running(d) for d in interrupted), 60,
-             "the orphaned trainers to exit")
+    # the trainers of the killed sweep die with it; wait until none writes any more, so the
+    # corruption below is not overwritten
+    wait_for(lambda: not any(_trainer_running(d) for d in runs.glob("*")), 60,
+             "the killed sweep's trainers to exit")
+    interrupted = sorted(d for d in runs.glob("*") if not (d / "final.pt").exists()
+                         and (d / "checkpoint.pt").exists())
+    assert len(interrupted) >= 2
 
     # 2. one interrupted run's checkpoint is corrupted: re-running resumes the other runs,
     #    reports the broken one with its log, blocks its evaluations, exits 1
@@ -142,7 +144,7 @@ def test_killed_sweep_resumes_a_failed_run_is_kept_apart_and_a_rerun_completes(
         f"evaluate/{METHODS[0]}-seed0/empty/w0.55-0.35-0.10"]["result"]["output"]).read_text())
     assert evaluation["n"] == 2 and evaluation["trajectories"]
     selection = json.loads((out / "evals" / f"{METHODS[0]}-seed0" / "selection.json").read_text())
-    assert len(selection["rows"]) == 4  # snapshots at 1000, 2000, 3000 steps and the final
+    assert len(selection["rows"]) == 5  # snapshots every 5000 steps and the final
     assert data["jobs"][f"evaluate/{METHODS[0]}-seed0/empty/w0.55-0.35-0.10"]["result"] \
         ["output"].startswith("evals/")
 
