@@ -92,17 +92,19 @@ class Runner:
         lock = lock_directory(self.root)
         try:
             index = SweepIndex.open(self.root, self.spec)
-            ray = self._start_ray()
+            # the invocation's wall time includes starting and stopping Ray
+            index.begin(self.address, self.num_cpus)
+            outcome = "Ray did not start"
             try:
-                index.begin(self.address, self.num_cpus)
+                ray = self._start_ray()
                 outcome = "interrupted"
                 try:
                     failed = self._loop(ray, index)
                     outcome = "failed" if failed else "done"
                 finally:
-                    index.end(outcome)
+                    ray.shutdown()
             finally:
-                ray.shutdown()
+                index.end(outcome)
         finally:
             os.close(lock)
         self._summary(index)
