@@ -68,11 +68,14 @@ def build_spec(args: argparse.Namespace):
                         ("--validation-episodes", args.validation_episodes)):
         if value < 1:
             raise SweepError(f"{flag} must be at least 1, got {value}")
-    if args.grid_step < 0 or (args.grid_step > 0 and not _divides(args.grid_step)):
+    try:
+        if args.grid_step < 0:
+            raise ValueError
+        if args.grid_step > 0:
+            simplex_grid(args.grid_step)
+    except (ValueError, ZeroDivisionError):
         raise SweepError(f"--grid-step {args.grid_step} must divide 1 (0.1, 0.2, 0.25, 0.5) "
-                         "or be 0")
-    if args.grid_step > 0:
-        simplex_grid(args.grid_step)
+                         "or be 0") from None
     if args.num_cpus is not None and args.num_cpus <= 0:
         raise SweepError("--num-cpus must be positive")
     if args.cpus_per_run <= 0:
@@ -87,11 +90,6 @@ def build_spec(args: argparse.Namespace):
                      grid_step=args.grid_step, grid_map=args.grid_map,
                      grid_episodes=args.grid_episodes, checkpoint=args.checkpoint,
                      validation_episodes=args.validation_episodes)
-
-
-def _divides(step: float) -> bool:
-    n = round(1.0 / step)
-    return n >= 1 and abs(n * step - 1.0) < 1e-9
 
 
 def run(args: argparse.Namespace) -> int:

@@ -14,7 +14,7 @@ import numpy as np
 
 from sesn.agents import METHODS, uses_preference
 from sesn.sweep.index import SweepIndex
-from sesn.sweep.spec import SweepError, SweepSpec, plan, pref_tag, run_name
+from sesn.sweep.spec import SweepError, SweepSpec, job_id, plan, result_path, run_name
 
 METHOD_LABELS = {"sesn": "SESN", "sesn-no-acl": "SESN without ACL", "td3": "TD3", "ddpg": "DDPG"}
 PENDING = "pending"
@@ -63,59 +63,59 @@ class Sweep:
         """The methods whose networks see w (Table 3 and the grid); an unknown one does not."""
         return [m for m in self.methods if m in METHODS and uses_preference(m)]
 
-    def job(self, job_id: str) -> dict[str, Any] | None:
+    def job(self, job: str) -> dict[str, Any] | None:
         """The job's entry if it is done; else None (and the reason is recorded)."""
-        entry = self.data.get("jobs", {}).get(job_id)
+        entry = self.data.get("jobs", {}).get(job)
         if entry is None:
-            self.problems.setdefault(job_id, PENDING)
+            self.problems.setdefault(job, PENDING)
             return None
         if entry.get("status") != "done":
             error = entry.get("result", {}).get("error")
-            self.problems.setdefault(job_id, f"{entry.get('status')}"
+            self.problems.setdefault(job, f"{entry.get('status')}"
                                              + (f": {error}" if error else ""))
             return None
         return dict(entry)
 
-    def job_file(self, job_id: str, default: str) -> Any | None:
-        """The JSON file a done job wrote (its result's ``output``, else ``default``)."""
-        entry = self.job(job_id)
+    def job_file(self, job: str) -> Any | None:
+        """The JSON file a done job wrote (its result's ``output``, else where it writes)."""
+        entry = self.job(job)
         if entry is None:
             return None
-        return self.read_json(str(entry.get("result", {}).get("output") or default), job_id)
+        return self.read_json(str(entry.get("result", {}).get("output") or result_path(job)),
+                              job)
 
-    def read_json(self, rel: str, job_id: str) -> Any | None:
+    def read_json(self, rel: str, job: str) -> Any | None:
         if rel not in self._json:
             try:
                 self._json[rel] = json.loads((self.root / rel).read_text())
             except FileNotFoundError:
                 self._json[rel] = None
-                self.problems.setdefault(job_id, f"done, but {rel} is missing")
+                self.problems.setdefault(job, f"done, but {rel} is missing")
             except (OSError, json.JSONDecodeError, UnicodeDecodeError) as exc:
                 self._json[rel] = None
-                self.problems.setdefault(job_id, f"done, but {rel} is unreadable ({exc})")
+                self.problems.setdefault(job, f"done, but {rel} is unreadable ({exc})")
             if not isinstance(self._json[rel], dict | None):
                 self._json[rel] = None
-                self.problems.setdefault(job_id, f"done, but {rel} is not a JSON object")
+                self.problems.setdefault(job, f"done, but {rel} is not a JSON object")
         return self._json[rel]
 
     def evaluation(self, method: str, seed: int, scenario: str,
                    w: Sequence[float]) -> dict[str, Any] | None:
         run = run_name(method, seed)
-        job_id = f"evaluate/{run}/{scenario}/{pref_tag(tuple(w))}"
-        return self.job_file(job_id, f"evals/{run}/{scenario}__{pref_tag(tuple(w))}.json")
+        return self.job_file(job_id("evaluate", run, scenario, tuple(w)))
 
     def grid(self, method: str, seed: int) -> dict[str, Any] | None:
         run, scenario = run_name(method, seed), self.grid_map
-        return self.job_file(f"grid/{run}/{scenario}", f"evals/{run}/grid__{scenario}.json")
+        return self.job_file(job_id("grid", run, scenario))
 
     def selection(self, method: str, seed: int) -> dict[str, Any] | None:
         run = run_name(method, seed)
-        return self.job_file(f"select/{run}", f"evals/{run}/selection.json")
+        return self.job_file(job_id("select", run))
 
     def run_csv(self, method: str, seed: int, name: str) -> dict[str, np.ndarray] | None:
         """A finished run's CSV (progress.csv, episodes.csv) as columns; None if absent."""
         run = run_name(method, seed)
-        if self.job(f"train/{run}") is None:
+        if self.job(job_id("train", run)) is None:
             return None
         path = self.root / "runs" / run / name
         try:
@@ -146,14 +146,9 @@ def planned_ids(sweep: Sweep) -> list[str]:
 
 def all_problems(sweep: Sweep) -> dict[str, str]:
     """Every lookup of the report that found nothing, and every planned job not done."""
-    jobs = sweep.data.get("jobs", {})
-    problems = dict(sweep.problems)
-    for job_id in planned_ids(sweep):
-        status = jobs.get(job_id, {}).get("status", PENDING)
-        if status != "done":
-            error = jobs.get(job_id, {}).get("result", {}).get("error")
-            problems.setdefault(job_id, str(status) + (f": {error}" if error else ""))
-    return problems
+    for job in planned_ids(sweep):
+        sweep.job(job)  # records why a job is not done
+    return dict(sweep.problems)
 
 
 def numbers(column: np.ndarray) -> np.ndarray:

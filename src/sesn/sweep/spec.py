@@ -135,6 +135,22 @@ def pref_tag(w: tuple[float, ...]) -> str:
     return "w" + "-".join(f"{x:.2f}" for x in w)
 
 
+def job_id(kind: str, run: str, scenario: str | None = None,
+           w: tuple[float, ...] | None = None) -> str:
+    """``train/RUN``, ``select/RUN``, ``evaluate/RUN/MAP/W``, ``grid/RUN/MAP``."""
+    parts = [kind, run] + ([scenario] if scenario else []) + ([pref_tag(w)] if w else [])
+    return "/".join(parts)
+
+
+def result_path(job: str) -> str:
+    """Where a select, evaluate or grid job writes its result, relative to the sweep
+    directory: evals/RUN/selection.json, evals/RUN/MAP__W.json, evals/RUN/grid__MAP.json."""
+    kind, run, *rest = job.split("/")
+    name = {"select": "selection", "evaluate": "__".join(rest)}.get(kind,
+                                                                  "__".join([kind, *rest]))
+    return f"evals/{run}/{name}.json"
+
+
 def evaluation_preferences(method: str) -> tuple[tuple[float, float, float], ...]:
     """The default w for every method; the paper's three and the corners too where w is seen."""
     prefs: list[tuple[float, float, float]] = [DEFAULT_PREFERENCE]
@@ -149,18 +165,18 @@ def plan(spec: SweepSpec) -> list[Job]:
     for method in spec.methods:
         for seed in spec.seeds:
             run = run_name(method, seed)
-            train = Job(f"train/{run}", "train", run,
+            train = Job(job_id("train", run), "train", run,
                         params={"method": method, "seed": seed})
             jobs.append(train)
             source = train.id
             if spec.checkpoint == "selected":
-                source = f"select/{run}"
+                source = job_id("select", run)
                 jobs.append(Job(source, "select", run, (train.id,)))
             for scenario in spec.maps:
                 for w in evaluation_preferences(method):
-                    jobs.append(Job(f"evaluate/{run}/{scenario}/{pref_tag(w)}", "evaluate", run,
+                    jobs.append(Job(job_id("evaluate", run, scenario, w), "evaluate", run,
                                     (source,), {"map": scenario, "preference": list(w)}))
             if spec.grid_step > 0 and uses_preference(method):
-                jobs.append(Job(f"grid/{run}/{spec.grid_map}", "grid", run, (source,),
+                jobs.append(Job(job_id("grid", run, spec.grid_map), "grid", run, (source,),
                                 {"map": spec.grid_map}))
     return jobs

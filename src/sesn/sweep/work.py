@@ -28,6 +28,8 @@ from typing import Any
 
 import numpy as np
 
+from sesn.sweep.spec import job_id, result_path
+
 TRAJECTORY_STRIDE = 5
 """Keep every 5th position of a stored trajectory (0.5 s apart)."""
 TRAJECTORIES_KEPT = 3
@@ -153,7 +155,7 @@ def _select(root: Path, run: str, episodes: int) -> dict[str, Any]:
     from sesn.preferences import DEFAULT_PREFERENCE
     from sesn.training import select as sel
 
-    out = root / "evals" / run / "selection.json"
+    out = root / result_path(job_id("select", run))
     paths = sel.candidates([root / "runs" / run])
     if not paths:
         raise FileNotFoundError(f"runs/{run} has no policy.pt or snapshots")
@@ -187,18 +189,11 @@ def _trajectories(episodes: list[Any]) -> list[dict[str, Any]]:
     return out
 
 
-def _output(root: Path, job_id: str) -> Path:
-    """evaluate/RUN/MAP/W -> evals/RUN/MAP__W.json; grid/RUN/MAP -> evals/RUN/grid__MAP.json"""
-    kind, run, *rest = job_id.split("/")
-    name = "__".join(rest) if kind == "evaluate" else "__".join([kind, *rest])
-    return root / "evals" / run / f"{name}.json"
-
-
-def evaluate(sweep_dir: str, job_id: str, policy: str, scenario: str,
+def evaluate(sweep_dir: str, job: str, policy: str, scenario: str,
              preference: list[float], episodes: int, seed: int) -> dict[str, Any]:
     """One evaluation row (sesn evaluate's figures) of ``policy`` on a map at one w."""
     root = Path(sweep_dir)
-    out = _output(root, job_id)
+    out = root / result_path(job)
     return _guard(out.with_suffix(".log"), root, _evaluate, root, out, policy, scenario,
                   preference, episodes, seed)
 
@@ -218,11 +213,11 @@ def _evaluate(root: Path, out: Path, policy: str, scenario: str, preference: lis
     return {"status": "done", "output": str(out.relative_to(root)), **strict_json(rows[0])}
 
 
-def grid(sweep_dir: str, job_id: str, policy: str, scenario: str, step: float, episodes: int,
+def grid(sweep_dir: str, job: str, policy: str, scenario: str, step: float, episodes: int,
          seed: int) -> dict[str, Any]:
     """The simplex grid of spacing ``step``: one row per w and the front's quality."""
     root = Path(sweep_dir)
-    out = _output(root, job_id)
+    out = root / result_path(job)
     return _guard(out.with_suffix(".log"), root, _grid, root, out, policy, scenario, step,
                   episodes, seed)
 
