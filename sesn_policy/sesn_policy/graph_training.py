@@ -56,6 +56,10 @@ class GraphVectorEnv:
         self.sample_w = preference_sampler
         self.rng = np.random.default_rng(seed)
         self.params = reward_params or RewardParams()
+        if self.params.comfort != "nearest":
+            raise ValueError(f"reward comfort {self.params.comfort!r} needs the people's "
+                             "positions, which the graph does not publish; training over the "
+                             "graph supports comfort 'nearest' only")
         self.timeout = timeout
         self.cmd_pub = node.create_publisher(Twist, "/cmd_vel", STREAM)
         self.pref_pub = node.create_publisher(Preference, "/preference", LATCHED)
@@ -83,12 +87,13 @@ class GraphVectorEnv:
     def set_task(self, i: int, goal: Any = None, start: Any = None, preference: Any = None) -> None:
         """Goals come from the curriculum node; kept for interface compatibility."""
 
-    def reset(self, seed: int | None = None) -> np.ndarray:
+    def reset(self, seed: int | None = None, options: dict[str, Any] | None = None
+              ) -> tuple[np.ndarray, dict[str, Any]]:
         if seed is not None:
             self.rng = np.random.default_rng(seed)
         self._wait(lambda: self.reset_client.service_is_ready()
                    and self.goal_client.service_is_ready(), 60.0, "sim and curriculum services")
-        return self._start_episode()[None]
+        return self._start_episode()[None], {"preferences": self.preferences}
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
                                                  np.ndarray, dict[str, Any]]:

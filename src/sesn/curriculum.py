@@ -353,3 +353,62 @@ class Curriculum:
         self.previous_goal = (float(prev[0]), float(prev[1]))
         self.stage_episodes = int(state.get("stage_episodes", 0))
         self.visited = [(float(g[0]), float(g[1])) for g in state.get("visited", [self.goal])]
+
+
+class ReachCurriculum:
+    """The automatic curriculum for a family of worlds (our addition, not Algorithm 1).
+
+    With a fresh world every episode there is no one final target to walk towards, so the
+    curriculum keeps the task of moderate difficulty through the straight-line reach between
+    start and goal: it starts at ``initial_goal_distance``; after ``successes`` of the last
+    ``window`` episodes succeeded it grows by ``d_min`` (the tasks became easy), and when fewer
+    than ``window - successes`` succeeded it shrinks by ``d_min`` (too hard), never below the
+    initial reach. Beyond ``reach_limit`` it is unlimited (any joined pair of the world).
+    """
+
+    reach_limit = 40.0
+    """Reach (m) beyond which goals are drawn anywhere in the world."""
+
+    def __init__(self, cfg: CurriculumConfig | None = None) -> None:
+        self.cfg = cfg or CurriculumConfig()
+        self.reach = float(self.cfg.initial_goal_distance)
+        self.stage = 0
+        self.history: deque[bool] = deque(maxlen=self.cfg.window)
+
+    @property
+    def unlimited(self) -> bool:
+        """Whether goals are drawn anywhere in the world."""
+        return self.reach > self.reach_limit
+
+    @property
+    def max_distance(self) -> float:
+        """The largest start-goal distance of the next episodes (inf once unlimited)."""
+        return math.inf if self.unlimited else self.reach
+
+    def observe(self, outcome: str) -> str | None:
+        """Record an episode's outcome; returns "grow" or "shrink" when the reach changed."""
+        cfg = self.cfg
+        self.history.append(outcome == "success")
+        if len(self.history) < cfg.window:
+            return None
+        wins = sum(self.history)
+        if wins >= cfg.successes and not self.unlimited:
+            self.reach += cfg.d_min
+            self.stage += 1
+            self.history.clear()
+            return "grow"
+        if wins < cfg.window - cfg.successes and self.reach > cfg.initial_goal_distance:
+            self.reach = max(cfg.initial_goal_distance, self.reach - cfg.d_min)
+            self.stage += 1
+            self.history.clear()
+            return "shrink"
+        return None
+
+    def state_dict(self) -> dict[str, Any]:
+        """Plain-value state (for checkpoints)."""
+        return {"reach": self.reach, "stage": self.stage, "history": list(self.history)}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.reach = float(state["reach"])
+        self.stage = int(state["stage"])
+        self.history = deque((bool(x) for x in state["history"]), maxlen=self.cfg.window)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import gymnasium as gym
 import numpy as np
@@ -104,6 +104,8 @@ class _NavBatch:
         self.rngs: list[np.random.Generator] = [np.random.default_rng(0) for _ in range(n)]
         self.traj = np.zeros((n, scenario.step_limit + 1, 2))
         self._rp = params_array(reward_params)
+        self._people_comfort = reward_params.comfort == "people"
+        self._comfort = np.full(n, np.nan)
         self._all = np.arange(n)
         self._status = np.zeros(n, dtype=np.int8)
         self._obs_buf = np.zeros((n, OBS_DIM), dtype=np.float32)
@@ -182,11 +184,13 @@ class _NavBatch:
         obs = np.empty((self.n, OBS_DIM), dtype=np.float32)
         r = np.empty((self.n, 3), dtype=np.float32)
         status = self._status
+        if self._people_comfort:
+            self._comfort[:] = self.people_distance()
         post_step(w.scans, self.obs_scan, prev_scan, w.pose, prev_pose, w.cmd, prev_cmd,
                   self.goal, self.pref, self.dist, w.speed_limit, w.collided, self.steps,
                   self.path, self.turn, self.vret, self.traj, self._rp, self.goal_radius,
                   self.scenario.step_limit, self.max_range, GOAL_DIST_SCALE, V_MAX, PHI_MAX,
-                  obs, r, status)
+                  obs, r, status, self._comfort)
         terminated = (status == SUCCESS) | (status == COLLISION)
         truncated = status == TIMEOUT
         outcomes = ["running"] * self.n
@@ -194,6 +198,15 @@ class _NavBatch:
             for i in np.flatnonzero(status):
                 outcomes[i] = STATUS_NAMES[status[i]]
         return obs, r, terminated, truncated, outcomes
+
+    def people_distance(self) -> np.ndarray:
+        """(N,) distance from each robot centre to the nearest person's body (inf: nobody)."""
+        w = self.world
+        if w.people_pos.shape[1] == 0:
+            return np.full(self.n, np.inf)
+        d = np.hypot(w.people_pos[:, :, 0] - w.pose[:, None, 0],
+                     w.people_pos[:, :, 1] - w.pose[:, None, 1]) - w.crowd.radius[None, :]
+        return d.min(axis=1)
 
     def metrics(self, i: int, outcome: str) -> EpisodeMetrics:
         steps = int(self.steps[i])
@@ -365,13 +378,28 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
         return obs[0], reward, bool(term[0]), bool(trunc[0]), info
 
 
+class WorldSource(Protocol):
+    """Where a family-trained vector env gets each episode's world and task."""
+
+    def draw(self, rng: np.random.Generator) -> tuple[Scenario, Sequence[float],
+                                                      Sequence[float]]:
+        """(scenario, start (x, y, yaw), goal (x, y)) of a new episode."""
+        ...
+
+
 class VectorFactoryNav:
-    """N worlds of one scenario stepped together, with auto-reset (one process).
+    """N worlds stepped together, with auto-reset (one process).
 
     ``step`` returns (obs (N, D), vector rewards (N, 3) float32, terminated (N,), truncated (N,),
     info) where info["final_obs"] holds the last observation of worlds that just ended (their
     row of obs is already the first observation of their next episode), info["episodes"] their
     EpisodeMetrics (None elsewhere) and info["outcomes"] every world's outcome of this step.
+    ``reset(seed=None, options=None)`` returns (obs, info) like Gymnasium's vector envs; options
+    may hold "preference" (for every world, sticky like ``set_task``).
+
+    The worlds run one scenario (batched in one compiled call), or, with ``world_source``, each
+    episode of each world runs the scenario, start and goal that ``world_source.draw`` gives
+    (a procedural family; per-world goals and starts cannot be set then).
 
     Seeding: world i's k-th episode draws its own seed from world i's generator (seeded from
     ``seed``); ``FactoryNavEnv.reset(seed=that seed)`` with the same task replays it.
@@ -382,11 +410,21 @@ class VectorFactoryNav:
                  reward_params: RewardParams | None = None,
                  world_options: WorldOptions | None = None, lidar_noise_std: float = 0.0,
                  lidar_dropout: float = 0.0, goal_radius: float = GOAL_RADIUS,
-                 record_trajectory: bool = True) -> None:
+                 record_trajectory: bool = True, world_source: WorldSource | None = None
+                 ) -> None:
+        if num_envs < 1:
+            raise ValueError(f"num_envs must be at least 1, got {num_envs}")
         self.num_envs = num_envs
-        self._core = _NavBatch(_resolve_scenario(scenario), num_envs,
-                               reward_params or RewardParams(), world_options or WorldOptions(),
-                               lidar_noise_std, lidar_dropout, goal_radius, record_trajectory)
+        self._core_args = (reward_params or RewardParams(), world_options or WorldOptions(),
+                           lidar_noise_std, lidar_dropout, goal_radius, record_trajectory)
+        self.world_source = world_source
+        first = _resolve_scenario(scenario)
+        if world_source is None:
+            self._cores = [_NavBatch(first, num_envs, *self._core_args)]
+            self._where = [(0, i) for i in range(num_envs)]
+        else:
+            self._cores = [_NavBatch(first, 1, *self._core_args) for _ in range(num_envs)]
+            self._where = [(i, 0) for i in range(num_envs)]
         self.preference_sampler = preference_sampler or sample_paper_preference
         self.single_observation_space = observation_space()
         self.single_action_space = action_space()
@@ -396,18 +434,27 @@ class VectorFactoryNav:
                             for s in np.random.SeedSequence(seed).spawn(num_envs)]
 
     @property
+    def _core(self) -> _NavBatch:
+        return self._cores[0]
+
+    @property
     def scenario(self) -> Scenario:
-        """The scenario all worlds run."""
+        """The scenario the worlds run (world 0's current one under a world source)."""
         return self._core.scenario
+
+    @property
+    def scenarios(self) -> list[Scenario]:
+        """The scenario each world runs now."""
+        return [self._cores[c].scenario for c, _ in self._where]
 
     @property
     def preferences(self) -> np.ndarray:
         """(N, 3) the preference in force in each world."""
-        return self._core.pref.copy()
+        return np.stack([self._cores[c].pref[r] for c, r in self._where])
 
     @property
     def world(self) -> BatchWorld:
-        """The underlying BatchWorld."""
+        """The underlying BatchWorld (world 0's under a world source)."""
         return self._core.world
 
     def set_task(self, i: int, goal: tuple[float, float] | None = None,
@@ -416,6 +463,9 @@ class VectorFactoryNav:
         """Set world i's goal / start / preference for its next and later resets (sticky)."""
         if not 0 <= i < self.num_envs:
             raise IndexError(f"world index {i} out of range 0..{self.num_envs - 1}")
+        if self.world_source is not None and (goal is not None or start is not None):
+            raise ValueError("goals and starts come from the world source; only the "
+                             "preference can be set")
         if goal is not None:
             self._tasks[i]["goal"] = self._core.check_goal(goal)
         if start is not None:
@@ -424,45 +474,90 @@ class VectorFactoryNav:
             self._tasks[i]["preference"] = validate_preference(preference)
 
     def _reset_worlds(self, idx: list[int]) -> None:
-        rngs, seeds, goals, starts, prefs = [], [], [], [], []
+        by_core: dict[int, tuple[list[int], list[Any], list[Any], list[Any], list[Any],
+                                 list[Any]]] = {}
         for i in idx:
             s = int(self._world_rngs[i].integers(2**31))
             rng = np.random.default_rng(s)
             t = self._tasks[i]
             pref = t["preference"] if "preference" in t else validate_preference(
                 self.preference_sampler(rng))
-            rngs.append(rng)
-            seeds.append(s)
-            goals.append(t.get("goal", np.array(self.scenario.goal, dtype=np.float64)))
-            starts.append(t.get("start", np.array(self.scenario.start, dtype=np.float64)))
-            prefs.append(pref)
-        self._core.reset(idx, rngs, seeds, goals, starts, prefs)
+            if self.world_source is None:
+                scn = self.scenario
+                goal = t.get("goal", np.array(scn.goal, dtype=np.float64))
+                start = t.get("start", np.array(scn.start, dtype=np.float64))
+            else:
+                scn, start, goal = self.world_source.draw(rng)
+                if scn != self._cores[i].scenario:
+                    self._cores[i] = _NavBatch(scn, 1, *self._core_args)
+                start, goal = np.asarray(start, np.float64), np.asarray(goal, np.float64)
+            c, row = self._where[i]
+            lists = by_core.setdefault(c, ([], [], [], [], [], []))
+            for lst, v in zip(lists, (row, rng, s, goal, start, pref), strict=True):
+                lst.append(v)
+        for c, (rows, rngs, seeds, goals, starts, prefs) in by_core.items():
+            self._cores[c].reset(rows, rngs, seeds, goals, starts, prefs)
 
-    def reset(self, seed: int | None = None) -> np.ndarray:
+    def _first_observation(self, idx: np.ndarray) -> np.ndarray:
+        out = np.empty((len(idx), OBS_DIM), dtype=np.float32)
+        for k, i in enumerate(idx):
+            c, row = self._where[int(i)]
+            out[k] = self._cores[c].first_observation(np.array([row]))[0]
+        return out
+
+    def reset(self, seed: int | None = None, options: dict[str, Any] | None = None
+              ) -> tuple[np.ndarray, dict[str, Any]]:
         """Start a new episode in every world; a seed re-seeds all world generators."""
+        options = dict(options or {})
+        unknown = sorted(set(options) - {"preference"})
+        if unknown:
+            raise ValueError(f"unknown reset option(s) {unknown}; allowed: preference")
+        if options.get("preference") is not None:
+            for i in range(self.num_envs):
+                self.set_task(i, preference=options["preference"])
         if seed is not None:
             self._seed = seed
             self._world_rngs = [np.random.default_rng(s)
                                 for s in np.random.SeedSequence(seed).spawn(self.num_envs)]
         idx = list(range(self.num_envs))
         self._reset_worlds(idx)
-        ia = np.arange(self.num_envs)
-        return self._core.first_observation(ia)
+        if len(self._cores) == 1:
+            obs = self._core.first_observation(np.arange(self.num_envs))
+        else:
+            obs = self._first_observation(np.arange(self.num_envs))
+        return obs, {"preferences": self.preferences}
+
+    def _step_cores(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                         np.ndarray, list[str]]:
+        if len(self._cores) == 1:
+            return self._core.step(actions)
+        a = np.asarray(actions, dtype=np.float64)
+        if a.size != 2 * self.num_envs:
+            raise ValueError(f"actions must have shape ({self.num_envs}, 2) (one [a_v, a_phi] "
+                             f"per world), got shape {a.shape}")
+        a = a.reshape(self.num_envs, 2)
+        parts = [core.step(a[i:i + 1]) for i, core in enumerate(self._cores)]
+        return (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]),
+                np.concatenate([p[2] for p in parts]), np.concatenate([p[3] for p in parts]),
+                [p[4][0] for p in parts])
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
                                                  np.ndarray, dict[str, Any]]:
         """Step every world; worlds whose episode ended are reset (see the class docstring)."""
-        core = self._core
-        obs, r, term, trunc, outcomes = core.step(actions)
+        obs, r, term, trunc, outcomes = self._step_cores(actions)
         ended = np.nonzero(term | trunc)[0]
         final_obs = np.zeros_like(obs)
         episodes: list[EpisodeMetrics | None] = [None] * self.num_envs
         if len(ended):
             final_obs[ended] = obs[ended]
             for i in ended:
-                episodes[i] = core.metrics(int(i), outcomes[i])
+                c, row = self._where[int(i)]
+                episodes[i] = self._cores[c].metrics(row, outcomes[i])
             self._reset_worlds([int(i) for i in ended])
-            obs[ended] = core.first_observation(ended)
+            if len(self._cores) == 1:
+                obs[ended] = self._core.first_observation(ended)
+            else:
+                obs[ended] = self._first_observation(ended)
         info = {"final_obs": final_obs, "episodes": episodes, "outcomes": outcomes}
         return obs, r, term, trunc, info
 

@@ -69,7 +69,7 @@ def run_tasks(
         if queues[i]:
             running[i] = queues[i].pop(0)
             _apply(venv, i, tasks[running[i]])  # type: ignore[index]
-    obs = venv.reset(seed=seed)
+    obs, _ = venv.reset(seed=seed)
     for i in range(n):  # queue the follow-up task for the automatic reset
         if queues[i]:
             _apply(venv, i, tasks[queues[i][0]])
@@ -138,3 +138,66 @@ def default_ref_point(step_limit: int) -> np.ndarray:
     r_e = reward.R_LIVING + reward.R_SLOW - params.gamma_g * V_MAX * DT
     r_m = 2 * reward.R_JERK
     return step_limit * np.array([r_s, r_e, r_m])
+
+
+SUITE_KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "path_ratio")
+"""The figures of a suite row (ROW_KEYS' rates and means, plus the path ratio)."""
+
+
+def suite_rows(
+    act: ActFn,
+    maps: Sequence[Any],
+    episodes: int,
+    preference: Sequence[float],
+    num_envs: int = 10,
+    seed: int = 0,
+    on_map: Callable[[dict[str, Any]], None] | None = None,
+) -> dict[str, Any]:
+    """Evaluate ``episodes`` episodes on every map of a suite (``sesn.world.suites``).
+
+    Returns {"maps": one row per map, "groups": one row per group (layout kind) over the
+    episodes of its maps, "mean": the mean of the group rows}. A row has ROW_KEYS, n and
+    ``path_ratio``: the mean over successful episodes of path length / the certified shortest
+    path of its task (``sesn.world.geodesic``). Map i runs with seed + i.
+    """
+    from sesn.world.geodesic import Reachability
+
+    w = tuple(float(x) for x in preference)
+    map_rows: list[dict[str, Any]] = []
+    by_group: dict[str, list[tuple[EpisodeMetrics, float]]] = {}
+    for i, sm in enumerate(maps):
+        scn = sm.scenario
+        pairs = sm.tasks or ((scn.start, scn.goal),)
+        reach = Reachability(scn)
+        shortest = [reach.path_length(s, g) for s, g in pairs]
+        tasks = [Task(goal=tuple(pairs[k % len(pairs)][1]),  # type: ignore[arg-type]
+                      start=tuple(pairs[k % len(pairs)][0]),  # type: ignore[arg-type]
+                      preference=w)  # type: ignore[arg-type]
+                 for k in range(episodes)]
+        eps = run_tasks(act, tasks, scn, num_envs, seed + i)
+        scored = [(e, shortest[k % len(pairs)]) for k, e in enumerate(eps)]
+        row = _suite_row(scored)
+        row.update({"group": sm.group, "map": scn.name, "scenario_file": scn.source})
+        map_rows.append(row)
+        by_group.setdefault(sm.group, []).extend(scored)
+        if on_map is not None:
+            on_map(row)
+    groups = [{"group": g, **_suite_row(scored)} for g, scored in by_group.items()]
+    mean: dict[str, Any] = {"group": "mean"}
+    for k in SUITE_KEYS:
+        vals = [r[k] for r in groups if np.isfinite(r[k])]
+        mean[k] = float(np.mean(vals)) if vals else float("nan")
+    mean["n"] = int(sum(r["n"] for r in groups))
+    mean["min_group_sr"] = float(min(r["sr"] for r in groups))
+    return {"preference": list(w), "episodes_per_map": episodes, "maps": map_rows,
+            "groups": groups, "mean": mean}
+
+
+def _suite_row(scored: Sequence[tuple[EpisodeMetrics, float]]) -> dict[str, Any]:
+    m = aggregate([e for e, _ in scored])
+    ratios = [e.path_length / s for e, s in scored
+              if e.outcome == "success" and np.isfinite(s) and s > 0]
+    row: dict[str, Any] = {k: float(m[k]) for k in ROW_KEYS}
+    row["n"] = int(m["n"])
+    row["path_ratio"] = float(np.mean(ratios)) if ratios else float("nan")
+    return row

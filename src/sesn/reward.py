@@ -27,6 +27,8 @@ R_JERK = -2.0
 """r_mv and r_mphi when the change of v or phi exceeds its threshold (eqs. 18-19)."""
 
 ArrayLike = np.ndarray | float
+COMFORT_SOURCES = ("nearest", "people")
+"""What the comfort term of r_c may measure (``RewardParams.comfort``)."""
 
 
 @dataclass(frozen=True)
@@ -47,6 +49,10 @@ class RewardParams:
     gamma_g: float = 2.0 / DT
     """gamma of eq. 16 (1/m), tied to the step length: full speed straight at the goal earns
     gamma_g * V_MAX * DT = +2 per step against the living cost of -1."""
+    comfort: str = "nearest"
+    """What the comfort part of r_c (d_c < l <= d_s) measures: ``nearest``, the nearest LiDAR
+    return (the paper: a wall costs what a person costs), or ``people``, the distance from the
+    robot centre to the nearest person's body (walls and shelves then cost only within d_c)."""
 
     def __post_init__(self) -> None:
         if not 0.0 < self.d_c < self.d_s:
@@ -55,6 +61,9 @@ class RewardParams:
         if self.d_c < CIRCUMRADIUS:
             raise ValueError(f"RewardParams: d_c={self.d_c} is below the footprint circumradius "
                              f"{CIRCUMRADIUS:.3f} m, so a contact could go without r_c = -10")
+        if self.comfort not in COMFORT_SOURCES:
+            raise ValueError(f"RewardParams: comfort must be one of {COMFORT_SOURCES}, "
+                             f"got {self.comfort!r}")
         for name in ("v_min", "v_c", "phi_c", "gamma_g"):
             if getattr(self, name) < 0.0:
                 raise ValueError(f"RewardParams: {name} must not be negative")
@@ -73,6 +82,15 @@ def collision_reward(l_min: float, d_c: float, d_s: float) -> float:
     if l_min <= d_s:
         return R_COLLISION * ((d_s - l_min) / (d_s - d_c)) ** 2
     return 0.0
+
+
+@vectorize(["float64(float64, float64, float64, float64)"], cache=True)
+def proximity_reward(l_min: float, comfort: float, d_c: float, d_s: float) -> float:
+    """r_c with a separate comfort distance: -10 when l_min <= d_c, else eq. 14's quadratic
+    term of ``comfort`` (the distance the comfort term measures; comfort = l_min is eq. 14)."""
+    if l_min <= d_c:
+        return R_COLLISION
+    return collision_reward(comfort, d_c, d_s)
 
 
 @vectorize(["float64(float64, float64)"], cache=True)
@@ -112,12 +130,13 @@ def angular_smoothness_reward(phi: float, phi_prev: float, phi_c: float) -> floa
 
 
 @njit(cache=True)
-def vector_reward_scalar(l_min: float, v: float, phi: float, v_prev: float, phi_prev: float,
-                         d_prev: float, d: float, v_limit: float, d_c: float, d_s: float,
-                         v_min: float, v_c: float, phi_c: float,
+def vector_reward_scalar(l_min: float, comfort: float, v: float, phi: float, v_prev: float,
+                         phi_prev: float, d_prev: float, d: float, v_limit: float, d_c: float,
+                         d_s: float, v_min: float, v_c: float, phi_c: float,
                          gamma_g: float) -> tuple[float, float, float]:
-    """(r_s, r_e, r_m) of eq. 13 for one step, from the terms of eqs. 14-19 (compiled)."""
-    r_s = collision_reward(l_min, d_c, d_s) + speed_limit_reward(v, v_limit)
+    """(r_s, r_e, r_m) of eq. 13 for one step, from the terms of eqs. 14-19 (compiled);
+    ``comfort`` is the distance the comfort term measures (l_min itself in the paper)."""
+    r_s = proximity_reward(l_min, comfort, d_c, d_s) + speed_limit_reward(v, v_limit)
     r_e = living_reward(v) + goal_progress_reward(d_prev, d, gamma_g) + slow_reward(v, v_min)
     r_m = (linear_smoothness_reward(v, v_prev, v_c)
            + angular_smoothness_reward(phi, phi_prev, phi_c))
@@ -134,14 +153,16 @@ def vector_reward(
     d: ArrayLike,
     v_limit: ArrayLike,
     params: RewardParams,
+    comfort: ArrayLike | None = None,
 ) -> np.ndarray:
     """r = [r_s, r_e, r_m] of eq. 13, shape (..., 3) float64.
 
     r_s = r_c + r_vl (eqs. 14-15), r_e = r_p + r_g + r_ve (eqs. 16-17), r_m = r_mv + r_mphi
-    (eqs. 18-19).
+    (eqs. 18-19). ``comfort``: the distance r_c's comfort term measures (default l_min, eq. 14).
     """
     v = np.asarray(v, dtype=np.float64)
-    r_s = collision_reward(l_min, params.d_c, params.d_s) + speed_limit_reward(v, v_limit)
+    c = l_min if comfort is None else comfort
+    r_s = proximity_reward(l_min, c, params.d_c, params.d_s) + speed_limit_reward(v, v_limit)
     r_e = (living_reward(v) + goal_progress_reward(d_prev, d, params.gamma_g)
            + slow_reward(v, params.v_min))
     r_m = (linear_smoothness_reward(v, v_prev, params.v_c)

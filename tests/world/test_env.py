@@ -160,7 +160,7 @@ def test_vector_env_auto_reset_and_replay() -> None:
     n = 4
     venv = VectorFactoryNav(n, "empty", seed=5)
     venv.set_task(1, preference=(0.2, 0.7, 0.1))
-    obs = venv.reset()
+    obs, _ = venv.reset()
     assert obs.shape == (n, OBS_DIM)
     np.testing.assert_allclose(venv.preferences[1], [0.2, 0.7, 0.1])
     first_obs = obs.copy()
@@ -306,3 +306,35 @@ def test_reset_options_scope() -> None:
     obs, _ = env.reset(seed=0)
     assert env.scenario.name == "simple"  # the map stays
     np.testing.assert_allclose(obs[PREF], [0.5, 0.4, 0.1], atol=1e-6)  # the preference does not
+
+
+def test_people_comfort_ignores_walls_and_counts_people() -> None:
+    from sesn.reward import vector_reward
+
+    scn = load_scenario("empty")
+    start = (0.75, 5.0, math.pi / 2)  # 0.75 m from the left wall: inside d_s, beyond d_c
+    lidar = FactoryNavEnv(scn, preference=(1.0, 0.0, 0.0))
+    people = FactoryNavEnv(scn, preference=(1.0, 0.0, 0.0),
+                           reward_params=RewardParams(comfort="people"))
+    for env in (lidar, people):
+        env.reset(seed=0, options={"start": start})
+    stop = command_to_action(0.5, 0.0)
+    r_lidar = lidar.step(stop)[4]["vector_reward"][0]
+    r_people = people.step(stop)[4]["vector_reward"][0]
+    assert r_lidar < -1.0  # the wall costs comfort in the paper's form
+    assert r_people == 0.0  # no person in the room: nothing to keep comfortable from
+    crowd = load_scenario("simple")
+    env = FactoryNavEnv(crowd, preference=(1.0, 0.0, 0.0),
+                        reward_params=RewardParams(comfort="people"))
+    env.reset(seed=1)
+    w = env.world
+    for _ in range(40):
+        cmd_prev = w.cmd[0].copy()
+        info = env.step(command_to_action(0.3, 0.2))[4]
+        gap = (np.hypot(*(w.people_pos[0] - w.pose[0, :2]).T) - w.crowd.radius).min()
+        expect = vector_reward(w.scans[0].min(), w.cmd[0, 0], w.cmd[0, 1], cmd_prev[0],
+                               cmd_prev[1], 0.0, 0.0, w.speed_limit[0],
+                               RewardParams(comfort="people"), comfort=gap)
+        assert info["vector_reward"][0] == pytest.approx(expect[0], abs=1e-5)
+        if info["outcome"] != "running":
+            break

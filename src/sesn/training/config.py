@@ -36,6 +36,15 @@ class EnvConfig:
     random_start_yaw: bool = False
     """Start each training episode at the scenario's start position with a uniformly random
     heading (not in the paper)."""
+    layouts: list[str] = field(default_factory=list)
+    """Train on the procedural family instead of ``scenario``: a fresh world of one of these
+    layout kinds (sesn.world.layouts; shipped scenario names allowed) every episode, with a
+    random start and goal (not in the paper; empty = the one scenario)."""
+    layout_pool: int = 500
+    """Worlds in the training pool of the family (seeds disjoint from the suites)."""
+    own_task_share: float = 0.3
+    """Share of family episodes that run the world's characteristic task (aisle end, room
+    behind the last wall, ...) instead of a random start and goal."""
 
 
 @dataclass
@@ -99,6 +108,14 @@ class TrainConfig:
             )
         if self.env.num_envs < 1:
             raise ConfigError(f"env.num_envs must be at least 1, got {self.env.num_envs}")
+        if self.env.layouts:
+            from sesn.world.family import WorldFamily
+            from sesn.world.layouts import LayoutError
+
+            try:
+                WorldFamily(self.env.layouts, self.env.layout_pool, self.env.own_task_share)
+            except LayoutError as exc:
+                raise ConfigError(f"env.layouts: {exc}") from exc
         if not 0.0 <= self.run.relabel_fraction <= 1.0:
             raise ConfigError(
                 f"run.relabel_fraction must be in [0, 1], got {self.run.relabel_fraction}"

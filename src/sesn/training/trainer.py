@@ -35,7 +35,7 @@ from sesn.agents import METHODS, Agent, make_agent, uses_preference
 from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 from sesn.agents.networks import OBS_DIM
 from sesn.agents.policy import export_policy
-from sesn.curriculum import Curriculum
+from sesn.curriculum import Curriculum, ReachCurriculum
 from sesn.evaluation import Task, make_vector_env, run_tasks
 from sesn.preferences import (
     BASELINE_PREFERENCE,
@@ -77,8 +77,20 @@ def terminal_bonus(outcome: str, params: dict[str, Any]) -> np.ndarray:
     return bonus
 
 
-ENV_REWARD_KEYS = ("d_c", "d_s", "v_min", "v_c", "phi_c", "gamma_g")
+ENV_REWARD_KEYS = ("d_c", "d_s", "v_min", "v_c", "phi_c", "gamma_g", "comfort")
 LEARNER_REWARD_KEYS = ("success_bonus", "collision_penalty")
+
+
+class _FamilySource:
+    """Each episode's world and task from the family, within the curriculum's reach."""
+
+    def __init__(self, family: Any, reach: ReachCurriculum | None) -> None:
+        self.family, self.reach = family, reach
+
+    def draw(self, rng: np.random.Generator) -> tuple[Any, Any, Any]:
+        limit = self.reach.max_distance if self.reach is not None else float("inf")
+        scenario, start, goal, _ = self.family.draw(rng, limit)
+        return scenario, start, goal
 
 
 @dataclass
@@ -131,10 +143,15 @@ class Trainer:
         self.last_metrics: dict[str, float] = {}
         if saved is not None:
             self._restore(saved)
+        self.curriculum: Curriculum | None = None
+        self.reach: ReachCurriculum | None = None
+        if method == "sesn" and cfg.env.layouts:
+            self.reach = ReachCurriculum(cfg.curriculum)
+            if saved is not None and saved["trainer"].get("curriculum"):
+                self.reach.load_state_dict(saved["trainer"]["curriculum"])
         self.venv = self._make_env(seed + 1_000_003 * self.counters.resumes)
         self.scenario = self.venv.scenario
-        self.curriculum: Curriculum | None = None
-        if method == "sesn":
+        if method == "sesn" and not cfg.env.layouts:
             self.curriculum = Curriculum.from_scenario(self.scenario, cfg.curriculum, seed)
             if saved is not None and saved["trainer"].get("curriculum"):
                 self.curriculum.load_state_dict(saved["trainer"]["curriculum"])
@@ -153,7 +170,15 @@ class Trainer:
             from sesn.reward import RewardParams
 
             kwargs["reward_params"] = RewardParams(**self.env_reward)
-        return make_vector_env(self.cfg.env.scenario, self.cfg.env.num_envs, seed, **kwargs)
+        env = self.cfg.env
+        if env.layouts:
+            from sesn.world.family import WorldFamily
+
+            family = WorldFamily(env.layouts, env.layout_pool, env.own_task_share)
+            kwargs["world_source"] = _FamilySource(family, self.reach)
+            first = family.world(0).scenario
+            return make_vector_env(first, env.num_envs, seed, **kwargs)
+        return make_vector_env(env.scenario, env.num_envs, seed, **kwargs)
 
     def _set_goal(self, goal: tuple[float, float]) -> None:
         for i in range(self.venv.num_envs):
@@ -161,6 +186,8 @@ class Trainer:
 
     def _next_task(self, i: int) -> None:
         """Queue world i's next-but-one episode (its next one has already been reset)."""
+        if self.cfg.env.layouts:
+            return  # the world source gives every episode's world, start and goal
         goal = self.curriculum.episode_goal(self.rng) if self.curriculum is not None else None
         start = None
         if self.cfg.env.random_start_yaw:
@@ -168,6 +195,12 @@ class Trainer:
             start = (x, y, float(self.rng.uniform(-np.pi, np.pi)))
         if goal is not None or start is not None:
             self.venv.set_task(i, goal=goal, start=start)
+
+    @property
+    def stage(self) -> int:
+        """Curriculum stage (0 without a curriculum)."""
+        cur = self.curriculum or self.reach
+        return cur.stage if cur is not None else 0
 
     def _restore(self, saved: dict[str, Any]) -> None:
         path = self.out / CHECKPOINT
@@ -231,7 +264,8 @@ class Trainer:
                 "rng": self.rng.bit_generator.state,
                 "torch_rng": torch.get_rng_state(),
                 "outcomes": list(self.outcomes),
-                "curriculum": self.curriculum.state_dict() if self.curriculum else None,
+                "curriculum": (self.curriculum.state_dict() if self.curriculum
+                               else self.reach.state_dict() if self.reach else None),
                 "summary": {"env_steps": self.counters.env_steps,
                             "episodes": self.counters.episodes,
                             "updates": self.counters.updates,
@@ -257,7 +291,7 @@ class Trainer:
                                 "updates": self.counters.updates,
                                 "wall_time_s": self.counters.elapsed,
                                 "train_sr100": self.success_rate(),
-                                "stage": self.curriculum.stage if self.curriculum else 0},
+                                "stage": self.stage},
         })
         return path
 
@@ -281,7 +315,7 @@ class Trainer:
         relabel_sampler = batch_sampler(self.sample_w)
         for i in range(n):
             self._next_task(i)
-        obs = self.venv.reset(seed=self.seed + c.resumes)
+        obs, _ = self.venv.reset(seed=self.seed + c.resumes)
         for i in range(n):
             self._next_task(i)
         torch.set_num_threads(max(1, run.torch_threads))
@@ -354,7 +388,7 @@ class Trainer:
                               "wall_time_s": c.elapsed, "sr100": self.success_rate(),
                               "env_steps_per_s": (c.env_steps - last_log_step) / dt,
                               "updates_per_s": (c.updates - last_log_updates) / dt,
-                              "stage": float(self.curriculum.stage if self.curriculum else 0)}
+                              "stage": float(self.stage)}
                     if metric_count:
                         values.update({k: v / metric_count for k, v in metric_sums.items()})
                     self.logger.scalars(c.env_steps, values)
@@ -366,7 +400,7 @@ class Trainer:
                 self.logger.progress(n, {
                     "ep": c.episodes,
                     "sr100": f"{self.success_rate():.2f}",
-                    "stage": self.curriculum.stage if self.curriculum else "-",
+                    "stage": self.stage if (self.curriculum or self.reach) else "-",
                     "upd": c.updates,
                 })
                 if snap_every > 0 and c.env_steps >= next_snap:
@@ -389,7 +423,7 @@ class Trainer:
         self.logger.close()
         return {"env_steps": c.env_steps, "episodes": c.episodes, "updates": c.updates,
                 "wall_time_s": c.elapsed, "train_sr100": self.success_rate(),
-                "stage": self.curriculum.stage if self.curriculum else None,
+                "stage": self.stage if (self.curriculum or self.reach) else None,
                 "checkpoint": str(final)}
 
     def _episode_end(self, ep: Any, writer: Any) -> None:
@@ -398,8 +432,12 @@ class Trainer:
         self.outcomes.append(ep.outcome)
         if self.curriculum is not None:  # episodes begun before a goal change are ignored
             self.curriculum.observe(ep.outcome, ep.goal)
+        if self.reach is not None and self.reach.observe(ep.outcome):
+            self.logger.write(f"curriculum stage {self.reach.stage}: reach "
+                              f"{self.reach.max_distance:.0f} m at {c.env_steps} steps, "
+                              f"{c.episodes} episodes")
         w, r = ep.preference, ep.vector_return
         writer.writerow([c.episodes, c.env_steps, ep.outcome, ep.steps,
                          f"{ep.goal[0]:.2f}", f"{ep.goal[1]:.2f}",
-                         self.curriculum.stage if self.curriculum else 0,
+                         self.stage,
                          *(f"{x:.3f}" for x in w), *(f"{x:.2f}" for x in r)])

@@ -124,7 +124,7 @@ def expert_rollouts(scenario: Scenario | str, episodes: int, num_envs: int = 16,
     venv = VectorFactoryNav(num_envs, scenario, seed=seed, record_trajectory=False)
     scn = venv.scenario
     driver = ExpertDriver(GridPlanner(scn, scn.goal), scn.goal)
-    obs = venv.reset()
+    obs, _ = venv.reset()
     done: list[EpisodeMetrics] = []
     while len(done) < episodes:
         acts = driver.act(venv.world.pose, obs, venv.world.speed_limit)

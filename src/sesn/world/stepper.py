@@ -58,8 +58,11 @@ def observe_row(out: np.ndarray, w: int, obs_scan: np.ndarray, prev_scan: np.nda
 def post_step(true_scans, obs_scans, prev_scans, pose, prev_pose, cmd, prev_cmd,
               goal, pref, dist, speed_limit, collided, steps, path, turn, vret, traj, rp,
               goal_radius, step_limit, max_range, goal_scale, v_max, phi_max, obs_out, r_out,
-              status_out):
-    """Reward, accumulators, status and observation of every world after a world step."""
+              status_out, comfort):
+    """Reward, accumulators, status and observation of every world after a world step.
+
+    ``comfort[w]`` is the distance the comfort term of r_c measures in world w; NaN means the
+    nearest true range l_min (the paper's eq. 14)."""
     n = pose.shape[0]
     nb = true_scans.shape[1]
     last = traj.shape[1] - 1
@@ -69,8 +72,9 @@ def post_step(true_scans, obs_scans, prev_scans, pose, prev_pose, cmd, prev_cmd,
             if true_scans[w, i] < l_min:
                 l_min = true_scans[w, i]
         d = math.hypot(goal[w, 0] - pose[w, 0], goal[w, 1] - pose[w, 1])
+        c = l_min if math.isnan(comfort[w]) else comfort[w]
         r_s, r_e, r_m = vector_reward_scalar(
-            l_min, cmd[w, 0], cmd[w, 1], prev_cmd[w, 0], prev_cmd[w, 1], dist[w], d,
+            l_min, c, cmd[w, 0], cmd[w, 1], prev_cmd[w, 0], prev_cmd[w, 1], dist[w], d,
             speed_limit[w], rp[0], rp[1], rp[2], rp[3], rp[4], rp[5])
         r_out[w, 0] = r_s
         r_out[w, 1] = r_e

@@ -1,0 +1,90 @@
+"""Training worlds drawn from the procedural family, and the seed streams that keep sets apart.
+
+Seeds: world k of the training pool has seed ``TRAINING_STREAM + k``; the validation and test
+suites (``sesn.world.suites``) use their own streams, so no suite world is ever trained on.
+
+``WorldFamily.draw(rng, max_distance)`` gives one episode's (scenario, start, goal): a world
+picked uniformly from the pool (generated on first use and kept), and either the world's own
+task (its characteristic start and goal) or a random start and a goal joined to it, at most
+``max_distance`` apart in a straight line (the curriculum's current reach). Shipped scenario
+names (e.g. ``training``) may be listed among the kinds: they join the pool with random tasks.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sesn.world.geodesic import Reachability
+from sesn.world.layouts import LAYOUT_KINDS, LayoutError, generate_layout, random_task
+from sesn.world.scenario import SHIPPED, Scenario, load_scenario
+
+TRAINING_STREAM = 10_000_000
+"""Seeds of training-pool worlds start here."""
+VALIDATION_STREAM = 20_000_000
+"""Seeds of validation-suite worlds start here."""
+TEST_STREAM = 30_000_000
+"""Seeds of test-suite worlds start here."""
+STREAM_SIZE = 10_000_000
+"""Worlds per stream (pool sizes and suite indices stay below it)."""
+
+
+@dataclass
+class FamilyWorld:
+    """A world of the pool with its reachability grid."""
+
+    scenario: Scenario
+    reach: Reachability
+    own_task: bool
+    """True when the world's start and goal are its kind's characteristic task."""
+
+
+class WorldFamily:
+    """A pool of procedural worlds (see the module docstring)."""
+
+    def __init__(self, kinds: list[str] | tuple[str, ...], pool_size: int,
+                 own_task_share: float = 0.3, min_distance: float = 2.0) -> None:
+        kinds = list(kinds)
+        if not kinds:
+            raise LayoutError("a world family needs at least one layout kind")
+        bad = [k for k in kinds if k not in LAYOUT_KINDS and k not in SHIPPED]
+        if bad:
+            raise LayoutError(f"unknown layout kind(s) {bad}; known: {', '.join(LAYOUT_KINDS)} "
+                              f"or a shipped scenario ({', '.join(SHIPPED)})")
+        if not 1 <= pool_size <= STREAM_SIZE:
+            raise LayoutError(f"pool_size must be in 1..{STREAM_SIZE}, got {pool_size}")
+        if not 0.0 <= own_task_share <= 1.0:
+            raise LayoutError(f"own_task_share must be in [0, 1], got {own_task_share}")
+        self.kinds = kinds
+        self.pool_size = pool_size
+        self.own_task_share = own_task_share
+        self.min_distance = min_distance
+        self._worlds: dict[int, FamilyWorld] = {}
+
+    def world(self, k: int) -> FamilyWorld:
+        """World k of the pool (kind k mod len(kinds)), generated on first use."""
+        if k not in self._worlds:
+            kind = self.kinds[k % len(self.kinds)]
+            if kind in SHIPPED:
+                scn = load_scenario(kind)
+            else:
+                scn = generate_layout(kind, TRAINING_STREAM + k, name=f"train-{kind}-{k}")
+            self._worlds[k] = FamilyWorld(scn, Reachability(scn), kind not in SHIPPED)
+        return self._worlds[k]
+
+    def draw(self, rng: np.random.Generator, max_distance: float = math.inf
+             ) -> tuple[Scenario, tuple[float, float, float], tuple[float, float], bool]:
+        """(scenario, start, goal, own_task) of a new episode."""
+        while True:
+            fw = self.world(int(rng.integers(self.pool_size)))
+            scn = fw.scenario
+            if fw.own_task and rng.random() < self.own_task_share \
+                    and math.dist(scn.start[:2], scn.goal) <= max_distance:
+                start = (scn.start[0], scn.start[1], float(rng.uniform(-math.pi, math.pi)))
+                return scn, start, scn.goal, True
+            task = random_task(fw.reach, rng, self.min_distance,
+                               max(max_distance, self.min_distance + 1.0))
+            if task is not None:
+                return scn, task[0], task[1], False
