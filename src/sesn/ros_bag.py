@@ -384,6 +384,7 @@ def print_bag_metrics(path: str | Path, as_json: bool = False) -> int:
     import json
 
     from sesn.commands.evaluate import HEADER, format_row
+    from sesn.jsonio import strict_json
 
     try:
         result = bag_result(path)
@@ -391,7 +392,7 @@ def print_bag_metrics(path: str | Path, as_json: bool = False) -> int:
         print(f"sesn evaluate: {exc}", file=sys.stderr)
         return 1
     if as_json:
-        print(json.dumps(result, allow_nan=True))
+        print(json.dumps(strict_json(result), allow_nan=False))
         return 0
     print(HEADER)
     episodes = episodes_from_bag(path)

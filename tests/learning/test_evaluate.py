@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 import torch
+import yaml
 
 from sesn.agents import TD3, NetworkConfig, TD3Config
 from sesn.agents.checkpoint import save_checkpoint
@@ -14,6 +15,7 @@ from sesn.agents.networks import OBS_DIM
 from sesn.cli import main
 from sesn.evaluation import Task, run_tasks
 from sesn.training.dataclass_io import to_dict
+from sesn.world.scenario import scenario_path
 
 
 @pytest.fixture
@@ -36,6 +38,7 @@ def test_json_row_has_the_paper_metrics(policy_file, capsys):
         assert key in out
     assert out["sr"] + out["cr"] + out["tr"] == pytest.approx(1.0)
     assert out["n"] == 4 and out["preference"] == [0.55, 0.35, 0.1]
+    assert out["scenario_file"] == str(scenario_path("empty"))
 
 
 def test_table_rows_per_preference_and_bad_preference(policy_file, capsys):
@@ -71,3 +74,37 @@ def test_run_tasks_gives_one_episode_per_task_in_order():
     for task, ep in zip(tasks, eps, strict=True):
         assert tuple(ep.goal) == pytest.approx(task.goal)
         np.testing.assert_allclose(ep.preference, task.preference)
+
+
+def _no_nan(name: str) -> float:
+    raise ValueError(f"bare {name} in the JSON output")
+
+
+def test_json_is_strict_when_no_episode_succeeds(policy_file, tmp_path, capsys):
+    data = yaml.safe_load(scenario_path("empty").read_text())
+    data["robot"]["step_limit"] = 1  # every episode times out: AT, AP, AC have no episodes
+    path = tmp_path / "one_step.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["evaluate", str(policy_file), "--map", str(path), "--episodes", "2",
+                 "--num-envs", "2", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out, parse_constant=_no_nan)
+    assert out["sr"] == 0 and out["tr"] == 1
+    assert out["at"] is None and out["ap"] is None and out["at_std"] is None
+    assert out["scenario_file"] == str(path)
+    # nested in rows too
+    assert main(["evaluate", str(policy_file), "--map", str(path), "--episodes", "1",
+                 "--preference", "0.5,0.4,0.1", "--preference", "0.2,0.2,0.6", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out, parse_constant=_no_nan)
+    assert [r["at"] for r in out["rows"]] == [None, None]
+
+
+def test_bag_json_is_strict_too(monkeypatch, capsys):
+    import sesn.ros_bag as ros_bag
+
+    fake = {"map": "difficult", "sr": np.float64(0.0), "at": float("nan"), "n": np.int64(2),
+            "per_episode": [{"time": float("inf")}, {"time": np.float32(1.5)}]}
+    monkeypatch.setattr(ros_bag, "bag_result", lambda path: fake)
+    assert main(["evaluate", "--bag", "some/bag", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out, parse_constant=_no_nan)
+    assert out["at"] is None and out["n"] == 2 and out["sr"] == 0.0
+    assert out["per_episode"] == [{"time": None}, {"time": 1.5}]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -14,6 +15,8 @@ from sesn.world.planning import path_exists
 from sesn.world.scenario import (
     OBSTACLE_KINDS,
     SHIPPED,
+    WALL_KIND,
+    Obstacle,
     ScenarioError,
     load_scenario,
     scenario_path,
@@ -58,11 +61,14 @@ def test_path_check_detects_a_blocked_map(tmp_path: Path) -> None:
     data["walls"] = [{"start": [5.0, 0.0], "end": [5.0, 10.0], "thickness": 0.2}]
     path = tmp_path / "blocked.yaml"
     path.write_text(yaml.safe_dump(data))
-    scn = load_scenario(path)
-    assert not path_exists(scn, scn.start, scn.goal)
+    with pytest.raises(ScenarioError, match=r"robot\.goal: .* not reachable"):
+        load_scenario(path)  # the loader runs the same search
+    empty = load_scenario("empty")
+    wall = Obstacle(WALL_KIND, "box", 5.0, 5.0, math.pi / 2, 10.0, 0.2)
+    assert not path_exists(replace(empty, obstacles=(wall,)), empty.start, empty.goal)
     data["walls"][0]["end"] = [5.0, 8.5]  # a 1.5 m gap at the top
     path.write_text(yaml.safe_dump(data))
-    assert path_exists(load_scenario(path), scn.start, scn.goal)
+    assert path_exists(load_scenario(path), empty.start, empty.goal)
 
 
 def _write(tmp_path: Path, mutate) -> Path:  # type: ignore[no-untyped-def]
@@ -133,3 +139,74 @@ def test_round_trip_and_queries(tmp_path: Path) -> None:
     cx = sum(p[0] for p in zone.polygon) / len(zone.polygon)
     cy = sum(p[1] for p in zone.polygon) / len(zone.polygon)
     assert scn.speed_limit_at(cx, cy, 1.0) == zone.v_max
+
+
+def _write_empty(tmp_path: Path, **top) -> Path:  # type: ignore[no-untyped-def]
+    """The empty 10 x 10 m room (start (2, 2), goal (7, 6)) with top-level keys replaced."""
+    data = yaml.safe_load(scenario_path("empty").read_text())
+    data.update(top)
+    path = tmp_path / "room.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+BLOCKERS = [  # each across the line y = 5 near x = 5, > 1 m from (3, 5) and (7, 5)
+    ("box", {"obstacles": [{"kind": "machine", "shape": "box", "position": [5.0, 5.0],
+                            "yaw": 0.0, "size": [1.0, 1.0]}]},
+     r"obstacle 0 \(machine at \[5, 5\]\)"),
+    ("circle", {"obstacles": [{"kind": "pillar", "shape": "circle", "position": [5.0, 5.5],
+                               "radius": 0.6}]},
+     r"obstacle 0 \(pillar at \[5, 5\.5\]\)"),
+    ("wall", {"walls": [{"start": [5.0, 4.0], "end": [5.0, 6.0], "thickness": 0.2}]},
+     r"obstacle 0 \(wall at \[5, 5\]\)"),
+]
+
+
+@pytest.mark.parametrize(("label", "layout", "hit"), BLOCKERS, ids=[b[0] for b in BLOCKERS])
+def test_route_leg_through_an_obstacle_is_rejected(tmp_path: Path, label: str, layout,  # type: ignore[no-untyped-def]
+                                                   hit: str) -> None:
+    person = {"route": [[3.0, 5.0], [7.0, 5.0]], "speed": 0.8}  # both waypoints clear
+    path = _write_empty(tmp_path, people=[person], **layout)
+    with pytest.raises(ScenarioError, match=r"people\[0\]\.route\[0\]->route\[1\]: .*" + hit
+                       + r" at \[\d") as err:
+        load_scenario(path)
+    assert str(path) in str(err.value)
+    person["route"] = [[3.0, 5.0], [3.0, 8.0], [7.0, 8.0]]  # around it: loads
+    assert len(load_scenario(_write_empty(tmp_path, people=[person], **layout)).people) == 1
+
+
+def test_loop_route_closing_leg_is_checked(tmp_path: Path) -> None:
+    box = [{"kind": "machine", "shape": "box", "position": [5.0, 5.0], "size": [1.0, 1.0]}]
+    # legs (3, 3)->(3, 7)->(7, 7) pass 1.5 m from the box; the closing (7, 7)->(3, 3) crosses it
+    person = {"route": [[3.0, 3.0], [3.0, 7.0], [7.0, 7.0]], "speed": 0.8, "loop": True}
+    with pytest.raises(ScenarioError, match=r"people\[0\]\.route\[2\]->route\[0\]: .*obstacle 0"):
+        load_scenario(_write_empty(tmp_path, obstacles=box, people=[person]))
+    person["loop"] = False
+    scn = load_scenario(_write_empty(tmp_path, obstacles=box, people=[person]))
+    assert scn.people[0].route == ((3.0, 3.0), (3.0, 7.0), (7.0, 7.0)) and not scn.people[0].loop
+
+
+def _pen(x0: float, y0: float, x1: float, y1: float) -> list[dict[str, list[float]]]:
+    """Four walls around the rectangle [x0, x1] x [y0, y1]."""
+    corners = [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
+    return [{"start": a, "end": b} for a, b in zip(corners, corners[1:] + corners[:1],
+                                                   strict=True)]
+
+
+def test_goal_walled_off_is_rejected(tmp_path: Path) -> None:
+    path = _write_empty(tmp_path, walls=_pen(6.0, 5.0, 8.0, 7.0))  # around the goal (7, 6)
+    with pytest.raises(ScenarioError, match=r"robot\.goal: \[7\.0, 6\.0\] is not reachable from "
+                                            r"the start .* footprint .* 0\.37 m") as err:
+        load_scenario(path)
+    assert str(path) in str(err.value)
+    # a goal set: the default goal is fine, the second one is penned in
+    robot = {"start": [2.0, 2.0, 0.0], "goal": [7.0, 6.0], "goals": [[7.0, 6.0], [4.0, 8.0]],
+             "step_limit": 300}
+    with pytest.raises(ScenarioError, match=r"robot\.goals\[1\]: \[4\.0, 8\.0\] is not reachable"):
+        load_scenario(_write_empty(tmp_path, robot=robot, walls=_pen(3.0, 7.0, 5.0, 9.0)))
+    # a 1 m doorway in the pen's left wall (0.74 m needed): reachable, loads
+    walls = _pen(6.0, 5.0, 8.0, 7.0)
+    walls[3] = {"start": [6.0, 7.0], "end": [6.0, 6.5]}
+    walls.append({"start": [6.0, 5.5], "end": [6.0, 5.0]})
+    scn = load_scenario(_write_empty(tmp_path, walls=walls))
+    assert scn.goal == (7.0, 6.0) and len(scn.obstacles) == 5

@@ -78,6 +78,7 @@ def run(args: argparse.Namespace) -> int:
         return print_bag_metrics(args.bag, args.json)
     from sesn.agents import CheckpointError, load_policy
     from sesn.evaluation import default_ref_point, preference_rows
+    from sesn.jsonio import strict_json
     from sesn.mo_metrics import front_quality, simplex_grid
     from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_preference
     from sesn.world.scenario import ScenarioError, load_scenario
@@ -106,7 +107,8 @@ def run(args: argparse.Namespace) -> int:
                               args.seed, on_row=print_row)
 
     result: dict[str, Any] = {"checkpoint": args.checkpoint, "map": scenario.name,
-                              "episodes": args.episodes, "seed": args.seed}
+                              "scenario_file": scenario.source, "episodes": args.episodes,
+                              "seed": args.seed}
     if args.sweep is not None:
         ref = (parse_vector(args.ref_point, "--ref-point") if args.ref_point
                else default_ref_point(scenario.step_limit))
@@ -122,5 +124,5 @@ def run(args: argparse.Namespace) -> int:
             result.update({k: v for k, v in rows[0].items()})
         else:
             result["rows"] = rows
-        print(json.dumps(result, allow_nan=True))
+        print(json.dumps(strict_json(result), allow_nan=False))
     return 0

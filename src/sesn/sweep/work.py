@@ -15,7 +15,6 @@ import contextlib
 import ctypes
 import fcntl
 import json
-import math
 import os
 import shutil
 import signal
@@ -28,26 +27,12 @@ from typing import Any
 
 import numpy as np
 
+from sesn.jsonio import strict_json
 from sesn.sweep.spec import job_id, result_path
 
 TRAJECTORY_STRIDE = 5
 """Keep every 5th position of a stored trajectory (0.5 s apart)."""
 TRAJECTORIES_KEPT = 3
-
-
-def strict_json(obj: Any) -> Any:
-    """``obj`` with NaN and infinities as None and numpy scalars as Python numbers."""
-    if isinstance(obj, dict):
-        return {str(k): strict_json(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [strict_json(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return strict_json(obj.tolist())
-    if isinstance(obj, np.generic):
-        obj = obj.item()
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj
 
 
 def write_json(path: Path, data: Any) -> None:

@@ -14,7 +14,9 @@ A scenario file (see docs/world.md for the full format)::
                    loop: false}]
 
 ``load_scenario`` validates everything and raises ``ScenarioError`` naming the file, the field
-and what is wrong.
+and what is wrong; besides the fields themselves it checks that every leg of a person's route
+keeps the person's radius clear of the static obstacles and the room walls, and that every goal
+is reachable from the start for the robot footprint (``sesn.world.planning.path_exists``).
 """
 
 from __future__ import annotations
@@ -43,6 +45,9 @@ SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
 """Where the shipped scenario files live (package data)."""
 SHIPPED = ("empty", "training", "simple", "difficult")
 """Names that ``load_scenario`` resolves to shipped files."""
+ROUTE_SAMPLE_STEP = 0.05
+"""Spacing (m) of the points at which each leg of a person's route is checked for clearance;
+clearance is 1-Lipschitz along a leg, so between samples it dips by at most half of this."""
 
 
 class ScenarioError(ValueError):
@@ -375,13 +380,37 @@ def scenario_from_dict(data: Any, where: str = "<scenario>") -> Scenario:
 
     base = Scenario(name, bounds, (0.0, 0.0, 0.0), (0.0, 0.0), 1, seed, tuple(obstacles))
 
-    def clear_of_obstacles(p: Sequence[float], clearance: float, fieldname: str) -> None:
+    def obstacle_near(p: Sequence[float], clearance: float) -> str | None:
+        """'obstacle J (KIND at [X, Y])' for the first obstacle closer than clearance to p."""
         for j, o in enumerate(obstacles):
             single = Scenario(name, (-math.inf, -math.inf, math.inf, math.inf),
                               (0.0, 0.0, 0.0), (0.0, 0.0), 1, seed, (o,))
             if float(single.static_clearance(p[0], p[1])) < clearance:
-                raise ck.fail(fieldname, f"{list(p)} is inside or within {clearance:.2f} m of "
-                                         f"obstacle {j} ({o.kind} at [{o.x:g}, {o.y:g}])")
+                return f"obstacle {j} ({o.kind} at [{o.x:g}, {o.y:g}])"
+        return None
+
+    def clear_of_obstacles(p: Sequence[float], clearance: float, fieldname: str) -> None:
+        hit = obstacle_near(p, clearance)
+        if hit is not None:
+            raise ck.fail(fieldname, f"{list(p)} is inside or within {clearance:.2f} m of {hit}")
+
+    def leg_clear(a: Sequence[float], b: Sequence[float], clearance: float,
+                  fieldname: str) -> None:
+        """The leg a->b, sampled every ROUTE_SAMPLE_STEP (ends included), keeps ``clearance``
+        from every static obstacle and inside the room."""
+        n = max(2, math.ceil(math.hypot(b[0] - a[0], b[1] - a[1]) / ROUTE_SAMPLE_STEP) + 1)
+        t = np.linspace(0.0, 1.0, n)
+        xs = (1.0 - t) * a[0] + t * b[0]  # exact at both ends
+        ys = (1.0 - t) * a[1] + t * b[1]
+        bad = np.flatnonzero(base.static_clearance(xs, ys) < clearance - 1e-9)
+        if bad.size == 0:
+            return
+        q = (float(xs[bad[0]]), float(ys[bad[0]]))
+        hit = obstacle_near(q, clearance - 1e-9)
+        what = hit if hit is not None else f"the room wall (map bounds {list(bounds)})"
+        raise ck.fail(fieldname, f"the leg {list(a)} -> {list(b)} passes within "
+                                 f"{clearance:.2f} m (person radius) of {what} at "
+                                 f"[{q[0]:.3f}, {q[1]:.3f}]")
 
     people: list[Person] = []
     for i, p in enumerate(top.get("people") or []):
@@ -400,6 +429,11 @@ def scenario_from_dict(data: Any, where: str = "<scenario>") -> Scenario:
                 raise ck.fail(f"{f}.route[{k}]", f"{list(q)} is outside the map bounds "
                                                  f"{list(bounds)} (person radius {radius:g})")
             clear_of_obstacles(q, radius, f"{f}.route[{k}]")
+        legs = [(k, k + 1) for k in range(len(route) - 1)]
+        if loop and len(route) > 2:
+            legs.append((len(route) - 1, 0))
+        for k, k1 in legs:
+            leg_clear(route[k], route[k1], radius, f"{f}.route[{k}]->route[{k1}]")
         people.append(Person(route, speed, radius, behaviour, loop))
 
     robot = ck.mapping(top["robot"], "robot", ("start", "goal", "goals", "step_limit"),
@@ -425,6 +459,19 @@ def scenario_from_dict(data: Any, where: str = "<scenario>") -> Scenario:
     description = top.get("description", "")
     if not isinstance(description, str):
         raise ck.fail("description", "must be a string")
+    # Last, as the dearest check. Lazy import: sesn.world.planning imports this module.
+    from sesn.world.planning import DEFAULT_INFLATION, path_exists
+
+    reachable: dict[tuple[float, ...], bool] = {}
+    for fname, g in [("robot.goal", goal)] + [(f"robot.goals[{k}]", q) for k, q in
+                                              enumerate(goals)]:
+        if g not in reachable:  # the default goal is usually goals[0]: search once
+            reachable[g] = path_exists(base, start, g)
+        if not reachable[g]:
+            raise ck.fail(fname, f"{list(g)} is not reachable from the start {list(start[:2])} "
+                                 f"for the robot footprint (grid search with obstacles and "
+                                 f"walls inflated by {DEFAULT_INFLATION:.2f} m: circumradius "
+                                 f"{CIRCUMRADIUS:.2f} m + 5 cm)")
     return Scenario(name, base.bounds, (start[0], start[1], start[2]), (goal[0], goal[1]),
                     step_limit, seed, tuple(obstacles), tuple(zones), tuple(people),
                     tuple(goals), description)
