@@ -225,7 +225,10 @@ def run(args: argparse.Namespace) -> int:
     result = bag_result(bag)  # the keys of `sesn evaluate --json`, from the bag
     result.update({"checkpoint": checkpoint, "seed": args.seed, "by_preference": by_pref,
                    "node_exit_codes": codes, "wall_time_s": round(time.monotonic() - t0, 1)})
-    (out / "metrics.json").write_text(json.dumps(result, indent=2, allow_nan=True) + "\n")
+    from sesn.jsonio import strict_json
+
+    (out / "metrics.json").write_text(json.dumps(strict_json(result), indent=2,
+                                                 allow_nan=False) + "\n")
     plot_trajectories(scenario, episodes, out / "trajectories.png")
     print(f"sesn demo: wrote {out / 'metrics.json'}, {out / 'trajectories.png'} and {bag} "
           f"in {result['wall_time_s']} s", flush=True)

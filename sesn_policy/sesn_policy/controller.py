@@ -1,11 +1,12 @@
 """The policy node's logic without ROS: inputs in SI units in, a (v, phi) command out.
 
-``Controller`` assembles the observation of ``sesn.env`` (scan, scan difference, goal in the
-robot frame, last applied command, preference) from what arrives on /scan, /odom, /goal_pose
-and /preference, and asks a ``sesn.agents.Policy`` for the action. Every setter validates its
-input first and raises ``ValueError`` (``PreferenceError`` for w, ``GoalError`` for goals) without
-touching the state, so a rejected message never corrupts it. Goals are checked by the one shared
-validator, ``sesn.goals.check_goal``, against the map when the controller has one.
+``Controller`` assembles the observation of ``sesn.env`` (``sesn.observation``: scan, scan
+difference, goal in the robot frame, last applied command, preference) from what arrives on
+/scan, /odom, /goal_pose and /preference, and asks a ``sesn.agents.Policy`` for the action.
+Every setter validates its input first and raises ``ValueError`` (``PreferenceError`` for w,
+``GoalError`` for goals) without touching the state, so a rejected message never corrupts it.
+Goals are checked by the one shared validator, ``sesn.goals.check_goal``, against the map when
+the controller has one.
 """
 
 from __future__ import annotations
@@ -19,9 +20,8 @@ import numpy as np
 
 from sesn import env as sesn_env
 from sesn.goals import check_goal, goal_in_map
+from sesn.observation import LIDAR_RANGE, N_BEAMS, V_MAX, make_observation
 from sesn.preferences import DEFAULT_PREFERENCE, validate_preference
-from sesn.world.lidar import LIDAR_RANGE, N_BEAMS
-from sesn.world.robot import PHI_MAX, V_MAX
 
 if TYPE_CHECKING:
     from sesn.world.scenario import Scenario
@@ -66,19 +66,10 @@ def check_pose(pose: Pose2D) -> Pose2D:
 
 def build_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None, pose: Pose2D,
                       goal: tuple[float, float], w: np.ndarray) -> np.ndarray:
-    """The OBS_DIM float32 observation of sesn.env from SI inputs (layout in CONTRACT.md)."""
-    obs = np.zeros(sesn_env.OBS_DIM, dtype=np.float32)
-    obs[sesn_env.SCAN] = ranges / LIDAR_RANGE
-    if prev_ranges is not None:
-        obs[sesn_env.SCAN_DIFF] = (ranges - prev_ranges) / LIDAR_RANGE
-    dx, dy = goal[0] - pose.x, goal[1] - pose.y
-    dist = math.hypot(dx, dy)
-    angle = (math.atan2(dy, dx) - pose.yaw + math.pi) % (2.0 * math.pi) - math.pi
-    scale = sesn_env.GOAL_DIST_SCALE
-    obs[sesn_env.GOAL] = (min(dist, scale) / scale, angle / math.pi)
-    obs[sesn_env.VEL] = (pose.v / V_MAX, pose.phi / PHI_MAX)
-    obs[sesn_env.PREF] = w
-    return obs
+    """The OBS_DIM float32 observation of sesn.env from SI inputs (``make_observation`` of
+    ``sesn.observation``, which holds the layout)."""
+    return make_observation(ranges, prev_ranges, pose.x, pose.y, pose.yaw, pose.v, pose.phi,
+                            goal, w)
 
 
 class Controller:

@@ -3,7 +3,10 @@
 Both run on ``_NavBatch``, which turns a ``sesn.world.sim.BatchWorld`` into episodes:
 observations, the vector reward, outcomes and per-episode metrics.
 
-The observation, action, reward and episode-end spec is the docstring of ``FactoryNavEnv``.
+The action, reward and episode-end spec is the docstring of ``FactoryNavEnv``; the observation
+is ``sesn.observation``'s (layout, normalisation, bounds), whose names this module re-exports
+(``OBS_DIM``, ``SCAN``, ``SCAN_DIFF``, ``GOAL``, ``VEL``, ``GOAL_VEL``, ``PREF``,
+``GOAL_DIST_SCALE``, ``observation_space``).
 """
 
 from __future__ import annotations
@@ -17,6 +20,17 @@ import gymnasium as gym
 import numpy as np
 
 from sesn.metrics import EpisodeMetrics
+from sesn.observation import (  # noqa: F401  (the layout is re-exported from sesn.env)
+    GOAL,
+    GOAL_DIST_SCALE,
+    GOAL_VEL,
+    OBS_DIM,
+    PREF,
+    SCAN,
+    SCAN_DIFF,
+    VEL,
+    observation_space,
+)
 from sesn.preferences import sample_paper_preference, validate_preference
 from sesn.reward import RewardParams, params_array, scalarise
 from sesn.world.lidar import N_BEAMS, apply_noise
@@ -32,15 +46,6 @@ from sesn.world.stepper import (
     post_step,
 )
 
-OBS_DIM = 2 * N_BEAMS + 7
-"""Length of the observation vector (367)."""
-SCAN = slice(0, N_BEAMS)
-SCAN_DIFF = slice(N_BEAMS, 2 * N_BEAMS)
-GOAL = slice(2 * N_BEAMS, 2 * N_BEAMS + 2)
-VEL = slice(2 * N_BEAMS + 2, 2 * N_BEAMS + 4)
-PREF = slice(2 * N_BEAMS + 4, 2 * N_BEAMS + 7)
-GOAL_DIST_SCALE = 40.0
-"""Goal distances are clipped to this and divided by it in the observation, metres."""
 GOAL_RADIUS = 0.5
 """Arrival: the goal is within this distance of the robot centre, metres."""
 
@@ -58,16 +63,6 @@ def command_to_action(v: np.ndarray | float, phi: np.ndarray | float) -> np.ndar
     a0 = 2.0 * np.asarray(v, dtype=np.float64) / V_MAX - 1.0
     a1 = np.asarray(phi, dtype=np.float64) / PHI_MAX
     return np.stack(np.broadcast_arrays(a0, a1), axis=-1).astype(np.float32)
-
-
-def observation_space() -> gym.spaces.Box:
-    """The Box of one observation (bounds as in the module docstring)."""
-    low = np.zeros(OBS_DIM, dtype=np.float32)
-    high = np.ones(OBS_DIM, dtype=np.float32)
-    low[SCAN_DIFF] = -1.0
-    low[GOAL.start + 1] = -1.0
-    low[VEL.start + 1] = -1.0
-    return gym.spaces.Box(low, high, dtype=np.float32)
 
 
 def action_space() -> gym.spaces.Box:
@@ -234,19 +229,9 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
     ``reset(seed=, options=)`` options: "scenario" (switches the map, kept for later resets),
     "goal" (x, y), "start" (x, y, yaw), "preference" w (these three: that episode only).
 
-    Observation (float32, OBS_DIM = 367):
-
-    =========  =========  ==================================================================
-    slice      range      meaning
-    =========  =========  ==================================================================
-    SCAN       [0, 1]     LiDAR ranges / LIDAR_RANGE (180 beams, beam i at -pi + i 2pi/180)
-    SCAN_DIFF  [-1, 1]    (ranges_t - ranges_{t-1}) / LIDAR_RANGE, zeros on the first step
-    GOAL       [0,1]x     [min(d, GOAL_DIST_SCALE) / GOAL_DIST_SCALE, angle / pi], goal in the
-               [-1,1]     robot frame (angle 0 = straight ahead, positive = to the left)
-    VEL        [0,1]x     [v / V_MAX, phi / PHI_MAX] of the last applied command
-               [-1,1]
-    PREF       [0, 1]     w = [safety, efficiency, smoothness]
-    =========  =========  ==================================================================
+    Observation (float32, OBS_DIM = 367): the layout, normalisation and bounds are the module
+    docstring of ``sesn.observation`` (SCAN, SCAN_DIFF, GOAL, VEL, PREF); scans are normalised
+    by ``WorldOptions.lidar_range``.
 
     Action: float32 in [-1, 1]^2 -> v = (a0 + 1) / 2 V_MAX, phi = a1 PHI_MAX
     (``action_to_command``).

@@ -1,6 +1,7 @@
 """Actor and critic networks for SESN and the baselines.
 
-Both read the flat observation of ``sesn.env`` (OBS_DIM = 367, layout in CONTRACT.md):
+Both read the flat observation of ``sesn.env`` (OBS_DIM = 367, layout, slices and bounds in
+``sesn.observation``):
 
     scan o_t (180) --min-pool--> static branch  (Linear + ReLU) --+
     scan diff z_t (180) -------> dynamic branch (Linear + ReLU) --+--> MLP --> head
@@ -21,12 +22,15 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-OBS_DIM = 367
-N_BEAMS = 180
-SCAN = slice(0, 180)
-SCAN_DIFF = slice(180, 360)
-GOAL_VEL = slice(360, 364)
-PREF = slice(364, 367)
+from sesn.observation import (  # noqa: F401  (OBS_DIM: re-exported for the agents)
+    GOAL_VEL,
+    N_BEAMS,
+    OBS_DIM,
+    PREF,
+    SCAN,
+    SCAN_DIFF,
+)
+
 ACTION_DIM = 2
 
 

@@ -23,7 +23,8 @@ from sesn.agents.checkpoint import (
     load_checkpoint,
     load_module_state,
 )
-from sesn.agents.networks import OBS_DIM, Actor, NetworkConfig
+from sesn.agents.networks import Actor, NetworkConfig
+from sesn.observation import OBS_DIM
 from sesn.training.dataclass_io import ConfigError, from_dict
 
 

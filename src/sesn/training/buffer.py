@@ -23,7 +23,8 @@ from typing import NamedTuple
 import numpy as np
 import torch
 
-from sesn.agents.networks import ACTION_DIM, OBS_DIM, PREF
+from sesn.agents.networks import ACTION_DIM
+from sesn.observation import OBS_DIM, PREF
 
 PreferenceSampler = Callable[[np.random.Generator, int], np.ndarray]
 """(rng, n) -> (n, 3) preferences."""

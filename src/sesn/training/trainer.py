@@ -33,10 +33,10 @@ import torch
 
 from sesn.agents import METHODS, Agent, make_agent, uses_preference
 from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
-from sesn.agents.networks import OBS_DIM
 from sesn.agents.policy import export_policy
 from sesn.curriculum import Curriculum, ReachCurriculum
 from sesn.evaluation import Task, make_vector_env, run_tasks
+from sesn.observation import OBS_DIM
 from sesn.preferences import (
     BASELINE_PREFERENCE,
     sample_paper_preference,

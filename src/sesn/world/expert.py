@@ -20,9 +20,9 @@ import math
 
 import numpy as np
 
-from sesn.env import SCAN, command_to_action
+from sesn.env import command_to_action
 from sesn.metrics import EpisodeMetrics
-from sesn.world.lidar import LIDAR_RANGE, N_BEAMS
+from sesn.observation import LIDAR_RANGE, N_BEAMS, SCAN
 from sesn.world.robot import CIRCUMRADIUS, PHI_MAX, V_MAX
 from sesn.world.scenario import Scenario
 

@@ -3,9 +3,9 @@
 One call after the world step does, for every world: the vector reward (``sesn.reward``'s
 terms, eqs. 13-19), the episode accumulators (vector return, path length, heading change,
 trajectory), the outcome (collision first, then arrival, then the step limit) and the
-observation row (layout in ``sesn.env``). Orchestration only: the formulas live in
-``sesn.reward`` and ``sesn.metrics``; Python would spend more time dispatching the dozens of
-small numpy operations than the work takes.
+observation row (layout and offsets from ``sesn.observation``). Orchestration only: the
+formulas live in ``sesn.reward`` and ``sesn.metrics``; Python would spend more time dispatching
+the dozens of small numpy operations than the work takes.
 """
 
 from __future__ import annotations
@@ -15,6 +15,17 @@ import math
 import numpy as np
 from numba import njit
 
+from sesn.observation import (
+    GOAL_ANGLE_INDEX,
+    GOAL_DIST_INDEX,
+    N_BEAMS,
+    OBS_DIM,
+    PHI_INDEX,
+    PREF_START,
+    SCAN_DIFF_START,
+    SCAN_START,
+    V_INDEX,
+)
 from sesn.outcome import Outcome
 from sesn.reward import vector_reward_scalar
 
@@ -35,23 +46,27 @@ STATUS_NAMES = tuple(o.value for o in (Outcome.RUNNING, Outcome.SUCCESS, Outcome
 def observe_row(out: np.ndarray, w: int, obs_scan: np.ndarray, prev_scan: np.ndarray,
                 pose: np.ndarray, goal: np.ndarray, cmd: np.ndarray, pref: np.ndarray,
                 max_range: float, goal_scale: float, v_max: float, phi_max: float) -> None:
-    """Write world w's observation into out[w] (prev_scan = obs_scan gives a zero SCAN_DIFF)."""
-    nb = obs_scan.shape[1]
+    """Write world w's observation into out[w] (prev_scan = obs_scan gives a zero SCAN_DIFF).
+
+    The offsets are ``sesn.observation``'s, compile-time constants here (see its docstring on
+    the numba cache); arrays of another size raise instead of being written out of bounds."""
+    if out.shape[1] != OBS_DIM or obs_scan.shape[1] != N_BEAMS or prev_scan.shape[1] != N_BEAMS:
+        raise ValueError("observe_row: array sizes differ from the sesn.observation layout it "
+                         "was compiled with (a stale numba cache? delete src/**/*.nbi)")
     inv = 1.0 / max_range
-    for i in range(nb):
-        out[w, i] = obs_scan[w, i] * inv
-        out[w, nb + i] = (obs_scan[w, i] - prev_scan[w, i]) * inv
+    for i in range(N_BEAMS):
+        out[w, SCAN_START + i] = obs_scan[w, i] * inv
+        out[w, SCAN_DIFF_START + i] = (obs_scan[w, i] - prev_scan[w, i]) * inv
     dx = goal[w, 0] - pose[w, 0]
     dy = goal[w, 1] - pose[w, 1]
     ang = (math.atan2(dy, dx) - pose[w, 2] + math.pi) % (2.0 * math.pi) - math.pi
     d = math.hypot(dx, dy)
-    out[w, 2 * nb] = min(d, goal_scale) / goal_scale
-    out[w, 2 * nb + 1] = min(max(ang / math.pi, -1.0), 1.0)
-    out[w, 2 * nb + 2] = cmd[w, 0] / v_max
-    out[w, 2 * nb + 3] = cmd[w, 1] / phi_max
-    out[w, 2 * nb + 4] = pref[w, 0]
-    out[w, 2 * nb + 5] = pref[w, 1]
-    out[w, 2 * nb + 6] = pref[w, 2]
+    out[w, GOAL_DIST_INDEX] = min(d, goal_scale) / goal_scale
+    out[w, GOAL_ANGLE_INDEX] = min(max(ang / math.pi, -1.0), 1.0)
+    out[w, V_INDEX] = cmd[w, 0] / v_max
+    out[w, PHI_INDEX] = cmd[w, 1] / phi_max
+    for k in range(OBS_DIM - PREF_START):
+        out[w, PREF_START + k] = pref[w, k]
 
 
 @njit(cache=True, fastmath=False)

@@ -1,0 +1,154 @@
+"""The observation contract: layout, normalisation, bounds and the one numpy builder.
+
+Every producer and reader of the flat observation takes it from here: ``sesn.env`` (which
+re-exports these names) and its compiled writer ``sesn.world.stepper.observe_row``, the
+networks (``sesn.agents.networks``), the replay buffer's preference relabelling, the scripted
+expert, and the ROS policy node and graph trainer (``sesn_policy.controller.build_observation``,
+which calls ``make_observation``). ROS-free and torch-free.
+
+Observation (float32, ``OBS_DIM`` = 2 N_BEAMS + 7 = 367):
+
+=========  =========  ==================================================================
+slice      range      meaning
+=========  =========  ==================================================================
+SCAN       [0, 1]     LiDAR ranges / LIDAR_RANGE (180 beams, beam i at -pi + i 2pi/180)
+SCAN_DIFF  [-1, 1]    (ranges_t - ranges_{t-1}) / LIDAR_RANGE, zeros on the first step
+GOAL       [0,1]x     [min(d, GOAL_DIST_SCALE) / GOAL_DIST_SCALE, angle / pi], goal in the
+           [-1,1]     robot frame (angle 0 = straight ahead, positive = to the left)
+VEL        [0,1]x     [v / V_MAX, phi / PHI_MAX] of the last applied command
+           [-1,1]
+PREF       [0, 1]     w = [safety, efficiency, smoothness]
+=========  =========  ==================================================================
+
+``GOAL_VEL`` is GOAL and VEL together (the networks read them as one block). The offsets are
+plain ints (``SCAN_DIFF_START``, ``GOAL_DIST_INDEX``, ...) so that compiled code can use them:
+``observe_row`` reads them as compile-time constants. Numba's on-disk cache only watches the
+file of the compiled function, so after changing the layout here delete the stale cache
+(``find src -name '*.nbi' -delete``); ``observe_row`` raises instead of writing out of bounds
+when it meets arrays whose sizes differ from the layout it was compiled with.
+"""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+
+from sesn.world.lidar import LIDAR_RANGE, N_BEAMS
+from sesn.world.robot import PHI_MAX, V_MAX
+
+__all__ = [
+    "GOAL",
+    "GOAL_ANGLE_INDEX",
+    "GOAL_DIST_INDEX",
+    "GOAL_DIST_SCALE",
+    "GOAL_START",
+    "GOAL_VEL",
+    "LIDAR_RANGE",
+    "N_BEAMS",
+    "OBS_DIM",
+    "PHI_INDEX",
+    "PHI_MAX",
+    "PREF",
+    "PREF_START",
+    "SCAN",
+    "SCAN_DIFF",
+    "SCAN_DIFF_START",
+    "SCAN_START",
+    "VEL",
+    "VEL_START",
+    "V_INDEX",
+    "V_MAX",
+    "make_observation",
+    "observation_space",
+]
+
+GOAL_DIST_SCALE = 40.0
+"""Goal distances are clipped to this and divided by it in the observation, metres."""
+
+SCAN_START = 0
+"""First index of SCAN."""
+SCAN_DIFF_START = SCAN_START + N_BEAMS
+"""First index of SCAN_DIFF."""
+GOAL_START = SCAN_DIFF_START + N_BEAMS
+"""First index of GOAL."""
+GOAL_DIST_INDEX = GOAL_START
+"""Index of the normalised goal distance."""
+GOAL_ANGLE_INDEX = GOAL_START + 1
+"""Index of the normalised goal angle."""
+VEL_START = GOAL_START + 2
+"""First index of VEL."""
+V_INDEX = VEL_START
+"""Index of v / V_MAX."""
+PHI_INDEX = VEL_START + 1
+"""Index of phi / PHI_MAX."""
+PREF_START = VEL_START + 2
+"""First index of PREF."""
+OBS_DIM = PREF_START + 3
+"""Length of the observation vector (367)."""
+
+SCAN = slice(SCAN_START, SCAN_DIFF_START)
+SCAN_DIFF = slice(SCAN_DIFF_START, GOAL_START)
+GOAL = slice(GOAL_START, VEL_START)
+VEL = slice(VEL_START, PREF_START)
+GOAL_VEL = slice(GOAL_START, PREF_START)
+PREF = slice(PREF_START, OBS_DIM)
+
+
+def observation_space() -> gym.spaces.Box:
+    """The Box of one observation (bounds as in the module docstring)."""
+    low = np.zeros(OBS_DIM, dtype=np.float32)
+    high = np.ones(OBS_DIM, dtype=np.float32)
+    low[SCAN_DIFF] = -1.0
+    low[GOAL_ANGLE_INDEX] = -1.0
+    low[PHI_INDEX] = -1.0
+    return gym.spaces.Box(low, high, dtype=np.float32)
+
+
+def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
+                     x: np.ndarray | float, y: np.ndarray | float, yaw: np.ndarray | float,
+                     v: np.ndarray | float, phi: np.ndarray | float,
+                     goal: np.ndarray | tuple[float, float], w: np.ndarray,
+                     max_range: float = LIDAR_RANGE) -> np.ndarray:
+    """Observation(s) from SI inputs; the numpy twin of ``stepper.observe_row``.
+
+    Args: ``ranges`` (..., N_BEAMS) metres (already capped at ``max_range``; callers validate
+    them), ``prev_ranges`` the previous scan, same shape, or None (SCAN_DIFF zero: the first
+    step), the robot's pose ``x, y`` (m), ``yaw`` (rad) and last applied command ``v`` (m/s),
+    ``phi`` (rad/s), ``goal`` (..., 2) in the map frame, the preference ``w`` (..., 3), and
+    ``max_range`` the LiDAR range the scan is normalised by (the env's
+    ``WorldOptions.lidar_range``).
+
+    Vectorised: the leading dimensions of every input broadcast together, so one row
+    (ranges (N_BEAMS,), scalars) gives (OBS_DIM,) and a batch of B gives (B, OBS_DIM).
+    Returns float32. The arithmetic is the compiled writer's, in float64 before the cast.
+    """
+    r = np.asarray(ranges, dtype=np.float64)
+    if r.ndim == 0 or r.shape[-1] != N_BEAMS:
+        raise ValueError(f"ranges must have shape (..., {N_BEAMS}), got {r.shape}")
+    prev = None if prev_ranges is None else np.asarray(prev_ranges, dtype=np.float64)
+    if prev is not None and (prev.ndim == 0 or prev.shape[-1] != N_BEAMS):
+        raise ValueError(f"prev_ranges must have shape (..., {N_BEAMS}), got {prev.shape}")
+    g = np.asarray(goal, dtype=np.float64)
+    if g.ndim == 0 or g.shape[-1] != 2:
+        raise ValueError(f"goal must have shape (..., 2), got {g.shape}")
+    pw = np.asarray(w, dtype=np.float64)
+    if pw.ndim == 0 or pw.shape[-1] != 3:
+        raise ValueError(f"w must have shape (..., 3), got {pw.shape}")
+    x, y, yaw, v, phi = (np.asarray(a, dtype=np.float64) for a in (x, y, yaw, v, phi))
+    batch = np.broadcast_shapes(r.shape[:-1], g.shape[:-1], pw.shape[:-1], x.shape, y.shape,
+                                yaw.shape, v.shape, phi.shape,
+                                () if prev is None else prev.shape[:-1])
+    obs = np.zeros((*batch, OBS_DIM), dtype=np.float32)
+    inv = 1.0 / max_range
+    obs[..., SCAN] = r * inv
+    if prev is not None:
+        obs[..., SCAN_DIFF] = (r - prev) * inv
+    dx = g[..., 0] - x
+    dy = g[..., 1] - y
+    angle = np.mod(np.arctan2(dy, dx) - yaw + np.pi, 2.0 * np.pi) - np.pi
+    obs[..., GOAL_DIST_INDEX] = np.minimum(np.hypot(dx, dy), GOAL_DIST_SCALE) / GOAL_DIST_SCALE
+    obs[..., GOAL_ANGLE_INDEX] = np.clip(angle / np.pi, -1.0, 1.0)
+    obs[..., V_INDEX] = v / V_MAX
+    obs[..., PHI_INDEX] = phi / PHI_MAX
+    obs[..., PREF] = pw
+    return obs

@@ -1,0 +1,123 @@
+"""The one observation contract (``sesn.observation``): the env, the compiled writer, the
+policy node's numpy builder and the networks agree on it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from sesn_policy.controller import Pose2D, build_observation, check_ranges
+
+from sesn import env as sesn_env
+from sesn import observation as ob
+from sesn.agents import networks
+from sesn.env import FactoryNavEnv, VectorFactoryNav
+from sesn.world.sim import WorldOptions
+
+
+def _node_observation(env: FactoryNavEnv, prev_ranges: np.ndarray | None,
+                      goal: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """What the policy node builds from the env's true state (as /scan and /odom carry it)."""
+    world = env.world
+    ranges = check_ranges(world.scans[0])
+    x, y, yaw = (float(c) for c in world.pose[0])
+    v, phi = (float(c) for c in world.cmd[0])
+    obs = build_observation(ranges, prev_ranges, Pose2D(x=x, y=y, yaw=yaw, v=v, phi=phi),
+                            (float(goal[0]), float(goal[1])), w)
+    return obs, ranges
+
+
+def test_policy_node_observation_equals_the_env_observation() -> None:
+    env = FactoryNavEnv("difficult")
+    env.action_space.seed(3)
+    space = ob.observation_space()
+    rng = np.random.default_rng(3)
+    steps = 0
+    for episode in range(3):
+        options = None
+        if episode > 0:  # a random goal anywhere: every goal angle, distances beyond the clip
+            x0, y0, x1, y1 = env.scenario.bounds
+            options = {"goal": (rng.uniform(x0, x1), rng.uniform(y0, y1))}
+        obs, info = env.reset(seed=episode, options=options)
+        goal = np.asarray(options["goal"] if options else env.scenario.goal)
+        w = info["preference"]
+        node, prev = _node_observation(env, None, goal, w)
+        np.testing.assert_allclose(node, obs, rtol=0, atol=1e-6)
+        assert space.contains(obs) and space.contains(node)
+        for _ in range(25):
+            obs, _, term, trunc, _ = env.step(env.action_space.sample())
+            node, prev = _node_observation(env, prev, goal, w)
+            assert node.dtype == np.float32 and node.shape == (ob.OBS_DIM,)
+            np.testing.assert_allclose(node, obs, rtol=0, atol=1e-6)
+            assert space.contains(obs), "an env observation is outside observation_space()"
+            steps += 1
+            if term or trunc:
+                break
+    assert steps >= 30
+
+
+def test_make_observation_batches_like_rows_and_validates_shapes() -> None:
+    rng = np.random.default_rng(0)
+    b = 6
+    ranges = rng.uniform(0.1, ob.LIDAR_RANGE, (b, ob.N_BEAMS))
+    prev = rng.uniform(0.1, ob.LIDAR_RANGE, (b, ob.N_BEAMS))
+    x, y, yaw = rng.uniform(0, 20, b), rng.uniform(0, 20, b), rng.uniform(-4, 4, b)
+    v, phi = rng.uniform(0, ob.V_MAX, b), rng.uniform(-ob.PHI_MAX, ob.PHI_MAX, b)
+    goal = rng.uniform(0, 60, (b, 2))
+    w = rng.dirichlet(np.ones(3), b)
+    batch = ob.make_observation(ranges, prev, x, y, yaw, v, phi, goal, w)
+    assert batch.shape == (b, ob.OBS_DIM) and batch.dtype == np.float32
+    for i in range(b):
+        row = ob.make_observation(ranges[i], prev[i], x[i], y[i], yaw[i], v[i], phi[i],
+                                  goal[i], w[i])
+        np.testing.assert_array_equal(row, batch[i])
+    np.testing.assert_allclose(batch[:, ob.PREF], w.astype(np.float32))
+    assert (batch[:, ob.GOAL_DIST_INDEX] <= 1.0).all()
+    first = ob.make_observation(ranges[0], None, 1.0, 1.0, 0.0, 0.0, 0.0, (2.0, 1.0), w[0])
+    np.testing.assert_array_equal(first[ob.SCAN_DIFF], 0.0)
+    np.testing.assert_allclose(first[ob.GOAL], [1.0 / ob.GOAL_DIST_SCALE, 0.0], atol=1e-7)
+    with pytest.raises(ValueError, match="ranges"):
+        ob.make_observation(ranges[0, :10], None, 0, 0, 0, 0, 0, (1, 1), w[0])
+    with pytest.raises(ValueError, match="goal"):
+        ob.make_observation(ranges[0], None, 0, 0, 0, 0, 0, (1, 1, 1), w[0])
+
+
+def test_vector_env_rows_and_another_lidar_range_follow_the_contract() -> None:
+    """The batched compiled writer, with scans normalised by a non-default range."""
+    opts = WorldOptions(lidar_range=5.0)
+    venv = VectorFactoryNav(3, "difficult", seed=1, world_options=opts)
+    goals = np.array([[5.0, 30.0], [20.0, 5.0], [12.0, 20.0]])
+    for i, g in enumerate(goals):
+        venv.set_task(i, goal=tuple(g))
+    obs, _ = venv.reset(seed=1)
+    rng = np.random.default_rng(1)
+    prev = None
+    for _ in range(5):
+        world = venv.world
+        expect = ob.make_observation(world.scans, prev, world.pose[:, 0], world.pose[:, 1],
+                                     world.pose[:, 2], world.cmd[:, 0], world.cmd[:, 1],
+                                     goals, venv.preferences, max_range=opts.lidar_range)
+        np.testing.assert_allclose(obs, expect, rtol=0, atol=1e-6)
+        assert all(ob.observation_space().contains(o) for o in obs)
+        prev = world.scans.copy()
+        obs, _, term, trunc, _ = venv.step(rng.uniform(-1, 1, (3, 2)))
+        assert not (term.any() or trunc.any())
+
+
+def test_env_and_networks_take_the_layout_from_the_contract() -> None:
+    for name in ("OBS_DIM", "SCAN", "SCAN_DIFF", "GOAL", "VEL", "GOAL_VEL", "PREF",
+                 "GOAL_DIST_SCALE", "observation_space"):
+        assert getattr(sesn_env, name) is getattr(ob, name), name
+    for name in ("OBS_DIM", "N_BEAMS", "SCAN", "SCAN_DIFF", "GOAL_VEL", "PREF"):
+        assert getattr(networks, name) is getattr(ob, name), name
+    assert ob.OBS_DIM == 367 and ob.N_BEAMS == 180
+    parts = [ob.SCAN, ob.SCAN_DIFF, ob.GOAL, ob.VEL, ob.PREF]  # contiguous, in order, no gaps
+    assert parts[0].start == 0 and parts[-1].stop == ob.OBS_DIM
+    assert all(a.stop == b.start for a, b in zip(parts, parts[1:], strict=False))
+    assert slice(ob.GOAL.start, ob.VEL.stop) == ob.GOAL_VEL
+    space = ob.observation_space()
+    assert space.shape == (ob.OBS_DIM,) and space.dtype == np.float32
+    actor = networks.Actor(networks.NetworkConfig())
+    with torch.no_grad():
+        a = actor(torch.zeros(4, ob.OBS_DIM))
+    assert a.shape == (4, networks.ACTION_DIM)
