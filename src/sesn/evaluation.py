@@ -157,8 +157,9 @@ def suite_rows(
 
     Returns {"maps": one row per map, "groups": one row per group (layout kind) over the
     episodes of its maps, "mean": the mean of the group rows}. A row has ROW_KEYS, n and
-    ``path_ratio``: the mean over successful episodes of path length / the certified shortest
-    path of its task (``sesn.world.geodesic``). Map i runs with seed + i.
+    ``path_ratio``: the mean over successful episodes of path length / (the certified shortest
+    path of its task (``sesn.world.geodesic``) less the goal radius, since an episode ends on
+    arriving within it). Map i runs with seed + i.
     """
     from sesn.world.geodesic import Reachability
 
@@ -195,8 +196,10 @@ def suite_rows(
 
 def _suite_row(scored: Sequence[tuple[EpisodeMetrics, float]]) -> dict[str, Any]:
     m = aggregate([e for e, _ in scored])
-    ratios = [e.path_length / s for e, s in scored
-              if e.outcome == "success" and np.isfinite(s) and s > 0]
+    from sesn.env import GOAL_RADIUS
+
+    ratios = [e.path_length / (s - GOAL_RADIUS) for e, s in scored
+              if e.outcome == "success" and np.isfinite(s) and s > GOAL_RADIUS]
     row: dict[str, Any] = {k: float(m[k]) for k in ROW_KEYS}
     row["n"] = int(m["n"])
     row["path_ratio"] = float(np.mean(ratios)) if ratios else float("nan")

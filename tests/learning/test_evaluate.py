@@ -108,3 +108,40 @@ def test_bag_json_is_strict_too(monkeypatch, capsys):
     out = json.loads(capsys.readouterr().out, parse_constant=_no_nan)
     assert out["at"] is None and out["n"] == 2 and out["sr"] == 0.0
     assert out["per_episode"] == [{"time": None}, {"time": 1.5}]
+
+
+def test_suite_rows_group_maps_by_layout_kind():
+    from sesn.agents import DEFAULT_WEIGHTS, load_policy
+    from sesn.evaluation import suite_rows
+    from sesn.world.scenario import load_scenario
+    from sesn.world.suites import SuiteMap
+
+    room = load_scenario("empty")
+    other = ((2.0, 8.0, 0.0), (8.0, 2.0))
+    maps = [SuiteMap("room", room), SuiteMap("room", room, (other,)),
+            SuiteMap("small room", room, ((room.start, (4.0, 3.0)),))]
+    policy = load_policy(DEFAULT_WEIGHTS)
+    seen = []
+    res = suite_rows(policy.act, maps, 3, (0.55, 0.35, 0.1), num_envs=3, on_map=seen.append)
+    assert [r["group"] for r in seen] == ["room", "room", "small room"]
+    assert [g["group"] for g in res["groups"]] == ["room", "small room"]
+    assert res["groups"][0]["n"] == 6 and res["groups"][1]["n"] == 3
+    assert res["mean"]["n"] == 9
+    for row in [*seen, *res["groups"]]:
+        assert row["sr"] + row["cr"] + row["tr"] == pytest.approx(1.0)
+        if row["sr"] > 0:  # paths of successes against the certified shortest path
+            assert 0.8 < row["path_ratio"] < 3.0
+    sr = [g["sr"] for g in res["groups"]]
+    assert res["mean"]["sr"] == pytest.approx(np.mean(sr))
+    assert res["mean"]["min_group_sr"] == min(sr)
+    assert seen[0]["scenario_file"] == str(scenario_path("empty"))
+
+
+def test_suite_cli_bad_input(policy_file, capsys):
+    assert main(["evaluate", str(policy_file), "--suite", "holdout"]) == 2
+    assert "suites: validation, test, paper" in capsys.readouterr().err
+    assert main(["evaluate", str(policy_file), "--suite", "test", "--map", "simple"]) == 2
+    assert "give no --map or --sweep" in capsys.readouterr().err
+    assert main(["evaluate", str(policy_file), "--suite", "test", "--preference", "0.5,0.5,0",
+                 "--preference", "0.2,0.7,0.1"]) == 2
+    assert "one --preference" in capsys.readouterr().err

@@ -167,6 +167,38 @@ def load_policy_from(trainer: Trainer):
     return act
 
 
+def test_family_training_draws_worlds_and_resumes_its_curriculum(tmp_path):
+    import csv
+
+    cfg = tiny_config(total_env_steps=1500)
+    cfg.env.layouts = ["gap", "open", "empty"]
+    cfg.env.layout_pool = 6
+    cfg.env.reward_params["comfort"] = "people"
+    cfg.curriculum.initial_goal_distance = 3.0
+    first = Trainer(cfg, "sesn", 3, tmp_path, progress=False)
+    assert first.curriculum is None and first.reach is not None
+    first.train()
+    with open(tmp_path / "episodes.csv") as f:
+        rows = list(csv.DictReader(f))
+    worlds = {r["world"] for r in rows}
+    assert len(worlds) >= 2, worlds
+    saved = load_checkpoint(tmp_path / "checkpoint.pt")["trainer"]["curriculum"]
+    assert saved == first.reach.state_dict()
+    cfg2 = tiny_config(total_env_steps=1800)
+    second = Trainer(cfg2, "sesn", 3, tmp_path, resume=True, progress=False)
+    assert second.cfg.env.layouts == ["gap", "open", "empty"]  # the stored config is used
+    assert second.reach is not None and second.reach.state_dict() == saved
+    second.cfg.run.total_env_steps = 1800
+    assert second.train()["env_steps"] == 1800
+
+
+def test_bad_layouts_fail_at_config_time():
+    from sesn.training.dataclass_io import ConfigError
+
+    with pytest.raises(ConfigError, match=r"env.layouts: unknown layout kind\(s\) \['maze'\]"):
+        config_from_dict({"env": {"layouts": ["open", "maze"]}})
+
+
 def test_shipped_configs_load():
     from sesn.training.config import load_config
 
@@ -176,6 +208,8 @@ def test_shipped_configs_load():
     assert paper.run.max_episodes == 3000 and paper.td3.gamma == 0.99
     fast = load_config("fast")
     assert fast.env.scenario == "training"
+    factory = load_config("factory")
+    assert "shelving" in factory.env.layouts and factory.env.reward_params["comfort"] == "people"
 
 
 def test_bad_config_names_the_key(tmp_path):

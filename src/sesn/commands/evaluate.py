@@ -3,6 +3,7 @@
     sesn evaluate runs/sesn-fast/final.pt --map difficult --episodes 100 --preference 0.55,0.35,0.1
     sesn evaluate --map simple --json                       # the shipped policy
     sesn evaluate CKPT --map difficult --sweep 0.1 --episodes 20   # preferences over the simplex
+    sesn evaluate CKPT --suite test --episodes 100          # one row per layout kind + mean
 
 A row gives SR, CR, TR (percent; fractions in --json) and, over the successful episodes, AT (s),
 AP (m) and AC (rad/m, total absolute heading change / path length) with standard deviations.
@@ -10,7 +11,10 @@ AP (m) and AC (rad/m, total absolute heading change / path length) with standard
 multi-objective quality of the mean undiscounted vector returns [safety, efficiency, smoothness]:
 hypervolume (reference point: the step limit times the per-step minimum of each objective,
 printed with the result, or --ref-point), expected utility over the same grid, and cardinality of
-the Pareto front (definitions in sesn.mo_metrics).
+the Pareto front (definitions in sesn.mo_metrics). ``--suite NAME`` runs ``--episodes`` episodes
+on every map of a suite (sesn.world.suites) and prints one row per layout kind (its maps'
+episodes together) plus the mean over the kinds; a row adds the path ratio (mean over successful
+episodes of path length / certified shortest path).
 """
 
 from __future__ import annotations
@@ -41,6 +45,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=12345, help="seed of the evaluation worlds")
     parser.add_argument("--num-envs", type=int, default=10, help="worlds stepped side by side")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--suite", default=None, metavar="NAME",
+                        help="evaluate every map of a suite (validation, test, paper) and print "
+                             "one row per layout kind plus the mean")
     parser.add_argument("--bag", default=None, metavar="BAG",
                         help="the metrics table of a recorded rosbag2 bag instead of rollouts")
 
@@ -69,6 +76,44 @@ def format_row(name: str, w: np.ndarray | None, m: dict[str, float]) -> str:
 
 HEADER = ("| map | preference | SR | CR | TR | AT s (std) | AP m (std) | AC rad/m (std) |\n"
           "|---|---|---|---|---|---|---|---|")
+SUITE_HEADER = ("| layout | episodes | SR | CR | TR | AT s | AP m | AC rad/m | path ratio |\n"
+                "|---|---|---|---|---|---|---|---|---|")
+
+
+def format_suite_row(row: dict[str, Any]) -> str:
+    """One row of the suite table (a layout kind, or the mean)."""
+
+    def f(key: str, digits: int) -> str:
+        v = row[key]
+        return "-" if v is None or not math.isfinite(v) else f"{v:.{digits}f}"
+
+    return (f"| {row['group']} | {row['n']} | {100 * row['sr']:.0f}% | {100 * row['cr']:.0f}% | "
+            f"{100 * row['tr']:.0f}% | {f('at', 1)} | {f('ap', 1)} | {f('ac', 2)} | "
+            f"{f('path_ratio', 2)} |")
+
+
+def run_suite(args: argparse.Namespace, policy: Any, w: np.ndarray) -> int:
+    from sesn.evaluation import suite_rows
+    from sesn.jsonio import strict_json
+    from sesn.world.suites import SuiteError, load_suite
+
+    try:
+        maps = load_suite(args.suite)
+    except SuiteError as exc:
+        print(f"sesn evaluate: {exc}", file=sys.stderr)
+        return 2
+    if not args.json:
+        print(f"suite {args.suite}: {len(maps)} maps, {args.episodes} episodes each, "
+              f"w = {[round(float(x), 3) for x in w]}", flush=True)
+    res = suite_rows(policy.act, maps, args.episodes, w, args.num_envs, args.seed)
+    if args.json:
+        result = {"checkpoint": args.checkpoint, "suite": args.suite, "seed": args.seed, **res}
+        print(json.dumps(strict_json(result), allow_nan=False))
+        return 0
+    print(SUITE_HEADER)
+    for row in [*res["groups"], res["mean"]]:
+        print(format_suite_row(row))
+    return 0
 
 
 def run(args: argparse.Namespace) -> int:
@@ -85,6 +130,9 @@ def run(args: argparse.Namespace) -> int:
 
     try:
         policy = load_policy(args.checkpoint)
+        if args.suite is not None and (args.sweep is not None or args.map != "difficult"):
+            raise ValueError("--suite runs its own maps at one preference; give no --map or "
+                             "--sweep with it")
         scenario = load_scenario(args.map)
         if args.sweep is not None:
             prefs = list(simplex_grid(args.sweep))
@@ -93,9 +141,13 @@ def run(args: argparse.Namespace) -> int:
             prefs = [validate_preference(parse_vector(t, "preference")) for t in texts]
         if args.episodes < 1:
             raise ValueError("--episodes must be at least 1")
+        if args.suite is not None and len(prefs) != 1:
+            raise ValueError("--suite takes one --preference")
     except (CheckpointError, ScenarioError, PreferenceError, ValueError) as exc:
         print(f"sesn evaluate: {exc}", file=sys.stderr)
         return 2
+    if args.suite is not None:
+        return run_suite(args, policy, prefs[0])
 
     def print_row(row: dict[str, Any]) -> None:
         if not args.json:

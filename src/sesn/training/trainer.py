@@ -323,7 +323,8 @@ class Trainer:
         ep_writer = csv.writer(episodes_file)
         if episodes_file.tell() == 0:
             ep_writer.writerow(["episode", "env_steps", "outcome", "steps", "goal_x", "goal_y",
-                                "stage", "w_s", "w_e", "w_m", "ret_s", "ret_e", "ret_m"])
+                                "stage", "w_s", "w_e", "w_m", "ret_s", "ret_e", "ret_m",
+                                "world"])
         t_start = time.perf_counter() - c.elapsed
         last_ckpt = time.perf_counter()
         snap_every = run.snapshot_every_steps
@@ -440,4 +441,4 @@ class Trainer:
         writer.writerow([c.episodes, c.env_steps, ep.outcome, ep.steps,
                          f"{ep.goal[0]:.2f}", f"{ep.goal[1]:.2f}",
                          self.stage,
-                         *(f"{x:.3f}" for x in w), *(f"{x:.2f}" for x in r)])
+                         *(f"{x:.3f}" for x in w), *(f"{x:.2f}" for x in r), ep.scenario])

@@ -1,0 +1,233 @@
+"""Generalisation report: select each run on the validation suite, score it on the test suites.
+
+    python -m sesn.training.generalisation RUN_DIR [RUN_DIR ...] --out docs/generalisation
+        [--episodes 100] [--validation-episodes 20] [--snapshots 5] [--pictures WEIGHTS]
+
+For every run: the last ``--snapshots`` snapshots and the final policy are scored on the
+validation suite (``--validation-episodes`` per map, the default w) and the best is chosen
+(``RULE``; never the test suites). The chosen policy then runs ``--episodes`` episodes on every
+map of the ``test`` suite and of the ``paper`` suite (the simple and difficult maps from their
+own task and from 20 random start/goal pairs). Results are cached in each run directory
+(``generalisation.json``), so a second call only rewrites the report.
+
+Writes OUT/README.md (tables per layout kind and seed, the targets and whether they hold, each
+run's training wall time) and OUT/results.json; with ``--pictures WEIGHTS``, OUT/img/<kind>.png
+shows that policy's paths on the first test map of each layout kind.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sesn.preferences import DEFAULT_PREFERENCE
+
+RULE = "max validation-suite mean SR, then min mean CR, then the later snapshot"
+TARGETS = {
+    "test mean SR": ("test", "mean", "sr", ">=", 0.90),
+    "test every kind SR": ("test", "min_group", "sr", ">=", 0.75),
+    "test mean CR": ("test", "mean", "cr", "<=", 0.05),
+    "difficult SR": ("paper", "difficult", "sr", ">=", 0.97),
+    "simple SR": ("paper", "simple", "sr", ">=", 0.99),
+    "difficult random tasks SR": ("paper", "difficult (random tasks)", "sr", ">=", 0.97),
+    "simple random tasks SR": ("paper", "simple (random tasks)", "sr", ">=", 0.99),
+    "open path ratio": ("test", "open", "path_ratio", "<=", 1.25),
+}
+"""Targets of the generalisation issue: (suite, row, key, comparison, bound)."""
+OPEN_KINDS = ("open", "crowd")
+
+
+def _candidates(run: Path, last: int) -> list[Path]:
+    snaps = sorted((run / "snapshots").glob("policy_*.pt"))[-last:] if last > 0 else []
+    final = run / "policy.pt"
+    return snaps + ([final] if final.exists() else [])
+
+
+def _suite(policy_path: Path, suite: str, episodes: int, seed: int) -> dict[str, Any]:
+    from sesn.agents import load_policy
+    from sesn.evaluation import suite_rows
+    from sesn.world.suites import load_suite
+
+    policy = load_policy(policy_path)
+    return suite_rows(policy.act, load_suite(suite), episodes, DEFAULT_PREFERENCE,
+                      num_envs=min(episodes, 50), seed=seed)
+
+
+def _summary(run: Path) -> dict[str, Any]:
+    from sesn.agents.checkpoint import load_checkpoint
+
+    for name in ("final.pt", "checkpoint.pt"):
+        if (run / name).exists():
+            return dict(load_checkpoint(run / name)["trainer"]["summary"])
+    return {}
+
+
+def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
+                 log: Any = print) -> dict[str, Any]:
+    """Selection and test results of one run (cached in RUN/generalisation.json)."""
+    cache = run / "generalisation.json"
+    key = {"episodes": episodes, "validation_episodes": val_episodes, "snapshots": last,
+           "candidates": [str(p) for p in _candidates(run, last)]}
+    if cache.exists():
+        saved = json.loads(cache.read_text())
+        if saved.get("key") == key:
+            return saved
+    if not key["candidates"]:
+        raise FileNotFoundError(f"{run}: no snapshots/policy_*.pt and no policy.pt")
+    rows = []
+    for path in _candidates(run, last):
+        res = _suite(path, "validation", val_episodes, seed=2024)
+        rows.append({"path": str(path), "val_sr": res["mean"]["sr"], "val_cr": res["mean"]["cr"],
+                     "val_groups": {g["group"]: g["sr"] for g in res["groups"]},
+                     "order": len(rows)})
+        log(f"{path}: validation SR {rows[-1]['val_sr']:.3f} CR {rows[-1]['val_cr']:.3f}")
+    best = max(rows, key=lambda r: (r["val_sr"], -r["val_cr"], r["order"]))
+    log(f"{run}: selected {best['path']}")
+    test = _suite(Path(best["path"]), "test", episodes, seed=4096)
+    paper = _suite(Path(best["path"]), "paper", episodes, seed=8192)
+    out = {"key": key, "rule": RULE, "selection": rows, "selected": best["path"],
+           "test": test, "paper": paper, "summary": _summary(run),
+           "run": json.loads((run / "run.json").read_text()) if (run / "run.json").exists()
+           else {}}
+    from sesn.jsonio import strict_json
+
+    cache.write_text(json.dumps(strict_json(out), indent=1, allow_nan=False))
+    return json.loads(cache.read_text())
+
+
+def _row(res: dict[str, Any], suite: str, name: str) -> dict[str, Any]:
+    block = res[suite]
+    if name == "mean":
+        return block["mean"]
+    if name == "min_group":
+        return {"sr": block["mean"]["min_group_sr"]}
+    for g in block["groups"]:
+        if g["group"] == name:
+            return g
+    raise KeyError(name)
+
+
+def _holds(value: float | None, op: str, bound: float) -> bool:
+    if value is None or not np.isfinite(value):
+        return False
+    return value >= bound if op == ">=" else value <= bound
+
+
+def _pct(v: float | None) -> str:
+    return "-" if v is None or not np.isfinite(v) else f"{100 * v:.0f}"
+
+
+def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
+                 argv: list[str], pictures: list[str]) -> Path:
+    seeds = [r["run"].get("seed", "?") for r in results]
+    lines = [
+        "# Generalisation to unseen factory layouts",
+        "",
+        f"Made by `python -m sesn.training.generalisation {' '.join(argv)}` on "
+        f"{platform.node()} ({platform.machine()}, Python {platform.python_version()}).",
+        "",
+        f"Preference w = {list(DEFAULT_PREFERENCE)}. Selection: {RULE}, on the validation "
+        f"suite ({results[0]['key']['validation_episodes']} episodes per map). Results: "
+        f"{results[0]['key']['episodes']} episodes per map of the test suite (5 maps per "
+        "layout kind, seeds of their own) and of the paper's maps. Cells are SR % (CR %).",
+        "",
+        "## Runs",
+        "",
+        "| seed | command | env steps | training wall time | selected | validation SR |",
+        "|---|---|---|---|---|---|",
+    ]
+    for r in results:
+        s = r["summary"]
+        sel = next(x for x in r["selection"] if x["path"] == r["selected"])
+        lines.append(f"| {r['run'].get('seed')} | `{r['run'].get('command', '')}` | "
+                     f"{s.get('env_steps', '?')} | {s.get('wall_time_s', float('nan')) / 60:.1f} "
+                     f"min | {Path(r['selected']).name} | {_pct(sel['val_sr'])} % |")
+    for suite, title in (("test", "Test suite, by layout kind"),
+                         ("paper", "The paper's maps")):
+        lines += ["", f"## {title}", "",
+                  "| layout | " + " | ".join(f"seed {s}" for s in seeds)
+                  + " | mean over seeds | path ratio (mean) |",
+                  "|---|" + "---|" * (len(seeds) + 2)]
+        groups = [g["group"] for g in results[0][suite]["groups"]] + ["mean"]
+        for g in groups:
+            cells, srs, ratios = [], [], []
+            for r in results:
+                row = _row(r, suite, g)
+                cells.append(f"{_pct(row['sr'])} ({_pct(row['cr'])})")
+                srs.append(row["sr"])
+                if row.get("path_ratio") is not None:
+                    ratios.append(row["path_ratio"])
+            ratio = f"{np.mean(ratios):.2f}" if ratios else "-"
+            lines.append(f"| {g} | " + " | ".join(cells)
+                         + f" | {_pct(float(np.mean(srs)))} | {ratio} |")
+    lines += ["", "## Targets", "",
+              "| target | bound | " + " | ".join(f"seed {s}" for s in seeds) + " |",
+              "|---|---|" + "---|" * len(seeds)]
+    for name, (suite, row, key, op, bound) in TARGETS.items():
+        cells = []
+        for r in results:
+            v = _row(r, suite, row).get(key)
+            shown = f"{v:.2f}" if key == "path_ratio" and v is not None else _pct(v)
+            cells.append(f"{shown} {'yes' if _holds(v, op, bound) else 'no'}")
+        b = f"{op} {bound:.2f}" if key == "path_ratio" else f"{op} {100 * bound:.0f} %"
+        lines.append(f"| {name} | {b} | " + " | ".join(cells) + " |")
+    if pictures:
+        lines += ["", "## Paths of the shipped policy, one test map per layout kind", ""]
+        lines += [f"![{Path(p).stem}](img/{Path(p).name})" for p in pictures]
+    out.mkdir(parents=True, exist_ok=True)
+    report = out / "README.md"
+    report.write_text("\n".join(lines) + "\n")
+    from sesn.jsonio import strict_json
+
+    (out / "results.json").write_text(json.dumps(strict_json(
+        {"runs": [str(r) for r in runs], "results": results}), indent=1, allow_nan=False))
+    return report
+
+
+def draw_pictures(weights: Path, out: Path, episodes: int = 10) -> list[str]:
+    """The policy's paths on the first test map of every layout kind (OUT/img/<kind>.png)."""
+    from sesn.agents import load_policy
+    from sesn.evaluation import evaluate
+    from sesn.plots import plot_episodes
+    from sesn.world.suites import load_suite
+
+    policy = load_policy(weights)
+    seen: set[str] = set()
+    paths = []
+    for sm in load_suite("test"):
+        if sm.group in seen:
+            continue
+        seen.add(sm.group)
+        m, eps = evaluate(policy.act, sm.scenario, episodes, DEFAULT_PREFERENCE, episodes, 99)
+        p = plot_episodes(sm.scenario, eps, out / "img" / f"{sm.group}.png",
+                          title=f"{sm.group}: {sm.scenario.name}, {episodes} episodes, "
+                                f"SR {100 * m['sr']:.0f} %")
+        paths.append(str(p))
+    return paths
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("runs", nargs="+", type=Path)
+    ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--episodes", type=int, default=100)
+    ap.add_argument("--validation-episodes", type=int, default=20)
+    ap.add_argument("--snapshots", type=int, default=5, help="last snapshots considered")
+    ap.add_argument("--pictures", type=Path, default=None, metavar="WEIGHTS")
+    args = ap.parse_args(argv)
+    results = [evaluate_run(r, args.episodes, args.validation_episodes, args.snapshots)
+               for r in args.runs]
+    pictures = draw_pictures(args.pictures, args.out) if args.pictures else []
+    print(write_report(args.runs, results, args.out, argv, pictures))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
