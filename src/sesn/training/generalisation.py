@@ -3,7 +3,7 @@
     python -m sesn.training.generalisation RUN_DIR [RUN_DIR ...] --out docs/generalisation
         [--episodes 100] [--validation-episodes 20] [--snapshots 5] [--pictures WEIGHTS]
 
-For every run: the last ``--snapshots`` snapshots and the final policy are scored on the
+For every run: the last ``--snapshots`` snapshots (the final one among them) are scored on the
 validation suite (``--validation-episodes`` per map, the default w) and the best is chosen
 (``RULE``; never the test suites). The chosen policy then runs ``--episodes`` episodes on every
 map of the ``test`` suite and of the ``paper`` suite (the simple and difficult maps from their
@@ -44,9 +44,10 @@ OPEN_KINDS = ("open", "crowd")
 
 
 def _candidates(run: Path, last: int) -> list[Path]:
+    """The last snapshots (the final one among them), else the run's final policy.pt."""
     snaps = sorted((run / "snapshots").glob("policy_*.pt"))[-last:] if last > 0 else []
     final = run / "policy.pt"
-    return snaps + ([final] if final.exists() else [])
+    return snaps or ([final] if final.exists() else [])
 
 
 def _suite(policy_path: Path, suite: str, episodes: int, seed: int) -> dict[str, Any]:

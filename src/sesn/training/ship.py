@@ -38,6 +38,24 @@ def _full_run(run_dir: Path) -> dict | None:
     return dict(load_checkpoint(final)["trainer"]["summary"])
 
 
+def _suite_summary(path: Path) -> dict:
+    """Selection rule and per-layout-kind rows of a generalisation.json (no per-map detail)."""
+    data = json.loads(path.read_text())
+    keep = ("sr", "cr", "tr", "at", "ap", "ac", "path_ratio", "n")
+
+    def rows(block: dict) -> dict:
+        out = {g["group"]: {k: g.get(k) for k in keep} for g in block["groups"]}
+        out["mean"] = {k: block["mean"].get(k) for k in (*keep, "min_group_sr")}
+        return out
+
+    return {"rule": data["rule"], "selected": data["selected"],
+            "episodes_per_map": data["key"]["episodes"],
+            "validation_episodes_per_map": data["key"]["validation_episodes"],
+            "selection": [{k: r[k] for k in ("path", "val_sr", "val_cr")}
+                          for r in data["selection"]],
+            "test": rows(data["test"]), "paper": rows(data["paper"])}
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run_dir", type=Path)
@@ -48,6 +66,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--note", default="", help="free text recorded in the sidecar")
     ap.add_argument("--selection", type=Path, default=None,
                     help="selection.json of sesn.training.select, recorded in the sidecar")
+    ap.add_argument("--suites", type=Path, default=None, metavar="GENERALISATION_JSON",
+                    help="RUN_DIR/generalisation.json of sesn.training.generalisation: its "
+                         "selection and per-layout suite results go into the sidecar")
     args = ap.parse_args(argv)
 
     ckpt = args.run_dir / args.checkpoint
@@ -87,6 +108,7 @@ def main(argv: list[str] | None = None) -> int:
                            "when the shipped checkpoint was written"),
         "full_run": _full_run(args.run_dir),
         "selection": (json.loads(args.selection.read_text()) if args.selection else None),
+        "suites": _suite_summary(args.suites) if args.suites else None,
         "evaluation": {
             "command": (f"sesn evaluate {args.out.name} --map MAP --episodes {args.episodes} "
                         f"--preference {args.preference}"),
