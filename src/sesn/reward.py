@@ -52,7 +52,12 @@ class RewardParams:
     comfort: str = "nearest"
     """What the comfort part of r_c (d_c < l <= d_s) measures: ``nearest``, the nearest LiDAR
     return (the paper: a wall costs what a person costs), or ``people``, the distance from the
-    robot centre to the nearest person's body (walls and shelves then cost only within d_c)."""
+    robot centre to the nearest person's body; then anything else (walls, shelves) costs comfort
+    only within the shorter ``d_w``."""
+    d_w: float = 0.0
+    """With comfort ``people``: comfort distance (m) of the nearest LiDAR return of any kind,
+    the quadratic term of eq. 14 between d_c and d_w (0 or <= d_c: none); the larger of the two
+    penalties applies."""
 
     def __post_init__(self) -> None:
         if not 0.0 < self.d_c < self.d_s:
@@ -61,6 +66,8 @@ class RewardParams:
         if self.d_c < CIRCUMRADIUS:
             raise ValueError(f"RewardParams: d_c={self.d_c} is below the footprint circumradius "
                              f"{CIRCUMRADIUS:.3f} m, so a contact could go without r_c = -10")
+        if self.d_w < 0.0 or self.d_w > self.d_s:
+            raise ValueError(f"RewardParams: need 0 <= d_w <= d_s, got d_w={self.d_w}")
         if self.comfort not in COMFORT_SOURCES:
             raise ValueError(f"RewardParams: comfort must be one of {COMFORT_SOURCES}, "
                              f"got {self.comfort!r}")
@@ -84,13 +91,17 @@ def collision_reward(l_min: float, d_c: float, d_s: float) -> float:
     return 0.0
 
 
-@vectorize(["float64(float64, float64, float64, float64)"], cache=True)
-def proximity_reward(l_min: float, comfort: float, d_c: float, d_s: float) -> float:
+@vectorize(["float64(float64, float64, float64, float64, float64)"], cache=True)
+def proximity_reward(l_min: float, comfort: float, d_c: float, d_s: float, d_w: float) -> float:
     """r_c with a separate comfort distance: -10 when l_min <= d_c, else eq. 14's quadratic
-    term of ``comfort`` (the distance the comfort term measures; comfort = l_min is eq. 14)."""
+    term of ``comfort`` (the distance the comfort term measures; comfort = l_min is eq. 14),
+    or, if worse, the same term of l_min with comfort distance d_w (when d_w > d_c)."""
     if l_min <= d_c:
         return R_COLLISION
-    return collision_reward(comfort, d_c, d_s)
+    r = collision_reward(comfort, d_c, d_s)
+    if d_w > d_c:
+        r = min(r, collision_reward(l_min, d_c, d_w))
+    return r
 
 
 @vectorize(["float64(float64, float64)"], cache=True)
@@ -133,10 +144,10 @@ def angular_smoothness_reward(phi: float, phi_prev: float, phi_c: float) -> floa
 def vector_reward_scalar(l_min: float, comfort: float, v: float, phi: float, v_prev: float,
                          phi_prev: float, d_prev: float, d: float, v_limit: float, d_c: float,
                          d_s: float, v_min: float, v_c: float, phi_c: float,
-                         gamma_g: float) -> tuple[float, float, float]:
+                         gamma_g: float, d_w: float) -> tuple[float, float, float]:
     """(r_s, r_e, r_m) of eq. 13 for one step, from the terms of eqs. 14-19 (compiled);
     ``comfort`` is the distance the comfort term measures (l_min itself in the paper)."""
-    r_s = proximity_reward(l_min, comfort, d_c, d_s) + speed_limit_reward(v, v_limit)
+    r_s = proximity_reward(l_min, comfort, d_c, d_s, d_w) + speed_limit_reward(v, v_limit)
     r_e = living_reward(v) + goal_progress_reward(d_prev, d, gamma_g) + slow_reward(v, v_min)
     r_m = (linear_smoothness_reward(v, v_prev, v_c)
            + angular_smoothness_reward(phi, phi_prev, phi_c))
@@ -162,7 +173,9 @@ def vector_reward(
     """
     v = np.asarray(v, dtype=np.float64)
     c = l_min if comfort is None else comfort
-    r_s = proximity_reward(l_min, c, params.d_c, params.d_s) + speed_limit_reward(v, v_limit)
+    d_w = params.d_w if params.comfort == "people" else 0.0
+    r_s = (proximity_reward(l_min, c, params.d_c, params.d_s, d_w)
+           + speed_limit_reward(v, v_limit))
     r_e = (living_reward(v) + goal_progress_reward(d_prev, d, params.gamma_g)
            + slow_reward(v, params.v_min))
     r_m = (linear_smoothness_reward(v, v_prev, params.v_c)
@@ -171,9 +184,11 @@ def vector_reward(
 
 
 def params_array(params: RewardParams) -> np.ndarray:
-    """[d_c, d_s, v_min, v_c, phi_c, gamma_g] for the compiled env kernel."""
+    """[d_c, d_s, v_min, v_c, phi_c, gamma_g, d_w] for the compiled env kernel (d_w is 0
+    unless comfort is ``people``)."""
+    d_w = params.d_w if params.comfort == "people" else 0.0
     return np.array([params.d_c, params.d_s, params.v_min, params.v_c, params.phi_c,
-                     params.gamma_g], dtype=np.float64)
+                     params.gamma_g, d_w], dtype=np.float64)
 
 
 def scalarise(w: np.ndarray, r: np.ndarray) -> np.ndarray:

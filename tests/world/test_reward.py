@@ -25,13 +25,21 @@ P = RewardParams(d_c=0.4, d_s=1.0, v_min=0.1, v_c=0.2, phi_c=0.4, gamma_g=20.0)
 def test_proximity_term_measures_comfort_apart_from_contact() -> None:
     # comfort = l_min is eq. 14 exactly
     for l_min in (0.3, 0.55, 0.7, 1.0, 2.0):
-        assert proximity_reward(l_min, l_min, P.d_c, P.d_s) == collision_reward(l_min, P.d_c,
-                                                                                P.d_s)
+        assert proximity_reward(l_min, l_min, P.d_c, P.d_s, 0.0) == collision_reward(
+            l_min, P.d_c, P.d_s)
     # a wall at 0.7 m and nobody near: no comfort penalty; a person at 0.7 m: eq. 14's value
-    assert proximity_reward(0.7, np.inf, P.d_c, P.d_s) == 0.0
-    assert proximity_reward(0.7, 0.7, P.d_c, P.d_s) == pytest.approx(-2.5)
+    assert proximity_reward(0.7, np.inf, P.d_c, P.d_s, 0.0) == 0.0
+    assert proximity_reward(0.7, 0.7, P.d_c, P.d_s, 0.0) == pytest.approx(-2.5)
     # contact (l_min <= d_c) costs -10 whatever the comfort distance
-    assert proximity_reward(0.3, np.inf, P.d_c, P.d_s) == -10.0
+    assert proximity_reward(0.3, np.inf, P.d_c, P.d_s, 0.0) == -10.0
+    # a shorter comfort distance d_w for anything: a wall at 0.5 m costs -10 ((0.6-0.5)/0.2)^2,
+    # one at 0.7 m nothing; the worse of the two terms applies
+    assert proximity_reward(0.5, np.inf, P.d_c, P.d_s, 0.6) == pytest.approx(-2.5)
+    assert proximity_reward(0.7, np.inf, P.d_c, P.d_s, 0.6) == 0.0
+    assert proximity_reward(0.5, 0.9, P.d_c, P.d_s, 0.6) == pytest.approx(-2.5)
+    assert proximity_reward(0.5, 0.5, P.d_c, P.d_s, 0.6) == pytest.approx(-10 * (0.5 / 0.6) ** 2)
+    with pytest.raises(ValueError, match="d_w"):
+        RewardParams(d_w=1.5)
     with pytest.raises(ValueError, match="comfort must be one of"):
         RewardParams(comfort="walls")
 

@@ -10,9 +10,11 @@ env:
   num_envs: 8                      # departure: 8 worlds side by side (paper: one Gazebo world)
   preference_sampling: mixed       # departure: half the paper's range, half the whole simplex
   reward_params:
-    success_bonus: 100.0           # departure: + 100 on r_e when the goal is reached
-    collision_penalty: -100.0      # departure: - 100 on r_s on a collision
-    comfort: people                # departure: r_c's comfort term measures people, not walls
+    success_bonus: 100.0           # departure: + 100 when the goal is reached
+    collision_penalty: -100.0      # departure: - 100 on a collision
+    terminal_on_all_objectives: true  # departure: the bonus and penalty on r_s, r_e and r_m
+    comfort: people                # departure: r_c's comfort term measures people (d_s 1 m) ...
+    d_w: 0.6                       # ... and anything else within 0.6 m only
   reward_scale: 1.0
   random_start_yaw: true           # departure: random start heading each episode
   layouts: [open, shelving, doorways, gap, pocket, long_haul, crowd, training]

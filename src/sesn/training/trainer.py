@@ -68,17 +68,31 @@ def batch_sampler(one: Any) -> Any:
 
 
 def terminal_bonus(outcome: str, params: dict[str, Any]) -> np.ndarray:
-    """Vector reward added at the end of an episode: the learner's shaping on top of eq. 13."""
+    """Vector reward added at the end of an episode: the learner's shaping on top of eq. 13.
+
+    By default the success bonus goes to r_e and the collision penalty to r_s; with
+    ``terminal_on_all_objectives`` both go to every objective, so w . bonus is the same for
+    every w on the simplex: arriving and not crashing matter equally under every preference,
+    which only chooses the driving style (otherwise w_s ~ 0 makes a crash nearly free)."""
     bonus = np.zeros(3, np.float32)
+    every = bool(params.get("terminal_on_all_objectives", False))
     if outcome == "success":
-        bonus[1] += float(params.get("success_bonus", 0.0))
+        value = float(params.get("success_bonus", 0.0))
+        if every:
+            bonus[:] += value
+        else:
+            bonus[1] += value
     elif outcome == "collision":
-        bonus[0] += float(params.get("collision_penalty", 0.0))
+        value = float(params.get("collision_penalty", 0.0))
+        if every:
+            bonus[:] += value
+        else:
+            bonus[0] += value
     return bonus
 
 
-ENV_REWARD_KEYS = ("d_c", "d_s", "v_min", "v_c", "phi_c", "gamma_g", "comfort")
-LEARNER_REWARD_KEYS = ("success_bonus", "collision_penalty")
+ENV_REWARD_KEYS = ("d_c", "d_s", "d_w", "v_min", "v_c", "phi_c", "gamma_g", "comfort")
+LEARNER_REWARD_KEYS = ("success_bonus", "collision_penalty", "terminal_on_all_objectives")
 
 
 class _FamilySource:

@@ -90,7 +90,7 @@ def post_step(true_scans, obs_scans, prev_scans, pose, prev_pose, cmd, prev_cmd,
         c = l_min if math.isnan(comfort[w]) else comfort[w]
         r_s, r_e, r_m = vector_reward_scalar(
             l_min, c, cmd[w, 0], cmd[w, 1], prev_cmd[w, 0], prev_cmd[w, 1], dist[w], d,
-            speed_limit[w], rp[0], rp[1], rp[2], rp[3], rp[4], rp[5])
+            speed_limit[w], rp[0], rp[1], rp[2], rp[3], rp[4], rp[5], rp[6])
         r_out[w, 0] = r_s
         r_out[w, 1] = r_e
         r_out[w, 2] = r_m
