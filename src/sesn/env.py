@@ -37,6 +37,7 @@ from sesn.world.lidar import N_BEAMS, apply_noise
 from sesn.world.robot import DT, PHI_MAX, V_MAX
 from sesn.world.scenario import Scenario, load_scenario
 from sesn.world.sim import BatchWorld, WorldOptions
+from sesn.world.style import footprint_gaps
 from sesn.world.stepper import (
     COLLISION,
     STATUS_NAMES,
@@ -101,6 +102,17 @@ class _NavBatch:
         self._rp = params_array(reward_params)
         self._people_comfort = reward_params.comfort == "people"
         self._comfort = np.full(n, np.nan)
+        self.d_s = reward_params.d_s
+        # driving-style accumulators (sesn.metrics.STYLE_KEYS)
+        self.min_people = np.full(n, np.inf)
+        self.min_static = np.full(n, np.inf)
+        self.comfort_steps = np.zeros(n)
+        self.speed_sum = np.zeros(n)
+        self.zone_steps = np.zeros(n)
+        self.jerk_sum = np.zeros(n)
+        self._gap_people = np.zeros(n)
+        self._gap_static = np.zeros(n)
+        self._gap_centre = np.zeros(n)
         self._all = np.arange(n)
         self._status = np.zeros(n, dtype=np.int8)
         self._obs_buf = np.zeros((n, OBS_DIM), dtype=np.float32)
@@ -136,6 +148,10 @@ class _NavBatch:
         self.world.reset_worlds(idx, rngs, [tuple(s) for s in starts])
         ia = np.asarray(idx, dtype=np.int64)
         self.steps[ia] = 0
+        for acc, start in ((self.min_people, np.inf), (self.min_static, np.inf),
+                           (self.comfort_steps, 0.0), (self.speed_sum, 0.0),
+                           (self.zone_steps, 0.0), (self.jerk_sum, 0.0)):
+            acc[ia] = start
         self.path[ia] = 0.0
         self.turn[ia] = 0.0
         self.vret[ia] = 0.0
@@ -179,13 +195,16 @@ class _NavBatch:
         obs = np.empty((self.n, OBS_DIM), dtype=np.float32)
         r = np.empty((self.n, 3), dtype=np.float32)
         status = self._status
+        footprint_gaps(w.pose, w.people_pos, w.crowd.radius, w.room, w.boxes, w.circles,
+                       self._gap_people, self._gap_static, self._gap_centre)
         if self._people_comfort:
-            self._comfort[:] = self.people_distance()
+            self._comfort[:] = self._gap_centre
         post_step(w.scans, self.obs_scan, prev_scan, w.pose, prev_pose, w.cmd, prev_cmd,
                   self.goal, self.pref, self.dist, w.speed_limit, w.collided, self.steps,
                   self.path, self.turn, self.vret, self.traj, self._rp, self.goal_radius,
                   self.scenario.step_limit, self.max_range, GOAL_DIST_SCALE, V_MAX, PHI_MAX,
                   obs, r, status, self._comfort)
+        self._measure_style(prev_cmd)
         terminated = (status == SUCCESS) | (status == COLLISION)
         truncated = status == TIMEOUT
         outcomes = ["running"] * self.n
@@ -194,14 +213,15 @@ class _NavBatch:
                 outcomes[i] = STATUS_NAMES[status[i]]
         return obs, r, terminated, truncated, outcomes
 
-    def people_distance(self) -> np.ndarray:
-        """(N,) distance from each robot centre to the nearest person's body (inf: nobody)."""
+    def _measure_style(self, prev_cmd: np.ndarray) -> None:
+        """Accumulate the style figures of this step (gaps measured before post_step)."""
         w = self.world
-        if w.people_pos.shape[1] == 0:
-            return np.full(self.n, np.inf)
-        d = np.hypot(w.people_pos[:, :, 0] - w.pose[:, None, 0],
-                     w.people_pos[:, :, 1] - w.pose[:, None, 1]) - w.crowd.radius[None, :]
-        return d.min(axis=1)
+        np.minimum(self.min_people, self._gap_people, out=self.min_people)
+        np.minimum(self.min_static, self._gap_static, out=self.min_static)
+        self.comfort_steps += self._gap_centre <= self.d_s
+        self.speed_sum += w.cmd[:, 0]
+        self.zone_steps += w.cmd[:, 0] > w.speed_limit + 1e-9
+        self.jerk_sum += np.abs(w.cmd[:, 0] - prev_cmd[:, 0]) + np.abs(w.cmd[:, 1] - prev_cmd[:, 1])
 
     def metrics(self, i: int, outcome: str) -> EpisodeMetrics:
         steps = int(self.steps[i])
@@ -212,7 +232,13 @@ class _NavBatch:
             vector_return=self.vret[i].copy(), goal=(float(self.goal[i, 0]),
                                                      float(self.goal[i, 1])),
             preference=self.pref[i].copy(), scenario=self.scenario.name, seed=self.seeds[i],
-            trajectory=self.traj[i, :steps + 1].copy() if self.record else None)
+            trajectory=self.traj[i, :steps + 1].copy() if self.record else None,
+            clearance_people=float(self.min_people[i]),
+            clearance_obstacles=float(self.min_static[i]),
+            comfort_time=float(self.comfort_steps[i]) / max(steps, 1),
+            speed=float(self.speed_sum[i]) / max(steps, 1),
+            zone_violations=float(self.zone_steps[i]) / max(steps, 1),
+            jerk=float(self.jerk_sum[i]) / max(steps, 1))
 
 
 def _resolve_scenario(scenario: str | Path | Scenario) -> Scenario:

@@ -16,10 +16,11 @@ from typing import Any
 
 import numpy as np
 
-from sesn.metrics import EpisodeMetrics, aggregate
+from sesn.metrics import STYLE_KEYS, EpisodeMetrics, aggregate
 
-ROW_KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std")
-"""The figures of one evaluation row (sesn.metrics.aggregate)."""
+ROW_KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std",
+            *STYLE_KEYS, *(f"{k}_std" for k in STYLE_KEYS))
+"""The figures of one evaluation row (sesn.metrics.aggregate): the paper's and the style's."""
 
 ActFn = Callable[[np.ndarray], np.ndarray]
 """(N, OBS_DIM) observations -> (N, 2) actions in [-1, 1]."""

@@ -1,4 +1,6 @@
-"""Episode metrics and their aggregate over episodes (Sec. 5.2): SR, CR, TR, AT, AP, AC.
+"""Episode metrics and their aggregate over episodes (Sec. 5.2): SR, CR, TR, AT, AP, AC, and
+the driving-style figures (STYLE_KEYS: clearances to people and obstacles, comfort time, speed,
+speed-zone violations, jerk).
 
 Average curvature (AC) of a path, in rad/m:
 
@@ -11,6 +13,7 @@ lengths, so stops do not blow it up; turning on the spot adds heading change wit
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -18,6 +21,10 @@ import numpy as np
 
 from sesn.outcome import Outcome
 
+STYLE_KEYS = ("clearance_people", "clearance_obstacles", "comfort_time", "speed",
+              "zone_violations", "jerk")
+"""Driving-style figures of an episode (``EpisodeMetrics``) and of a table row (``aggregate``:
+mean over the episodes where it is finite, and ``<key>_std``)."""
 OUTCOMES = (Outcome.RUNNING, Outcome.SUCCESS, Outcome.COLLISION, Outcome.TIMEOUT)
 """Outcomes an env episode can have (ABORTED only comes from the ROS graph)."""
 
@@ -48,6 +55,20 @@ class EpisodeMetrics:
     """Seed that reproduces the episode with FactoryNavEnv.reset(seed=...), if known."""
     trajectory: np.ndarray | None = field(default=None, repr=False)
     """Robot positions (steps + 1, 2), start included, if recorded."""
+    clearance_people: float = math.nan
+    """Smallest distance between the footprint and any person's body over the episode, m
+    (inf: nobody in the world; NaN: not measured)."""
+    clearance_obstacles: float = math.nan
+    """Smallest distance between the footprint and any static obstacle or wall, m."""
+    comfort_time: float = math.nan
+    """Fraction of steps with a person's body within the comfort distance d_s of the robot
+    centre."""
+    speed: float = math.nan
+    """Mean linear speed over the steps, m/s."""
+    zone_violations: float = math.nan
+    """Fraction of steps faster than the speed limit of the zone the robot is in."""
+    jerk: float = math.nan
+    """Mean of |v(t) - v(t-1)| + |phi(t) - phi(t-1)| per step."""
 
     def as_dict(self) -> dict[str, object]:
         """Plain-data form (lists, no trajectory) for JSON logs."""
@@ -56,7 +77,8 @@ class EpisodeMetrics:
                 "vector_return": [float(x) for x in self.vector_return],
                 "goal": [float(x) for x in self.goal],
                 "preference": [float(x) for x in self.preference],
-                "scenario": self.scenario, "seed": self.seed}
+                "scenario": self.scenario, "seed": self.seed,
+                **{k: float(getattr(self, k)) for k in STYLE_KEYS}}
 
 
 def path_length(xy: np.ndarray) -> float:
@@ -82,6 +104,8 @@ def aggregate(episodes: Sequence[EpisodeMetrics]) -> dict[str, float]:
 
     Means and standard deviations (population, ddof = 0) of time (s), path length (m) and
     average curvature (rad/m) are over successful episodes only; NaN when there are none.
+    The style figures (STYLE_KEYS) are means and standard deviations over all episodes where
+    the figure is finite (a world without people has no people clearance).
     """
     n = len(episodes)
     if n == 0:
@@ -101,7 +125,13 @@ def aggregate(episodes: Sequence[EpisodeMetrics]) -> dict[str, float]:
     at, at_std = stat([e.time for e in ok])
     ap, ap_std = stat([e.path_length for e in ok])
     ac, ac_std = stat([e.avg_curvature for e in ok])
+    style: dict[str, float] = {}
+    for key in STYLE_KEYS:
+        mean, std = stat([float(getattr(e, key)) for e in episodes
+                          if math.isfinite(float(getattr(e, key)))])
+        style[key], style[f"{key}_std"] = mean, std
     return {
+        **style,
         "n": float(n),
         "sr": outcomes.count("success") / n,
         "cr": outcomes.count("collision") / n,

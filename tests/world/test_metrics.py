@@ -50,3 +50,60 @@ def test_aggregate_without_successes_and_bad_input() -> None:
         aggregate([])
     with pytest.raises(ValueError, match="running"):
         aggregate([_ep("running", 1.0, 1.0, 0.0)])
+
+
+def test_footprint_gaps_are_exact_for_people_boxes_circles_and_walls() -> None:
+    from sesn.world.geometry import pack_box
+    from sesn.world.style import HX, HY, footprint_gaps
+
+    pose = np.array([[5.0, 5.0, 0.0], [5.0, 5.0, np.pi / 2]])
+    people = np.array([[[6.0, 5.0]], [[6.0, 5.0]]])  # 1 m ahead of the first robot, beside the second
+    radius = np.array([0.25])
+    room = np.array([0.0, 0.0, 10.0, 10.0])
+    boxes = np.array([pack_box(5.0, 7.0, np.pi / 4, 1.0, 1.0)])  # a diamond above the robots
+    circles = np.array([[2.0, 5.0, 0.5]])
+    gp, gs, gc = np.zeros(2), np.zeros(2), np.zeros(2)
+    footprint_gaps(pose, people, radius, room, boxes, circles, gp, gs, gc)
+    assert gp[0] == pytest.approx(1.0 - HX - 0.25)  # facing the person: the front edge
+    assert gp[1] == pytest.approx(1.0 - HY - 0.25)  # the person beside: the side edge
+    np.testing.assert_allclose(gc, [0.75, 0.75])
+    # the diamond's lowest corner is at y = 7 - sqrt(0.5); the footprint's top edge at 5 + HY
+    # (first robot) or 5 + HX (second, turned); the circle is 3 m left of the centre
+    expect0 = min(7.0 - np.sqrt(0.5) - (5.0 + HY), 3.0 - HX - 0.5)
+    expect1 = min(7.0 - np.sqrt(0.5) - (5.0 + HX), 3.0 - HY - 0.5)
+    np.testing.assert_allclose(gs, [expect0, expect1], atol=1e-12)
+    near_wall = np.array([[0.6, 5.0, 0.0]])
+    footprint_gaps(near_wall, np.zeros((1, 0, 2)), np.zeros(0), room, boxes[:0], circles[:0],
+                   gp[:1], gs[:1], gc[:1])
+    assert gs[0] == pytest.approx(0.6 - HX)
+    assert gp[0] == np.inf
+
+
+def test_style_figures_of_an_episode() -> None:
+    from sesn.env import FactoryNavEnv, command_to_action
+    from sesn.world.scenario import scenario_from_dict
+
+    scn = scenario_from_dict({
+        "name": "zone", "bounds": [0, 0, 10, 10],
+        "robot": {"start": [2, 5, 0], "goal": [8, 5], "step_limit": 60},
+        "speed_zones": [{"v_max": 0.5, "box": [4, 3, 6, 7]}],
+        "people": [{"route": [[8, 8], [8, 9]], "speed": 0.5}]})
+    env = FactoryNavEnv(scn, preference=(0.5, 0.4, 0.1))
+    env.reset(seed=0)
+    v = 0.0
+    while True:
+        v = min(1.0, v + 0.1)
+        _, _, term, trunc, info = env.step(command_to_action(v, 0.0))
+        if term or trunc:
+            break
+    ep = info["episode"]
+    assert ep.outcome == "success"
+    assert 0.0 < ep.zone_violations < 0.5  # 2 m of the 6 m at up to 1 m/s inside the zone
+    assert ep.speed == pytest.approx(ep.path_length / ep.time, rel=1e-6)
+    assert ep.jerk == pytest.approx(1.0 / ep.steps, rel=1e-6)  # v rose 0 -> 1 in 0.1 steps
+    assert ep.clearance_people > 2.0 and ep.comfort_time == 0.0
+    # nearest static thing: the wall behind the start (x = 2, rear edge 0.25 m behind the
+    # centre), measured after the first step of 0.01 m
+    assert ep.clearance_obstacles == pytest.approx(2.0 + 0.01 - 0.25, abs=1e-6)
+    m = aggregate([ep, ep])
+    assert m["speed"] == pytest.approx(ep.speed) and m["speed_std"] == 0.0

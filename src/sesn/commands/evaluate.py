@@ -6,7 +6,10 @@
     sesn evaluate CKPT --suite test --episodes 100          # one row per layout kind + mean
 
 A row gives SR, CR, TR (percent; fractions in --json) and, over the successful episodes, AT (s),
-AP (m) and AC (rad/m, total absolute heading change / path length) with standard deviations.
+AP (m) and AC (rad/m, total absolute heading change / path length) with standard deviations,
+and over all episodes the driving style (sesn.metrics.STYLE_KEYS): the footprint's smallest
+clearance to people and to obstacles (m), the share of steps with a person within d_s, the mean
+speed, the share of steps over a zone's speed limit and the mean |dv| + |dphi| per step.
 ``--sweep STEP`` evaluates every preference of the simplex grid with spacing STEP and reports the
 multi-objective quality of the mean undiscounted vector returns [safety, efficiency, smoothness]:
 hypervolume (reference point: the step limit times the per-step minimum of each objective,
@@ -69,13 +72,24 @@ def format_row(name: str, w: np.ndarray | None, m: dict[str, float]) -> str:
         v, s = m[key], m[f"{key}_std"]
         return "-" if math.isnan(v) else f"{v:.{digits}f} ({s:.{digits}f})"
 
+    def g(key: str, digits: int, scale: float = 1.0) -> str:
+        v, sd = m.get(key, math.nan), m.get(f"{key}_std", math.nan)
+        if v is None or not math.isfinite(v):
+            return "-"
+        return f"{scale * v:.{digits}f} ({scale * sd:.{digits}f})"
+
     ws = "all" if w is None else "[" + ", ".join(f"{x:.2f}" for x in w) + "]"
     return (f"| {name} | {ws} | {100 * m['sr']:.0f}% | {100 * m['cr']:.0f}% | "
-            f"{100 * m['tr']:.0f}% | {f('at', 2)} | {f('ap', 2)} | {f('ac', 2)} |")
+            f"{100 * m['tr']:.0f}% | {f('at', 2)} | {f('ap', 2)} | {f('ac', 2)} | "
+            f"{g('clearance_people', 2)} | {g('clearance_obstacles', 2)} | "
+            f"{g('comfort_time', 1, 100)} | {g('speed', 2)} | {g('zone_violations', 1, 100)} | "
+            f"{g('jerk', 3)} |")
 
 
-HEADER = ("| map | preference | SR | CR | TR | AT s (std) | AP m (std) | AC rad/m (std) |\n"
-          "|---|---|---|---|---|---|---|---|")
+HEADER = ("| map | preference | SR | CR | TR | AT s (std) | AP m (std) | AC rad/m (std) "
+          "| clearance people m | clearance obstacles m | comfort time % | speed m/s "
+          "| zone violations % | jerk |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 SUITE_HEADER = ("| layout | episodes | SR | CR | TR | AT s | AP m | AC rad/m | path ratio |\n"
                 "|---|---|---|---|---|---|---|---|---|")
 
