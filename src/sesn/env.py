@@ -37,7 +37,6 @@ from sesn.world.lidar import N_BEAMS, apply_noise
 from sesn.world.robot import DT, PHI_MAX, V_MAX
 from sesn.world.scenario import Scenario, load_scenario
 from sesn.world.sim import BatchWorld, WorldOptions
-from sesn.world.style import footprint_gaps
 from sesn.world.stepper import (
     COLLISION,
     STATUS_NAMES,
@@ -46,6 +45,7 @@ from sesn.world.stepper import (
     observe_row,
     post_step,
 )
+from sesn.world.style import footprint_gaps
 
 GOAL_RADIUS = 0.5
 """Arrival: the goal is within this distance of the robot centre, metres."""

@@ -172,8 +172,8 @@ def suite_rows(
         pairs = sm.tasks or ((scn.start, scn.goal),)
         reach = Reachability(scn)
         shortest = [reach.path_length(s, g) for s, g in pairs]
-        tasks = [Task(goal=tuple(pairs[k % len(pairs)][1]),  # type: ignore[arg-type]
-                      start=tuple(pairs[k % len(pairs)][0]),  # type: ignore[arg-type]
+        tasks = [Task(goal=tuple(pairs[k % len(pairs)][1]),
+                      start=tuple(pairs[k % len(pairs)][0]),
                       preference=w)  # type: ignore[arg-type]
                  for k in range(episodes)]
         eps = run_tasks(act, tasks, scn, num_envs, seed + i)

@@ -9,11 +9,15 @@ import pytest
 
 from sesn.curriculum import CurriculumConfig, ReachCurriculum
 from sesn.env import OBS_DIM, VectorFactoryNav
-from sesn.world.family import STREAM_SIZE, TEST_STREAM, TRAINING_STREAM, VALIDATION_STREAM, \
-    WorldFamily
+from sesn.world.family import (
+    STREAM_SIZE,
+    TEST_STREAM,
+    TRAINING_STREAM,
+    VALIDATION_STREAM,
+    WorldFamily,
+)
 from sesn.world.geodesic import Reachability, shortest_path_length
-from sesn.world.layouts import LAYOUT_KINDS, MIN_PASSAGE, LayoutError, generate_layout, \
-    random_task
+from sesn.world.layouts import LAYOUT_KINDS, MIN_PASSAGE, LayoutError, generate_layout, random_task
 from sesn.world.planning import path_exists
 from sesn.world.scenario import WALL_KIND, load_scenario
 from sesn.world.suites import (

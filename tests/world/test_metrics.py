@@ -57,7 +57,7 @@ def test_footprint_gaps_are_exact_for_people_boxes_circles_and_walls() -> None:
     from sesn.world.style import HX, HY, footprint_gaps
 
     pose = np.array([[5.0, 5.0, 0.0], [5.0, 5.0, np.pi / 2]])
-    people = np.array([[[6.0, 5.0]], [[6.0, 5.0]]])  # 1 m ahead of the first robot, beside the second
+    people = np.array([[[6.0, 5.0]], [[6.0, 5.0]]])  # ahead of robot 0, beside robot 1
     radius = np.array([0.25])
     room = np.array([0.0, 0.0, 10.0, 10.0])
     boxes = np.array([pack_box(5.0, 7.0, np.pi / 4, 1.0, 1.0)])  # a diamond above the robots

@@ -119,7 +119,8 @@ def run_suite(args: argparse.Namespace, policy: Any, w: np.ndarray) -> int:
     if not args.json:
         print(f"suite {args.suite}: {len(maps)} maps, {args.episodes} episodes each, "
               f"w = {[round(float(x), 3) for x in w]}", flush=True)
-    res = suite_rows(policy.act, maps, args.episodes, w, args.num_envs, args.seed)
+    res = suite_rows(policy.act, maps, args.episodes, [float(x) for x in w], args.num_envs,
+                     args.seed)
     if args.json:
         result = {"checkpoint": args.checkpoint, "suite": args.suite, "seed": args.seed, **res}
         print(json.dumps(strict_json(result), allow_nan=False))

@@ -81,7 +81,7 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
             return saved
     if not key["candidates"]:
         raise FileNotFoundError(f"{run}: no snapshots/policy_*.pt and no policy.pt")
-    rows = []
+    rows: list[dict[str, Any]] = []
     for path in _candidates(run, last):
         res = _suite(path, "validation", val_episodes, seed=2024)
         rows.append({"path": str(path), "val_sr": res["mean"]["sr"], "val_cr": res["mean"]["cr"],
@@ -170,10 +170,10 @@ def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
     lines += ["", "## Targets", "",
               "| target | bound | " + " | ".join(f"seed {s}" for s in seeds) + " |",
               "|---|---|" + "---|" * len(seeds)]
-    for name, (suite, row, key, op, bound) in TARGETS.items():
+    for name, (suite, which, key, op, bound) in TARGETS.items():
         cells = []
         for r in results:
-            v = _row(r, suite, row).get(key)
+            v = _row(r, suite, which).get(key)
             shown = f"{v:.2f}" if key == "path_ratio" and v is not None else _pct(v)
             cells.append(f"{shown} {'yes' if _holds(v, op, bound) else 'no'}")
         b = f"{op} {bound:.2f}" if key == "path_ratio" else f"{op} {100 * bound:.0f} %"

@@ -37,8 +37,7 @@ from sesn.world.generate import place_obstacles, route_clear
 from sesn.world.geodesic import Reachability
 from sesn.world.planning import DEFAULT_INFLATION
 from sesn.world.robot import DT, V_MAX
-from sesn.world.scenario import WALL_KIND, Obstacle, Person, Scenario, SpeedZone, \
-    scenario_from_dict
+from sesn.world.scenario import WALL_KIND, Obstacle, Person, Scenario, SpeedZone, scenario_from_dict
 
 LAYOUT_KINDS = ("open", "shelving", "doorways", "gap", "pocket", "long_haul", "crowd")
 """The layout kinds of the family."""
@@ -284,7 +283,7 @@ def _doorways(rng: np.random.Generator, p: dict[str, float]) -> Layout:
     for k in range(1, n_walls + 1):
         y = k * room + rng.uniform(-0.15, 0.15) * room
         wall_ys.append(y)
-        doors = []
+        doors: list[tuple[float, float]] = []
         for j in range(int(rng.integers(1, 3))):
             door = p["door"] if j == 0 else rng.uniform(1.0, 1.6)
             a = rng.uniform(0.5, w - door - 0.5)

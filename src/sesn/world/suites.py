@@ -80,7 +80,7 @@ def paper_tasks(scenario: Scenario, n: int = PAPER_RANDOM_TASKS, seed: int = PAP
     """n random joined start/goal pairs of a map, at least PAPER_MIN_DISTANCE apart."""
     rng = np.random.default_rng([seed, sum(map(ord, scenario.name))])
     reach = Reachability(scenario)
-    tasks = []
+    tasks: list[tuple[tuple[float, float, float], tuple[float, float]]] = []
     while len(tasks) < n:
         task = random_task(reach, rng, PAPER_MIN_DISTANCE, clearance=1.0)
         if task is None:
