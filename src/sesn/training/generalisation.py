@@ -2,6 +2,7 @@
 
     python -m sesn.training.generalisation RUN_DIR [RUN_DIR ...] --out docs/generalisation
         [--episodes 100] [--validation-episodes 20] [--snapshots 5] [--pictures WEIGHTS]
+        [--baseline WEIGHTS]
 
 For every run: the last ``--snapshots`` snapshots (the final one among them) are scored on the
 validation suite (``--validation-episodes`` per map, the default w) and the best is chosen
@@ -12,7 +13,9 @@ own task and from 20 random start/goal pairs). Results are cached in each run di
 
 Writes OUT/README.md (tables per layout kind and seed, the targets and whether they hold, each
 run's training wall time) and OUT/results.json; with ``--pictures WEIGHTS``, OUT/img/<kind>.png
-shows that policy's paths on the first test map of each layout kind.
+shows that policy's paths on the first test map of each layout kind. ``--baseline WEIGHTS``
+adds a column for a policy file (e.g. the shipped one) scored the same way without selection
+(cached in OUT/baseline.json).
 """
 
 from __future__ import annotations
@@ -102,6 +105,26 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
     return json.loads(cache.read_text())
 
 
+def evaluate_weights(weights: Path, episodes: int, cache: Path) -> dict[str, Any]:
+    """Test and paper suite results of one policy file (cached by its bytes and episodes)."""
+    import hashlib
+
+    key = {"weights": str(weights), "sha256": hashlib.sha256(weights.read_bytes()).hexdigest(),
+           "episodes": episodes}
+    if cache.exists():
+        saved = json.loads(cache.read_text())
+        if saved.get("key") == key:
+            return saved
+    out = {"key": key, "test": _suite(weights, "test", episodes, seed=4096),
+           "paper": _suite(weights, "paper", episodes, seed=8192),
+           "run": {"seed": f"baseline {weights.name}"}}
+    from sesn.jsonio import strict_json
+
+    cache.parent.mkdir(parents=True, exist_ok=True)
+    cache.write_text(json.dumps(strict_json(out), indent=1, allow_nan=False))
+    return json.loads(cache.read_text())
+
+
 def _row(res: dict[str, Any], suite: str, name: str) -> dict[str, Any]:
     block = res[suite]
     if name == "mean":
@@ -125,8 +148,12 @@ def _pct(v: float | None) -> str:
 
 
 def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
-                 argv: list[str], pictures: list[str]) -> Path:
+                 argv: list[str], pictures: list[str],
+                 baseline: dict[str, Any] | None = None) -> Path:
     seeds = [r["run"].get("seed", "?") for r in results]
+    scored = results + ([baseline] if baseline else [])
+    names = [f"seed {s}" for s in seeds] + ([f"`{Path(baseline['key']['weights']).name}` "
+                                             "(no selection)"] if baseline else [])
     lines = [
         "# Generalisation to unseen factory layouts",
         "",
@@ -153,8 +180,9 @@ def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
                          ("paper", "The paper's maps")):
         lines += ["", f"## {title}", "",
                   "| layout | " + " | ".join(f"seed {s}" for s in seeds)
-                  + " | mean over seeds | path ratio (mean) |",
-                  "|---|" + "---|" * (len(seeds) + 2)]
+                  + " | mean over seeds | path ratio (mean over seeds) |"
+                  + (f" {names[-1]} |" if baseline else ""),
+                  "|---|" + "---|" * (len(seeds) + 2 + (1 if baseline else 0))]
         groups = [g["group"] for g in results[0][suite]["groups"]] + ["mean"]
         for g in groups:
             cells, srs, ratios = [], [], []
@@ -165,19 +193,25 @@ def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
                 if row.get("path_ratio") is not None:
                     ratios.append(row["path_ratio"])
             ratio = f"{np.mean(ratios):.2f}" if ratios else "-"
+            extra = ""
+            if baseline:
+                b = _row(baseline, suite, g)
+                pr = b.get("path_ratio")
+                extra = (f" {_pct(b['sr'])} ({_pct(b['cr'])}), path ratio "
+                         f"{'-' if pr is None else f'{pr:.2f}'} |")
             lines.append(f"| {g} | " + " | ".join(cells)
-                         + f" | {_pct(float(np.mean(srs)))} | {ratio} |")
+                         + f" | {_pct(float(np.mean(srs)))} | {ratio} |" + extra)
     lines += ["", "## Targets", "",
-              "| target | bound | " + " | ".join(f"seed {s}" for s in seeds) + " |",
-              "|---|---|" + "---|" * len(seeds)]
+              "| target | bound | " + " | ".join(names) + " |",
+              "|---|---|" + "---|" * len(scored)]
     for name, (suite, which, key, op, bound) in TARGETS.items():
         cells = []
-        for r in results:
+        for r in scored:
             v = _row(r, suite, which).get(key)
             shown = f"{v:.2f}" if key == "path_ratio" and v is not None else _pct(v)
             cells.append(f"{shown} {'yes' if _holds(v, op, bound) else 'no'}")
-        b = f"{op} {bound:.2f}" if key == "path_ratio" else f"{op} {100 * bound:.0f} %"
-        lines.append(f"| {name} | {b} | " + " | ".join(cells) + " |")
+        limit = f"{op} {bound:.2f}" if key == "path_ratio" else f"{op} {100 * bound:.0f} %"
+        lines.append(f"| {name} | {limit} | " + " | ".join(cells) + " |")
     if pictures:
         lines += ["", "## Paths of the shipped policy, one test map per layout kind", ""]
         lines += [f"![{Path(p).stem}](img/{Path(p).name})" for p in pictures]
@@ -222,11 +256,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--validation-episodes", type=int, default=20)
     ap.add_argument("--snapshots", type=int, default=5, help="last snapshots considered")
     ap.add_argument("--pictures", type=Path, default=None, metavar="WEIGHTS")
+    ap.add_argument("--baseline", type=Path, default=None, metavar="WEIGHTS")
     args = ap.parse_args(argv)
     results = [evaluate_run(r, args.episodes, args.validation_episodes, args.snapshots)
                for r in args.runs]
+    baseline = (evaluate_weights(args.baseline, args.episodes, args.out / "baseline.json")
+                if args.baseline else None)
     pictures = draw_pictures(args.pictures, args.out) if args.pictures else []
-    print(write_report(args.runs, results, args.out, argv, pictures))
+    print(write_report(args.runs, results, args.out, argv, pictures, baseline))
     return 0
 
 
