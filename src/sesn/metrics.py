@@ -126,9 +126,9 @@ def aggregate(episodes: Sequence[EpisodeMetrics]) -> dict[str, float]:
     ap, ap_std = stat([e.path_length for e in ok])
     ac, ac_std = stat([e.avg_curvature for e in ok])
     style: dict[str, float] = {}
-    for key in STYLE_KEYS:
-        mean, std = stat([float(getattr(e, key)) for e in episodes
-                          if math.isfinite(float(getattr(e, key)))])
+    for key in STYLE_KEYS:  # episode records from other sources may not measure them
+        values = [float(getattr(e, key, math.nan)) for e in episodes]
+        mean, std = stat([v for v in values if math.isfinite(v)])
         style[key], style[f"{key}_std"] = mean, std
     return {
         **style,
