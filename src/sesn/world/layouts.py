@@ -221,15 +221,6 @@ def _open(rng: np.random.Generator, p: dict[str, float]) -> Layout:
     return obstacles, _crossing_routes(w, length), start, goal, _zone(rng, w, length)
 
 
-def _crowd(rng: np.random.Generator, p: dict[str, float]) -> Layout:
-    obstacles, routes, start, goal, zones = _open(rng, p)
-    return obstacles, routes, start, goal, zones
-
-
-def _long_haul(rng: np.random.Generator, p: dict[str, float]) -> Layout:
-    return _open(rng, p)
-
-
 def _shelving(rng: np.random.Generator, p: dict[str, float]) -> Layout:
     w, length, aisle, depth = p["width"], p["length"], p["aisle"], p["rack_depth"]
     bottom = rng.uniform(3.5, 5.0)          # open cross aisle where the robot starts
@@ -369,7 +360,7 @@ def _touches_any(o: Obstacle, others: list[Obstacle], gap: float) -> bool:
 
 BUILDERS: dict[str, Callable[[np.random.Generator, dict[str, float]], Layout]] = {
     "open": _open, "shelving": _shelving, "doorways": _doorways, "gap": _gap,
-    "pocket": _pocket, "long_haul": _long_haul, "crowd": _crowd,
+    "pocket": _pocket, "long_haul": _open, "crowd": _open,  # open floors, other RANGES
 }
 
 
