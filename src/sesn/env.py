@@ -33,6 +33,7 @@ from sesn.observation import (  # noqa: F401  (the layout is re-exported from se
 )
 from sesn.preferences import sample_paper_preference, validate_preference
 from sesn.reward import RewardParams, params_array, scalarise
+from sesn.world.geodesic import GoalDistance, reachability_of
 from sesn.world.lidar import N_BEAMS, apply_noise
 from sesn.world.robot import DT, PHI_MAX, V_MAX
 from sesn.world.scenario import Scenario, load_scenario
@@ -102,6 +103,10 @@ class _NavBatch:
         self._rp = params_array(reward_params)
         self._people_comfort = reward_params.comfort == "people"
         self._comfort = np.full(n, np.nan)
+        # r_g's distance: NaN (the straight line) unless RewardParams.progress is geodesic
+        self._geodesic = reward_params.progress == "geodesic"
+        self._goal_fields: list[GoalDistance | None] = [None] * n
+        self._progress = np.full(n, np.nan)
         self.d_s = reward_params.d_s
         # driving-style accumulators (sesn.metrics.STYLE_KEYS)
         self.min_people = np.full(n, np.inf)
@@ -155,10 +160,29 @@ class _NavBatch:
         self.path[ia] = 0.0
         self.turn[ia] = 0.0
         self.vret[ia] = 0.0
-        pose = self.world.pose[ia]
-        self.dist[ia] = np.hypot(self.goal[ia, 0] - pose[:, 0], self.goal[ia, 1] - pose[:, 1])
-        self.traj[ia, 0] = pose[:, :2]
+        self.retarget(ia)
+        self.traj[ia, 0] = self.world.pose[ia, :2]
         self.obs_scan[ia] = self._observed(ia)
+
+    def retarget(self, idx: np.ndarray) -> None:
+        """After the goals of worlds idx changed: their distance to the goal as r_g measures it
+        (and, for geodesic progress, the path-length field to the new goal)."""
+        pose = self.world.pose
+        for w in np.asarray(idx, dtype=np.int64):
+            x, y = pose[w, 0], pose[w, 1]
+            if self._geodesic:
+                field = reachability_of(self.scenario).goal_distance(tuple(self.goal[w]))
+                self._goal_fields[w] = field
+                self.dist[w] = field(x, y)
+            else:
+                self.dist[w] = math.hypot(self.goal[w, 0] - x, self.goal[w, 1] - y)
+
+    def _progress_distances(self) -> np.ndarray:
+        if self._geodesic:
+            pose = self.world.pose
+            for w, field in enumerate(self._goal_fields):
+                self._progress[w] = field(pose[w, 0], pose[w, 1]) if field else np.nan
+        return self._progress
 
     def _observed(self, idx: np.ndarray) -> np.ndarray:
         ranges = self.world.scans[idx]
@@ -203,7 +227,7 @@ class _NavBatch:
                   self.goal, self.pref, self.dist, w.speed_limit, w.collided, self.steps,
                   self.path, self.turn, self.vret, self.traj, self._rp, self.goal_radius,
                   self.scenario.step_limit, self.max_range, GOAL_DIST_SCALE, V_MAX, PHI_MAX,
-                  obs, r, status, self._comfort)
+                  obs, r, status, self._comfort, self._progress_distances())
         self._measure_style(prev_cmd)
         terminated = (status == SUCCESS) | (status == COLLISION)
         truncated = status == TIMEOUT
@@ -368,8 +392,7 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
         core = self._core
         g = core.check_goal(goal)
         core.goal[0] = g
-        pose = core.world.pose[0]
-        core.dist[0] = math.hypot(g[0] - pose[0], g[1] - pose[1])
+        core.retarget(np.array([0]))
         return g.copy()
 
     def episode_so_far(self, outcome: str = "aborted") -> EpisodeMetrics:

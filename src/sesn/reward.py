@@ -29,6 +29,8 @@ R_JERK = -2.0
 ArrayLike = np.ndarray | float
 COMFORT_SOURCES = ("nearest", "people")
 """What the comfort term of r_c may measure (``RewardParams.comfort``)."""
+PROGRESS_MEASURES = ("straight", "geodesic")
+"""The distance to the goal that r_g differences (``RewardParams.progress``)."""
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,11 @@ class RewardParams:
     """With comfort ``people``: comfort distance (m) of the nearest LiDAR return of any kind,
     the quadratic term of eq. 14 between d_c and d_w (0 or <= d_c: none); the larger of the two
     penalties applies."""
+    progress: str = "straight"
+    """The distance d of r_g (eq. 16): ``straight``, the straight line to the goal (the paper),
+    or ``geodesic``, the shortest footprint-feasible path on the static map
+    (``sesn.world.geodesic.GoalDistance``), so that a detour round a wall towards its doorway
+    is progress, not a loss. Training signal only: the policy never sees the map."""
 
     def __post_init__(self) -> None:
         if not 0.0 < self.d_c < self.d_s:
@@ -71,6 +78,9 @@ class RewardParams:
         if self.comfort not in COMFORT_SOURCES:
             raise ValueError(f"RewardParams: comfort must be one of {COMFORT_SOURCES}, "
                              f"got {self.comfort!r}")
+        if self.progress not in PROGRESS_MEASURES:
+            raise ValueError(f"RewardParams: progress must be one of {PROGRESS_MEASURES}, "
+                             f"got {self.progress!r}")
         for name in ("v_min", "v_c", "phi_c", "gamma_g"):
             if getattr(self, name) < 0.0:
                 raise ValueError(f"RewardParams: {name} must not be negative")

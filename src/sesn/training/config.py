@@ -9,9 +9,7 @@ from typing import Any
 
 import yaml
 
-from sesn.agents.ddpg import DDPGConfig
-from sesn.agents.networks import NetworkConfig
-from sesn.agents.td3 import TD3Config
+from sesn.agents.td3 import TD3Config, ddpg_config
 from sesn.curriculum import CurriculumConfig
 from sesn.training.dataclass_io import ConfigError, from_dict, to_dict
 
@@ -42,6 +40,9 @@ class EnvConfig:
     random start and goal (not in the paper; empty = the one scenario)."""
     layout_pool: int = 500
     """Worlds in the training pool of the family (seeds disjoint from the suites)."""
+    layout_weights: dict[str, float] = field(default_factory=dict)
+    """Relative share of episodes per layout kind (kinds not named: 1; empty: every world of
+    the pool equally likely)."""
     own_task_share: float = 0.3
     """Share of family episodes that run the world's characteristic task (aisle end, room
     behind the last wall, ...) instead of a random start and goal."""
@@ -91,10 +92,9 @@ class TrainConfig:
     """The training worlds."""
     td3: TD3Config = field(default_factory=TD3Config)
     """TD3 / SESN hyper-parameters."""
-    ddpg: DDPGConfig = field(
-        default_factory=lambda: DDPGConfig(NetworkConfig(use_preference=False))
-    )
-    """DDPG hyper-parameters."""
+    ddpg: TD3Config = field(default_factory=ddpg_config)
+    """DDPG hyper-parameters: TD3 settings with one critic, no smoothing and no delays
+    (``sesn.agents.td3.ddpg_config``); a YAML ``ddpg`` section overrides some of them."""
     curriculum: CurriculumConfig = field(default_factory=CurriculumConfig)
     """The automatic curriculum."""
     run: RunConfig = field(default_factory=RunConfig)
@@ -145,8 +145,23 @@ def load_config(name: str | Path) -> TrainConfig:
 
 
 def config_from_dict(data: dict[str, Any], where: str = "config") -> TrainConfig:
-    """A TrainConfig from a plain dict (as stored in checkpoints)."""
-    return from_dict(TrainConfig, data, where)
+    """A TrainConfig from a plain dict (as stored in checkpoints).
+
+    A ``ddpg`` section overrides ``ddpg_config()``'s settings, not TD3's defaults, so a file
+    that names only learning rates still gets one critic and no smoothing or delays."""
+    data = dict(data)
+    if isinstance(data.get("ddpg"), dict):
+        defaults = to_dict(ddpg_config())
+        section = dict(data["ddpg"])
+        if isinstance(section.get("network"), dict):
+            section["network"] = {**defaults["network"], **section["network"]}
+        data["ddpg"] = {**defaults, **section}
+    try:
+        return from_dict(TrainConfig, data, where)
+    except ValueError as exc:
+        if isinstance(exc, ConfigError):
+            raise
+        raise ConfigError(f"{where}: {exc}") from exc
 
 
 def config_to_dict(cfg: TrainConfig) -> dict[str, Any]:

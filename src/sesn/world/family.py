@@ -6,8 +6,10 @@ suites (``sesn.world.suites``) use their own streams, so no suite world is ever 
 ``WorldFamily.draw(rng, max_distance)`` gives one episode's (scenario, start, goal): a world
 picked uniformly from the pool (generated on first use and kept), and either the world's own
 task (its characteristic start and goal) or a random start and a goal joined to it, at most
-``max_distance`` apart in a straight line (the curriculum's current reach). Shipped scenario
-names (e.g. ``training``) may be listed among the kinds: they join the pool with random tasks.
+``max_distance`` apart in a straight line (the curriculum's current reach). ``kind_weights``
+makes some kinds more frequent than others (a kind first, by weight, then one of its worlds).
+Shipped scenario names (e.g. ``training``) may be listed among the kinds: they join the pool
+with random tasks.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sesn.world.geodesic import Reachability
+from sesn.world.geodesic import Reachability, reachability_of
 from sesn.world.layouts import LAYOUT_KINDS, LayoutError, generate_layout, random_task
 from sesn.world.scenario import SHIPPED, Scenario, load_scenario
 
@@ -45,7 +47,8 @@ class WorldFamily:
     """A pool of procedural worlds (see the module docstring)."""
 
     def __init__(self, kinds: list[str] | tuple[str, ...], pool_size: int,
-                 own_task_share: float = 0.3, min_distance: float = 2.0) -> None:
+                 own_task_share: float = 0.3, min_distance: float = 2.0,
+                 kind_weights: dict[str, float] | None = None) -> None:
         kinds = list(kinds)
         if not kinds:
             raise LayoutError("a world family needs at least one layout kind")
@@ -57,6 +60,22 @@ class WorldFamily:
             raise LayoutError(f"pool_size must be in 1..{STREAM_SIZE}, got {pool_size}")
         if not 0.0 <= own_task_share <= 1.0:
             raise LayoutError(f"own_task_share must be in [0, 1], got {own_task_share}")
+        weights = dict(kind_weights or {})
+        stray = sorted(set(weights) - set(kinds))
+        if stray:
+            raise LayoutError(f"layout weights name kind(s) {stray} that are not among the "
+                              f"family's kinds {kinds}")
+        if any(not (math.isfinite(v) and v >= 0.0) for v in weights.values()):
+            raise LayoutError(f"layout weights must be finite and >= 0, got {weights}")
+        if pool_size < len(kinds) and weights:
+            raise LayoutError(f"layout weights need pool_size >= {len(kinds)} (one world of "
+                              f"every kind), got {pool_size}")
+        self._kind_p = None
+        if weights:
+            p = np.array([weights.get(k, 1.0) for k in kinds], dtype=np.float64)
+            if p.sum() <= 0.0:
+                raise LayoutError(f"layout weights are all zero: {weights}")
+            self._kind_p = p / p.sum()
         self.kinds = kinds
         self.pool_size = pool_size
         self.own_task_share = own_task_share
@@ -71,14 +90,23 @@ class WorldFamily:
                 scn = load_scenario(kind)
             else:
                 scn = generate_layout(kind, TRAINING_STREAM + k, name=f"train-{kind}-{k}")
-            self._worlds[k] = FamilyWorld(scn, Reachability(scn), kind not in SHIPPED)
+            self._worlds[k] = FamilyWorld(scn, reachability_of(scn), kind not in SHIPPED)
         return self._worlds[k]
+
+    def _pick(self, rng: np.random.Generator) -> int:
+        """Index of the pool world of the next episode."""
+        if self._kind_p is None:
+            return int(rng.integers(self.pool_size))
+        n = len(self.kinds)
+        kind = int(rng.choice(n, p=self._kind_p))
+        of_kind = (self.pool_size - kind + n - 1) // n  # pool indices kind, kind + n, ...
+        return kind + n * int(rng.integers(of_kind))
 
     def draw(self, rng: np.random.Generator, max_distance: float = math.inf
              ) -> tuple[Scenario, tuple[float, float, float], tuple[float, float], bool]:
         """(scenario, start, goal, own_task) of a new episode."""
         while True:
-            fw = self.world(int(rng.integers(self.pool_size)))
+            fw = self.world(self._pick(rng))
             scn = fw.scenario
             if fw.own_task and rng.random() < self.own_task_share \
                     and math.dist(scn.start[:2], scn.goal) <= max_distance:

@@ -6,6 +6,11 @@ the shortest 8-connected grid path for the inflated footprint (Dijkstra, diagona
 sqrt(2) cells). It is the "certified shortest path" that path-length ratios are measured
 against: an upper bound on the true shortest path (the grid path zig-zags by at most ~8 %) that
 keeps the footprint's circumradius plus 5 cm from every obstacle.
+
+``GoalDistance`` is a whole field of those lengths to one goal, read with bilinear interpolation
+anywhere on the map: the geodesic progress term of the reward (``RewardParams.progress``) uses it
+so that driving round a wall towards a doorway counts as progress. ``reachability_of`` keeps one
+``Reachability`` per scenario object, so the family's task draws and the env's reward share it.
 """
 
 from __future__ import annotations
@@ -23,6 +28,30 @@ from sesn.world.scenario import Scenario
 RESOLUTION = 0.1
 """Grid cell size, metres."""
 _STEPS = ((0, 1, 1.0), (1, 0, 1.0), (1, 1, math.sqrt(2.0)), (1, -1, math.sqrt(2.0)))
+
+
+class GoalDistance:
+    """Shortest certified path length (m) to one goal from anywhere on the map.
+
+    Cells the footprint cannot occupy (inside the inflation, or cut off from the goal) take the
+    value of the nearest reachable cell plus the straight distance to it, so the field is
+    finite and continuous wherever the robot centre can be; values in between cell centres are
+    bilinear."""
+
+    def __init__(self, values: np.ndarray, x0: float, y0: float, resolution: float) -> None:
+        self.values = values
+        self.x0, self.y0, self.resolution = x0, y0, resolution
+
+    def __call__(self, x: float, y: float) -> float:
+        ny, nx = self.values.shape
+        fx = min(max((x - self.x0) / self.resolution, 0.0), nx - 1.0)
+        fy = min(max((y - self.y0) / self.resolution, 0.0), ny - 1.0)
+        j, i = min(int(fx), nx - 2), min(int(fy), ny - 2)
+        tx, ty = fx - j, fy - i
+        v = self.values
+        top = v[i, j] * (1.0 - tx) + v[i, j + 1] * tx
+        bottom = v[i + 1, j] * (1.0 - tx) + v[i + 1, j + 1] * tx
+        return float(top * (1.0 - ty) + bottom * ty)
 
 
 class Reachability:
@@ -86,12 +115,48 @@ class Reachability:
         dist = dijkstra(self._edges(), directed=False, indices=i * nx + j)
         return dist.reshape(self.free.shape)
 
+    def goal_distance(self, goal: tuple[float, ...]) -> GoalDistance:
+        """The field of shortest path lengths to ``goal`` (see ``GoalDistance``).
+
+        The edge graph is built for this call and dropped (a pool of worlds keeping theirs
+        would hold gigabytes); Dijkstra plus the fill take ~20-60 ms on a 40 x 80 m world."""
+        graph_was_cached = self._graph is not None
+        lengths = self.path_lengths(goal)
+        if not graph_was_cached:
+            self._graph = None
+        reached = np.isfinite(lengths)
+        if not reached.any():  # the goal cell itself is blocked: fall back to straight lines
+            gx, gy = np.meshgrid(self.xs, self.ys)
+            lengths = np.hypot(gx - goal[0], gy - goal[1])
+        else:
+            gap, (ii, jj) = ndimage.distance_transform_edt(~reached, return_indices=True)
+            lengths = lengths[ii, jj] + gap * self.resolution
+        return GoalDistance(lengths.astype(np.float64), float(self.xs[0]), float(self.ys[0]),
+                            self.resolution)
+
     def path_length(self, a: tuple[float, ...], b: tuple[float, ...]) -> float:
         """Length (m) of the shortest certified path from a to b; inf when none exists."""
         if not self.joined(a, b):
             return math.inf
         i, j = self.cell(b[0], b[1])
         return float(self.path_lengths(a)[i, j])
+
+
+_CACHE: dict[int, tuple[Scenario, Reachability]] = {}
+_CACHE_SIZE = 2048
+
+
+def reachability_of(scenario: Scenario) -> Reachability:
+    """The ``Reachability`` of this scenario object, built on first use and kept (at most
+    ``_CACHE_SIZE`` scenarios; the oldest goes first)."""
+    hit = _CACHE.get(id(scenario))
+    if hit is not None and hit[0] is scenario:
+        return hit[1]
+    if len(_CACHE) >= _CACHE_SIZE:
+        del _CACHE[next(iter(_CACHE))]
+    reach = Reachability(scenario)
+    _CACHE[id(scenario)] = (scenario, reach)
+    return reach
 
 
 def shortest_path_length(scenario: Scenario, start: tuple[float, ...],

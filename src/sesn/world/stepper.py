@@ -73,11 +73,13 @@ def observe_row(out: np.ndarray, w: int, obs_scan: np.ndarray, prev_scan: np.nda
 def post_step(true_scans, obs_scans, prev_scans, pose, prev_pose, cmd, prev_cmd,
               goal, pref, dist, speed_limit, collided, steps, path, turn, vret, traj, rp,
               goal_radius, step_limit, max_range, goal_scale, v_max, phi_max, obs_out, r_out,
-              status_out, comfort):
+              status_out, comfort, progress_dist):
     """Reward, accumulators, status and observation of every world after a world step.
 
     ``comfort[w]`` is the distance the comfort term of r_c measures in world w; NaN means the
-    nearest true range l_min (the paper's eq. 14)."""
+    nearest true range l_min (the paper's eq. 14). ``progress_dist[w]`` is the distance to the
+    goal that r_g differences (``dist`` keeps the previous one); NaN means the straight line.
+    Arrival is always the straight distance within ``goal_radius``."""
     n = pose.shape[0]
     nb = true_scans.shape[1]
     last = traj.shape[1] - 1
@@ -88,8 +90,9 @@ def post_step(true_scans, obs_scans, prev_scans, pose, prev_pose, cmd, prev_cmd,
                 l_min = true_scans[w, i]
         d = math.hypot(goal[w, 0] - pose[w, 0], goal[w, 1] - pose[w, 1])
         c = l_min if math.isnan(comfort[w]) else comfort[w]
+        d_r = d if math.isnan(progress_dist[w]) else progress_dist[w]
         r_s, r_e, r_m = vector_reward_scalar(
-            l_min, c, cmd[w, 0], cmd[w, 1], prev_cmd[w, 0], prev_cmd[w, 1], dist[w], d,
+            l_min, c, cmd[w, 0], cmd[w, 1], prev_cmd[w, 0], prev_cmd[w, 1], dist[w], d_r,
             speed_limit[w], rp[0], rp[1], rp[2], rp[3], rp[4], rp[5], rp[6])
         r_out[w, 0] = r_s
         r_out[w, 1] = r_e
@@ -97,7 +100,7 @@ def post_step(true_scans, obs_scans, prev_scans, pose, prev_pose, cmd, prev_cmd,
         vret[w, 0] += r_s
         vret[w, 1] += r_e
         vret[w, 2] += r_m
-        dist[w] = d
+        dist[w] = d_r
         steps[w] += 1
         path[w] += math.hypot(pose[w, 0] - prev_pose[w, 0], pose[w, 1] - prev_pose[w, 1])
         dyaw = (pose[w, 2] - prev_pose[w, 2] + math.pi) % (2.0 * math.pi) - math.pi
