@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import torch
 
-from sesn.agents import DDPG, TD3, DDPGConfig, NetworkConfig, TD3Config
+from sesn.agents import TD3, NetworkConfig, TD3Config, ddpg_config
 from sesn.agents.networks import OBS_DIM, PREF, Actor, Critics
 from sesn.training.buffer import ReplayBuffer, bytes_per_transition
 
@@ -92,13 +92,15 @@ def _batch(rng):
     return buf.sample(64, rng)
 
 
-@pytest.mark.parametrize("agent_cls", ["td3", "ddpg"])
+@pytest.mark.parametrize("agent_cls", ["td3", "ddpg", "vector"])
 def test_updates_change_weights_and_return_metrics(agent_cls):
     torch.manual_seed(0)
     rng = np.random.default_rng(0)
     net = NetworkConfig(hidden=(32, 32), scan_features=8)
-    agent = (TD3(TD3Config(network=net, actor_update_every=2)) if agent_cls == "td3"
-             else DDPG(DDPGConfig(network=net)))
+    agent = TD3({"td3": TD3Config(network=net, actor_update_every=2),
+                 "ddpg": ddpg_config(network=net),
+                 "vector": TD3Config(network=net, actor_update_every=2, critic="vector")
+                 }[agent_cls])
     before = [p.detach().clone() for p in agent.actor.parameters()]
     target_before = [p.detach().clone() for p in agent.critic_target.parameters()]
     metrics = {}
@@ -109,6 +111,39 @@ def test_updates_change_weights_and_return_metrics(agent_cls):
     assert any(not torch.equal(a, b) for a, b in zip(before, agent.actor.parameters(), strict=True))
     assert any(not torch.equal(a, b)
                for a, b in zip(target_before, agent.critic_target.parameters(), strict=True))
+
+
+def test_ddpg_is_td3_with_one_critic_no_smoothing_no_delays():
+    cfg = ddpg_config(network=NetworkConfig(hidden=(16,), scan_features=4), lr_actor=1e-3)
+    assert (cfg.n_critics, cfg.target_noise, cfg.actor_update_every, cfg.actor_target_every,
+            cfg.critic_target_every, cfg.lr_actor) == (1, 0.0, 1, 1, 1, 1e-3)
+    agent = TD3(cfg)
+    assert agent.critic(torch.zeros(4, OBS_DIM), torch.zeros(4, 2)).shape == (1, 4)
+    metrics = agent.update(_batch(np.random.default_rng(1)))
+    assert "actor_loss" in metrics  # the actor steps after every critic step
+
+
+def test_vector_critic_target_takes_the_twin_with_the_smaller_scalarised_value():
+    torch.manual_seed(0)
+    cfg = TD3Config(network=NetworkConfig(hidden=(8,), scan_features=4), critic="vector",
+                    target_noise=0.0, gamma=0.5)
+    agent = TD3(cfg)
+    batch = _batch(np.random.default_rng(2))
+    next_q = agent.critic_target(batch.next_obs, agent.actor_target(batch.next_obs))
+    assert next_q.shape == (2, 64, 3)
+    scal = (next_q * batch.pref).sum(-1)
+    expected = torch.where((scal[0] <= scal[1]).unsqueeze(-1), next_q[0], next_q[1])
+    expected = batch.vector_reward + 0.5 * (1 - batch.done).unsqueeze(-1) * expected
+    torch.testing.assert_close(agent._target(batch), expected)
+    # the scalarised batch reward is w . r of the same samples
+    torch.testing.assert_close(batch.reward, (batch.vector_reward * batch.pref).sum(-1))
+
+
+def test_td3_config_rejects_unknown_critic_and_zero_periods():
+    with pytest.raises(ValueError, match="critic must be one of"):
+        TD3Config(critic="distributional")
+    with pytest.raises(ValueError, match="actor_update_every must be at least 1"):
+        TD3Config(actor_update_every=0)
 
 
 def test_td3_delays_actor_and_targets():

@@ -73,7 +73,9 @@ def test_resume_continues_counters_buffer_and_curriculum(tmp_path):
     saved = load_checkpoint(tmp_path / "checkpoint.pt")
     assert saved["trainer"]["counters"]["env_steps"] == 400
     cfg = tiny_config(total_env_steps=800)
-    second = Trainer(cfg, "sesn", 1, tmp_path, resume=True, progress=False)
+    second = Trainer(cfg, "sesn", 1, tmp_path, resume=True, progress=False,
+                     run_overrides={"total_env_steps": 800})  # the stored config said 400
+    assert second.cfg.run.total_env_steps == 800
     assert second.counters.env_steps == 400 and second.counters.resumes == 1
     assert len(second.buffer) == 400
     assert second.curriculum is not None and first.curriculum is not None
@@ -81,9 +83,13 @@ def test_resume_continues_counters_buffer_and_curriculum(tmp_path):
     for pa, pb in zip(first.agent.critic.parameters(), second.agent.critic.parameters(),
                       strict=True):
         assert torch.equal(pa, pb)
-    second.cfg.run.total_env_steps = 800  # the stored config said 400
     summary = second.train()
     assert summary["env_steps"] == 800 and len(second.buffer) == 800
+
+
+def test_unknown_run_override_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="unknown run setting 'epochs'"):
+        Trainer(tiny_config(), "sesn", 0, tmp_path, progress=False, run_overrides={"epochs": 3})
 
 
 def test_resume_refuses_another_method(tmp_path):
@@ -174,6 +180,9 @@ def test_family_training_draws_worlds_and_resumes_its_curriculum(tmp_path):
     cfg.env.layouts = ["gap", "open", "empty"]
     cfg.env.layout_pool = 6
     cfg.env.reward_params["comfort"] = "people"
+    cfg.env.reward_params["progress"] = "geodesic"
+    cfg.env.layout_weights = {"gap": 2.0}
+    cfg.td3.critic = "vector"
     cfg.curriculum.initial_goal_distance = 3.0
     first = Trainer(cfg, "sesn", 3, tmp_path, progress=False)
     assert first.curriculum is None and first.reach is not None
@@ -185,10 +194,10 @@ def test_family_training_draws_worlds_and_resumes_its_curriculum(tmp_path):
     saved = load_checkpoint(tmp_path / "checkpoint.pt")["trainer"]["curriculum"]
     assert saved == first.reach.state_dict()
     cfg2 = tiny_config(total_env_steps=1800)
-    second = Trainer(cfg2, "sesn", 3, tmp_path, resume=True, progress=False)
+    second = Trainer(cfg2, "sesn", 3, tmp_path, resume=True, progress=False,
+                     run_overrides={"total_env_steps": 1800})
     assert second.cfg.env.layouts == ["gap", "open", "empty"]  # the stored config is used
     assert second.reach is not None and second.reach.state_dict() == saved
-    second.cfg.run.total_env_steps = 1800
     assert second.train()["env_steps"] == 1800
 
 

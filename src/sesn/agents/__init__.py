@@ -8,10 +8,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
-from sesn.agents.ddpg import DDPG, DDPGConfig
 from sesn.agents.networks import NetworkConfig
 from sesn.agents.policy import Policy, export_policy, load_policy
-from sesn.agents.td3 import TD3, TD3Config
+from sesn.agents.td3 import TD3, TD3Config, ddpg_config
 
 DEFAULT_WEIGHTS = Path(__file__).resolve().parent.parent / "weights" / "sesn_default.pt"
 """The shipped SESN policy (trained by ``sesn train --config fast.yaml``; see its .yaml sidecar)."""
@@ -19,7 +18,8 @@ DEFAULT_WEIGHTS = Path(__file__).resolve().parent.parent / "weights" / "sesn_def
 METHODS = ("sesn", "sesn-no-acl", "td3", "ddpg")
 """sesn: TD3 with w and the curriculum; sesn-no-acl: the same without it; td3, ddpg: baselines."""
 
-Agent = TD3 | DDPG
+Agent = TD3
+"""Every method's learner is a TD3 (DDPG is ``ddpg_config()``)."""
 
 
 def uses_preference(method: str) -> bool:
@@ -29,27 +29,27 @@ def uses_preference(method: str) -> bool:
     return method in ("sesn", "sesn-no-acl")
 
 
-def make_agent(method: str, td3: TD3Config, ddpg: DDPGConfig) -> Agent:
-    """The agent of ``method``; the baselines get networks without w."""
+def make_agent(method: str, td3: TD3Config, ddpg: TD3Config) -> Agent:
+    """The agent of ``method`` (``ddpg``: the ``ddpg`` settings); the baselines get networks
+    without w."""
     if method == "ddpg":
         ddpg.network.use_preference = False
-        return DDPG(ddpg)
+        return TD3(ddpg)
     td3.network.use_preference = uses_preference(method)
     return TD3(td3)
 
 
 __all__ = [
-    "DDPG",
     "DEFAULT_WEIGHTS",
     "METHODS",
     "TD3",
     "Agent",
     "CheckpointError",
-    "DDPGConfig",
     "NetworkConfig",
     "Policy",
     "TD3Config",
     "export_policy",
+    "ddpg_config",
     "load_checkpoint",
     "load_policy",
     "make_agent",

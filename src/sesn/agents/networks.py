@@ -123,14 +123,17 @@ class Actor(nn.Module):
 
 
 class Critics(nn.Module):
-    """``n`` independent Q(s, a[, w]) networks; forward returns (n, B)."""
+    """``n`` independent Q(s, a[, w]) networks; forward returns (n, B), or (n, B, outputs)
+    for a vector-valued critic (``outputs`` = 3: one value per objective)."""
 
-    def __init__(self, cfg: NetworkConfig, n: int = 2) -> None:
+    def __init__(self, cfg: NetworkConfig, n: int = 2, outputs: int = 1) -> None:
         super().__init__()
-        self.trunk = Trunk(cfg, n, ACTION_DIM, 1)
+        self.outputs = outputs
+        self.trunk = Trunk(cfg, n, ACTION_DIM, outputs)
 
     def forward(self, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
-        return self.trunk(obs, action).squeeze(-1)
+        q = self.trunk(obs, action)
+        return q.squeeze(-1) if self.outputs == 1 else q
 
 
 def polyak_update(source: nn.Module, target: nn.Module, tau: float) -> None:

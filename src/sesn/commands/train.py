@@ -56,25 +56,19 @@ def run(args: argparse.Namespace) -> int:
 
     try:
         cfg = load_config(args.config)
-        if args.total_env_steps is not None:
-            cfg.run.total_env_steps = args.total_env_steps
-        if args.max_minutes is not None:
-            cfg.run.max_minutes = args.max_minutes
+        overrides = {k: v for k, v in (("total_env_steps", args.total_env_steps),
+                                       ("max_minutes", args.max_minutes)) if v is not None}
         command = "sesn train " + shlex.join(sys.argv[2:] if len(sys.argv) > 2 else [])
         if args.backend == "ros":
             # the same learner fed over the ROS graph, registered by the sesn_policy package
             summary = training_backend("ros")(cfg, args.method, args.seed, args.out,
                                        resume=args.resume, progress=not args.no_progress,
-                                       command=command)
+                                       command=command, run_overrides=overrides)
             print(json.dumps(summary, indent=2))
             return 0
         trainer = Trainer(cfg, args.method, args.seed, args.out, resume=args.resume,
-                          progress=not args.no_progress, command=command)
-        if args.resume and (args.total_env_steps is not None or args.max_minutes is not None):
-            if args.total_env_steps is not None:
-                trainer.cfg.run.total_env_steps = args.total_env_steps
-            if args.max_minutes is not None:
-                trainer.cfg.run.max_minutes = args.max_minutes
+                          progress=not args.no_progress, command=command,
+                          run_overrides=overrides)
         summary = trainer.train()
     except (ConfigError, CheckpointError, ValueError) as exc:
         print(f"sesn train: {exc}", file=sys.stderr)

@@ -31,13 +31,17 @@ PreferenceSampler = Callable[[np.random.Generator, int], np.ndarray]
 
 
 class Batch(NamedTuple):
-    """A scalarised mini-batch as torch tensors."""
+    """A mini-batch as torch tensors: ``reward`` is the scalarised w . r (B,), ``vector_reward``
+    the same samples' r (B, 3) and ``pref`` their w (B, 3), both after relabelling and scaling
+    (a vector-valued critic learns from these)."""
 
     obs: torch.Tensor
     action: torch.Tensor
     reward: torch.Tensor
     next_obs: torch.Tensor
     done: torch.Tensor
+    vector_reward: torch.Tensor | None = None
+    pref: torch.Tensor | None = None
 
 
 def bytes_per_transition(obs_dim: int = OBS_DIM) -> int:
@@ -102,13 +106,16 @@ class ReplayBuffer:
             obs[:n_relabel, PREF] = new_w
             next_obs[:n_relabel, PREF] = new_w
         w = obs[:, PREF]
-        reward = reward_scale * np.einsum("ij,ij->i", w, self.reward[idx])
+        vector = (reward_scale * self.reward[idx]).astype(np.float32)
+        reward = np.einsum("ij,ij->i", w, vector)
         return Batch(
             torch.from_numpy(obs),
             torch.from_numpy(self.action[idx]),
             torch.from_numpy(reward.astype(np.float32)),
             torch.from_numpy(next_obs),
             torch.from_numpy(self.terminated[idx].astype(np.float32)),
+            torch.from_numpy(vector),
+            torch.from_numpy(np.ascontiguousarray(w)),
         )
 
     def save(self, path: Path) -> None:

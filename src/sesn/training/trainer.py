@@ -24,7 +24,7 @@ import json
 import sys
 import time
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -91,7 +91,8 @@ def terminal_bonus(outcome: str, params: dict[str, Any]) -> np.ndarray:
     return bonus
 
 
-ENV_REWARD_KEYS = ("d_c", "d_s", "d_w", "v_min", "v_c", "phi_c", "gamma_g", "comfort")
+ENV_REWARD_KEYS = ("d_c", "d_s", "d_w", "v_min", "v_c", "phi_c", "gamma_g", "comfort",
+                   "progress")
 LEARNER_REWARD_KEYS = ("success_bonus", "collision_penalty", "terminal_on_all_objectives")
 
 
@@ -105,6 +106,30 @@ class _FamilySource:
         limit = self.reach.max_distance if self.reach is not None else float("inf")
         scenario, start, goal, _ = self.family.draw(rng, limit)
         return scenario, start, goal
+
+
+@dataclass
+class _Cadence:
+    """Loop bookkeeping that is not checkpointed: update credit, metric sums, when the last
+    log line, snapshot and checkpoint were written."""
+
+    t_start: float
+    log_step: int
+    log_time: float
+    log_updates: int
+    next_snapshot: int
+    last_checkpoint: float
+    credit: float = 0.0
+    metric_sums: dict[str, float] = field(default_factory=dict)
+    metric_count: int = 0
+
+    @classmethod
+    def start(cls, c: Counters, snapshot_every: int) -> _Cadence:
+        now = time.perf_counter()
+        first_snap = ((c.env_steps // snapshot_every + 1) * snapshot_every
+                      if snapshot_every > 0 else 0)
+        return cls(t_start=now - c.elapsed, log_step=c.env_steps, log_time=now,
+                   log_updates=c.updates, next_snapshot=first_snap, last_checkpoint=now)
 
 
 @dataclass
@@ -122,7 +147,10 @@ class Trainer:
     """``sesn train``: see the module docstring."""
 
     def __init__(self, cfg: TrainConfig, method: str, seed: int, out: Path,
-                 resume: bool = False, progress: bool = True, command: str = "") -> None:
+                 resume: bool = False, progress: bool = True, command: str = "",
+                 run_overrides: dict[str, Any] | None = None) -> None:
+        """``run_overrides`` (e.g. total_env_steps, max_minutes) replace fields of
+        ``cfg.run``, also of the config a resumed run restores from its checkpoint."""
         if method not in METHODS:
             raise ValueError(f"unknown method '{method}'; choose one of {', '.join(METHODS)}")
         self.out = Path(out)
@@ -139,6 +167,10 @@ class Trainer:
                     f"{path}: run was started with --method {saved['method']}, not {method}")
             cfg = config_from_dict(saved["trainer"]["config"], f"{path} config")
             seed = int(saved["trainer"]["seed"])
+        for key, value in (run_overrides or {}).items():
+            if not hasattr(cfg.run, key):
+                raise ValueError(f"unknown run setting {key!r} to override")
+            setattr(cfg.run, key, value)
         self.cfg, self.method, self.seed = cfg, method, seed
         torch.set_num_threads(max(1, cfg.run.torch_threads))
         torch.manual_seed(seed)
@@ -188,7 +220,8 @@ class Trainer:
         if env.layouts:
             from sesn.world.family import WorldFamily
 
-            family = WorldFamily(env.layouts, env.layout_pool, env.own_task_share)
+            family = WorldFamily(env.layouts, env.layout_pool, env.own_task_share,
+                                 kind_weights=env.layout_weights)
             kwargs["world_source"] = _FamilySource(family, self.reach)
             first = family.world(0).scenario
             return make_vector_env(first, env.num_envs, seed, **kwargs)
@@ -323,115 +356,31 @@ class Trainer:
                 or (run.max_minutes > 0 and c.elapsed >= 60.0 * run.max_minutes))
 
     def train(self) -> dict[str, Any]:
-        """Run until a stop criterion holds; returns a summary."""
-        cfg, run, c = self.cfg, self.cfg.run, self.counters
-        n = self.venv.num_envs
-        relabel_sampler = batch_sampler(self.sample_w)
-        for i in range(n):
-            self._next_task(i)
-        obs, _ = self.venv.reset(seed=self.seed + c.resumes)
-        for i in range(n):
-            self._next_task(i)
-        torch.set_num_threads(max(1, run.torch_threads))
-        episodes_file = open(self.out / "episodes.csv", "a", newline="")  # noqa: SIM115
-        ep_writer = csv.writer(episodes_file)
-        if episodes_file.tell() == 0:
-            ep_writer.writerow(["episode", "env_steps", "outcome", "steps", "goal_x", "goal_y",
-                                "stage", "w_s", "w_e", "w_m", "ret_s", "ret_e", "ret_m",
-                                "world"])
-        t_start = time.perf_counter() - c.elapsed
-        last_ckpt = time.perf_counter()
-        snap_every = run.snapshot_every_steps
-        next_snap = (c.env_steps // snap_every + 1) * snap_every if snap_every > 0 else 0
-        last_log_step, last_log_time, last_log_updates = c.env_steps, time.perf_counter(), c.updates
-        credit = 0.0
-        metric_sums: dict[str, float] = {}
-        metric_count = 0
+        """Run until a stop criterion holds; returns a summary.
+
+        Each vector step: act, step the worlds and store the transitions (``_act``,
+        ``_store``), learn at the configured update-to-data ratio (``_learn``), let
+        Algorithm 1 move the goal (``_curriculum_step``), then log, snapshot and checkpoint
+        when due (``_cadence``)."""
+        c = self.counters
+        obs = self._start_episodes()
+        episodes_file, self._episodes_csv = self._open_episodes_csv()
+        cadence = _Cadence.start(c, self.cfg.run.snapshot_every_steps)
         try:
             while not self.done():
-                if c.env_steps < run.random_steps:
-                    action = self.rng.uniform(-1.0, 1.0, size=(n, 2)).astype(np.float32)
-                else:
-                    with torch.no_grad():
-                        action = self.agent.actor(torch.from_numpy(obs)).numpy()
-                    action = action + self.rng.normal(0.0, run.exploration_noise, size=action.shape)
-                    action = np.clip(action, -1.0, 1.0).astype(np.float32)
-                next_obs, rvec, terminated, truncated, info = self.venv.step(action)
-                ended = terminated | truncated
-                real_next = next_obs.copy()
-                rvec = rvec.astype(np.float32, copy=True)
-                if ended.any():
-                    real_next[ended] = info["final_obs"][ended]
-                for i, ep in enumerate(info["episodes"]):
-                    if ep is None:
-                        continue
-                    rvec[i] += terminal_bonus(ep.outcome, self.learner_reward)
-                    self._episode_end(ep, ep_writer)
-                    self._next_task(i)
-                self.buffer.add(obs, action, rvec, real_next, terminated)
-                obs = next_obs
-                c.env_steps += n
-
-                if c.env_steps >= run.learning_starts and len(self.buffer) >= run.batch_size:
-                    credit += n * run.updates_per_step
-                    while credit >= 1.0:
-                        credit -= 1.0
-                        batch = self.buffer.sample(run.batch_size, self.rng, cfg.env.reward_scale,
-                                                   self.relabel, relabel_sampler)
-                        for k, v in self.agent.update(batch).items():
-                            metric_sums[k] = metric_sums.get(k, 0.0) + v
-                        metric_count += 1
-                        c.updates += 1
-
-                if self.curriculum is not None and (self.curriculum.ready
-                                                    or self.curriculum.stalled):
-                    old = self.curriculum.goal
-                    goal = (self.curriculum.next_goal(self._test_goals) if self.curriculum.ready
-                            else self.curriculum.reselect(self._test_goals))
-                    self._set_goal(goal)
-                    self.logger.write(
-                        f"curriculum stage {self.curriculum.stage}: goal ({old[0]:.1f}, "
-                        f"{old[1]:.1f}) -> ({goal[0]:.1f}, {goal[1]:.1f}) "
-                        f"[{self.curriculum.last_selection.get('rule')}] "
-                        f"at {c.env_steps} steps, {c.episodes} episodes")
-
-                now = time.perf_counter()
-                c.elapsed = now - t_start
-                if c.env_steps - last_log_step >= run.log_every_steps:
-                    dt = max(now - last_log_time, 1e-9)
-                    values = {"episodes": float(c.episodes), "updates": float(c.updates),
-                              "wall_time_s": c.elapsed, "sr100": self.success_rate(),
-                              "env_steps_per_s": (c.env_steps - last_log_step) / dt,
-                              "updates_per_s": (c.updates - last_log_updates) / dt,
-                              "stage": float(self.stage)}
-                    if metric_count:
-                        values.update({k: v / metric_count for k, v in metric_sums.items()})
-                    self.logger.scalars(c.env_steps, values)
-                    # an OpenMP library shared with the simulator may have reset it
-                    torch.set_num_threads(max(1, run.torch_threads))
-                    episodes_file.flush()
-                    metric_sums, metric_count = {}, 0
-                    last_log_step, last_log_time, last_log_updates = c.env_steps, now, c.updates
-                self.logger.progress(n, {
-                    "ep": c.episodes,
-                    "sr100": f"{self.success_rate():.2f}",
-                    "stage": self.stage if (self.curriculum or self.reach) else "-",
-                    "upd": c.updates,
-                })
-                if snap_every > 0 and c.env_steps >= next_snap:
-                    self.snapshot()
-                    next_snap += snap_every
-                if now - last_ckpt >= 60.0 * run.checkpoint_minutes:
-                    self.save()
-                    last_ckpt = time.perf_counter()
+                action = self._act(obs)
+                obs = self._store(obs, action, *self.venv.step(action))
+                self._learn(cadence)
+                self._curriculum_step()
+                self._cadence(cadence, episodes_file)
         except KeyboardInterrupt:
-            c.elapsed = time.perf_counter() - t_start
+            c.elapsed = time.perf_counter() - cadence.t_start
             self.save()
             self.logger.close()
             raise
         finally:
             episodes_file.close()
-        c.elapsed = time.perf_counter() - t_start
+        c.elapsed = time.perf_counter() - cadence.t_start
         self.save()
         final = self.save(self.out / "final.pt")
         export_policy(final, self.out / "policy.pt")
@@ -440,6 +389,120 @@ class Trainer:
                 "wall_time_s": c.elapsed, "train_sr100": self.success_rate(),
                 "stage": self.stage if (self.curriculum or self.reach) else None,
                 "checkpoint": str(final)}
+
+    # ------------------------------------------------------------------ the loop's steps
+    def _start_episodes(self) -> np.ndarray:
+        """Queue every world's first two tasks, reset the worlds; the first observations."""
+        n = self.venv.num_envs
+        for i in range(n):
+            self._next_task(i)
+        obs, _ = self.venv.reset(seed=self.seed + self.counters.resumes)
+        for i in range(n):
+            self._next_task(i)
+        torch.set_num_threads(max(1, self.cfg.run.torch_threads))
+        self._relabel_sampler = batch_sampler(self.sample_w)
+        return obs
+
+    def _open_episodes_csv(self) -> tuple[Any, Any]:
+        f = open(self.out / "episodes.csv", "a", newline="")  # noqa: SIM115
+        writer = csv.writer(f)
+        if f.tell() == 0:
+            writer.writerow(["episode", "env_steps", "outcome", "steps", "goal_x", "goal_y",
+                             "stage", "w_s", "w_e", "w_m", "ret_s", "ret_e", "ret_m", "world"])
+        return f, writer
+
+    def _act(self, obs: np.ndarray) -> np.ndarray:
+        """Uniform random actions for the first ``random_steps``, then the actor plus
+        Gaussian exploration noise, clipped to the action box."""
+        run = self.cfg.run
+        shape = (self.venv.num_envs, 2)
+        if self.counters.env_steps < run.random_steps:
+            return self.rng.uniform(-1.0, 1.0, size=shape).astype(np.float32)
+        with torch.no_grad():
+            action = self.agent.actor(torch.from_numpy(obs)).numpy()
+        action = action + self.rng.normal(0.0, run.exploration_noise, size=action.shape)
+        return np.clip(action, -1.0, 1.0).astype(np.float32)
+
+    def _store(self, obs: np.ndarray, action: np.ndarray, next_obs: np.ndarray,
+               rvec: np.ndarray, terminated: np.ndarray, truncated: np.ndarray,
+               info: dict[str, Any]) -> np.ndarray:
+        """Add the step's transitions to the replay buffer (the terminal bonus on the last
+        reward of an episode, its final observation as s'), book finished episodes and queue
+        their worlds' next tasks; returns the observations to act on next."""
+        ended = terminated | truncated
+        real_next = next_obs.copy()
+        rvec = rvec.astype(np.float32, copy=True)
+        if ended.any():
+            real_next[ended] = info["final_obs"][ended]
+        for i, ep in enumerate(info["episodes"]):
+            if ep is None:
+                continue
+            rvec[i] += terminal_bonus(ep.outcome, self.learner_reward)
+            self._episode_end(ep, self._episodes_csv)
+            self._next_task(i)
+        self.buffer.add(obs, action, rvec, real_next, terminated)
+        self.counters.env_steps += self.venv.num_envs
+        return next_obs
+
+    def _learn(self, cadence: _Cadence) -> None:
+        """``updates_per_step`` gradient updates per stored transition (the fraction carried
+        over), once ``learning_starts`` transitions are in."""
+        run, c = self.cfg.run, self.counters
+        if c.env_steps < run.learning_starts or len(self.buffer) < run.batch_size:
+            return
+        cadence.credit += self.venv.num_envs * run.updates_per_step
+        while cadence.credit >= 1.0:
+            cadence.credit -= 1.0
+            batch = self.buffer.sample(run.batch_size, self.rng, self.cfg.env.reward_scale,
+                                       self.relabel, self._relabel_sampler)
+            for k, v in self.agent.update(batch).items():
+                cadence.metric_sums[k] = cadence.metric_sums.get(k, 0.0) + v
+            cadence.metric_count += 1
+            c.updates += 1
+
+    def _curriculum_step(self) -> None:
+        """Algorithm 1: a new goal when the current one is mastered or the run stalled."""
+        cur, c = self.curriculum, self.counters
+        if cur is None or not (cur.ready or cur.stalled):
+            return
+        old = cur.goal
+        goal = cur.next_goal(self._test_goals) if cur.ready else cur.reselect(self._test_goals)
+        self._set_goal(goal)
+        self.logger.write(
+            f"curriculum stage {cur.stage}: goal ({old[0]:.1f}, {old[1]:.1f}) -> "
+            f"({goal[0]:.1f}, {goal[1]:.1f}) [{cur.last_selection.get('rule')}] "
+            f"at {c.env_steps} steps, {c.episodes} episodes")
+
+    def _cadence(self, cadence: _Cadence, episodes_file: Any) -> None:
+        """Scalars every ``log_every_steps``, the progress bar, snapshots and checkpoints."""
+        run, c = self.cfg.run, self.counters
+        now = time.perf_counter()
+        c.elapsed = now - cadence.t_start
+        if c.env_steps - cadence.log_step >= run.log_every_steps:
+            dt = max(now - cadence.log_time, 1e-9)
+            values = {"episodes": float(c.episodes), "updates": float(c.updates),
+                      "wall_time_s": c.elapsed, "sr100": self.success_rate(),
+                      "env_steps_per_s": (c.env_steps - cadence.log_step) / dt,
+                      "updates_per_s": (c.updates - cadence.log_updates) / dt,
+                      "stage": float(self.stage)}
+            if cadence.metric_count:
+                values.update({k: v / cadence.metric_count
+                               for k, v in cadence.metric_sums.items()})
+            self.logger.scalars(c.env_steps, values)
+            # an OpenMP library shared with the simulator may have reset it
+            torch.set_num_threads(max(1, run.torch_threads))
+            episodes_file.flush()
+            cadence.metric_sums, cadence.metric_count = {}, 0
+            cadence.log_step, cadence.log_time, cadence.log_updates = c.env_steps, now, c.updates
+        self.logger.progress(self.venv.num_envs, {
+            "ep": c.episodes, "sr100": f"{self.success_rate():.2f}",
+            "stage": self.stage if (self.curriculum or self.reach) else "-", "upd": c.updates})
+        if run.snapshot_every_steps > 0 and c.env_steps >= cadence.next_snapshot:
+            self.snapshot()
+            cadence.next_snapshot += run.snapshot_every_steps
+        if now - cadence.last_checkpoint >= 60.0 * run.checkpoint_minutes:
+            self.save()
+            cadence.last_checkpoint = time.perf_counter()
 
     def _episode_end(self, ep: Any, writer: Any) -> None:
         c = self.counters
