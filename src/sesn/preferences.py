@@ -11,8 +11,10 @@ from collections.abc import Sequence
 import numpy as np
 
 OBJECTIVES = ("safety", "efficiency", "smoothness")
-SUM_TOLERANCE = 1e-3
-"""Largest |sum(w) - 1| accepted; float32 messages round at about 1e-7."""
+SUM_TOLERANCE = 1e-6
+"""Largest |sum(w) - 1| accepted: three float32 components (a /preference message) round by
+at most ~2e-7 in their sum, so [0.333, 0.333, 0.333] is refused and [1/3, 1/3, 1/3] in float32
+is not."""
 
 PAPER_SAFETY_RANGE = (0.45, 0.55)
 PAPER_EFFICIENCY_RANGE = (0.35, 0.45)

@@ -18,11 +18,13 @@ def test_valid_preferences() -> None:
     np.testing.assert_allclose(validate_preference([0.5, 0.4, 0.1]), [0.5, 0.4, 0.1])
     validate_preference(DEFAULT_PREFERENCE)
     validate_preference(np.array([1.0, 0.0, 0.0], dtype=np.float32))
+    validate_preference(np.full(3, 1.0 / 3.0, dtype=np.float32))  # float32 messages round
 
 
 @pytest.mark.parametrize(("w", "message"), [
     ([0.6, 0.6, -0.2], "smoothness is negative"),
     ([0.5, 0.5, 0.5], "sum to 1"),
+    ([0.333, 0.333, 0.333], r"sum to 1 \(within 1e-06\), they sum to 0.999"),
     ([0.5, 0.5], "needs 3 components"),
     ([float("nan"), 0.5, 0.5], "non-finite"),
     ("abc", "not a vector of numbers"),
