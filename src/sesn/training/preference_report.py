@@ -1,0 +1,316 @@
+"""Preference report: does w change how a policy drives? The targets of the preference issue.
+
+    python -m sesn.training.preference_report POLICY [POLICY ...] --out docs/preference
+        [--labels A,B] [--episodes 100] [--edge-episodes 100] [--grid-episodes 100]
+        [--grid-step 0.1]
+
+For every policy file (a shipped weights file or a run's snapshot):
+
+* **Styles**: the safety-heavy, efficiency-heavy and smoothness-heavy preferences (and the
+  default one) on the difficult map and on the crowded layouts of the ``test`` suite,
+  ``--episodes`` each per map, with every style metric; the targets (``TARGETS``) are checked on
+  both map sets.
+* **Edges**: 5 points along each edge of the simplex on the difficult map; each metric must move
+  monotonically with the weight that should drive it (``DRIVERS``). A plot per edge.
+* **Grid**: every w of the simplex grid (``--grid-step``) on the difficult map: its SR must stay
+  within 5 points of the default w's; the hypervolume and expected utility of the front of mean
+  vector returns, and a Pareto-front picture (pairs of objectives).
+
+Results are cached per policy in OUT/<label>.json (a second call only rewrites the report);
+OUT/README.md has the tables, OUT/img/ the plots.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sesn.preferences import DEFAULT_PREFERENCE
+
+SAFE, FAST, SMOOTH = (0.8, 0.1, 0.1), (0.1, 0.8, 0.1), (0.1, 0.1, 0.8)
+STYLES = {"safety-heavy": SAFE, "efficiency-heavy": FAST, "smoothness-heavy": SMOOTH,
+          "default": tuple(DEFAULT_PREFERENCE)}
+STYLE_METRICS = ("sr", "cr", "at", "ac", "clearance_people", "clearance_obstacles",
+                 "comfort_time", "speed", "jerk")
+TARGETS = (
+    ("clearance_people: safety-heavy >= efficiency-heavy + 0.25 m",
+     lambda r: r["safety-heavy"]["clearance_people"] - r["efficiency-heavy"]["clearance_people"],
+     ">=", 0.25),
+    ("comfort_time: safety-heavy <= 0.7 x efficiency-heavy",
+     lambda r: _ratio(r["safety-heavy"]["comfort_time"], r["efficiency-heavy"]["comfort_time"]),
+     "<=", 0.70),
+    ("CR: safety-heavy <= efficiency-heavy",
+     lambda r: r["safety-heavy"]["cr"] - r["efficiency-heavy"]["cr"], "<=", 0.0),
+    ("AT: efficiency-heavy <= 0.85 x safety-heavy",
+     lambda r: _ratio(r["efficiency-heavy"]["at"], r["safety-heavy"]["at"]), "<=", 0.85),
+    ("AC: smoothness-heavy <= 0.75 x efficiency-heavy",
+     lambda r: _ratio(r["smoothness-heavy"]["ac"], r["efficiency-heavy"]["ac"]), "<=", 0.75),
+    ("jerk: smoothness-heavy <= 0.75 x efficiency-heavy",
+     lambda r: _ratio(r["smoothness-heavy"]["jerk"], r["efficiency-heavy"]["jerk"]), "<=", 0.75),
+)
+"""(name, value of a style table, comparison, bound) of the preference issue's item 3."""
+EDGES = {"safety-efficiency": (0, 1), "efficiency-smoothness": (1, 2),
+         "smoothness-safety": (2, 0)}
+"""Edge name -> (objective at the start, objective at the end): w moves from the first corner
+to the second in 5 points."""
+DRIVERS = {"clearance_people": (0, +1), "comfort_time": (0, -1), "at": (1, -1),
+           "ac": (2, -1), "jerk": (2, -1)}
+"""Metric -> (objective whose weight drives it, sign of the expected change as it grows)."""
+EDGE_POINTS = 5
+SR_BAND = 0.05
+
+
+def _ratio(a: float, b: float) -> float:
+    return a / b if b > 0 else float("nan")
+
+
+def _check(value: float, op: str, bound: float) -> bool:
+    if not np.isfinite(value):
+        return False
+    return value >= bound if op == ">=" else value <= bound
+
+
+def edge_points(edge: str) -> np.ndarray:
+    """(EDGE_POINTS, 3) preferences from one corner of the edge to the other."""
+    a, b = EDGES[edge]
+    out = np.zeros((EDGE_POINTS, 3))
+    t = np.linspace(0.0, 1.0, EDGE_POINTS)
+    out[:, a], out[:, b] = 1.0 - t, t
+    return out
+
+
+def monotone(values: list[float], sign: int) -> bool:
+    """True when every consecutive change has the expected sign (or is zero); NaN fails."""
+    d = np.diff(np.asarray(values, dtype=np.float64))
+    return bool(np.all(np.isfinite(d)) and np.all(sign * d >= 0.0))
+
+
+def edge_checks(edge: str, rows: list[dict[str, Any]]) -> dict[str, bool]:
+    """Metric -> monotone along ``edge`` in the direction its driving weight moves; metrics
+    whose weight stays at 0 along the edge are not checked."""
+    a, b = EDGES[edge]
+    checks = {}
+    for metric, (obj, sign) in DRIVERS.items():
+        if obj not in (a, b):
+            continue
+        direction = sign if obj == b else -sign  # the weight of b grows along the edge
+        checks[metric] = monotone([r[metric] for r in rows], direction)
+    return checks
+
+
+# -- evaluation -------------------------------------------------------------------------------
+def _row(act: Any, scenarios: list[Any], w: tuple[float, ...], episodes: int,
+         seed: int) -> dict[str, Any]:
+    from sesn.evaluation import evaluate
+    from sesn.metrics import aggregate
+
+    eps: list[Any] = []
+    for k, scn in enumerate(scenarios):
+        eps.extend(evaluate(act, scn, episodes, w, num_envs=min(50, episodes),
+                            seed=seed + 7919 * k)[1])
+    m = aggregate(eps)
+    row = {"preference": [float(x) for x in w], "n": int(m["n"]),
+           **{k: float(m[k]) for k in STYLE_METRICS},
+           "vector_return": np.mean([e.vector_return for e in eps], axis=0).tolist()}
+    return row
+
+
+def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes: int,
+                    grid_step: float, seed: int, log: Any = print) -> dict[str, Any]:
+    """Styles, edges and grid of one policy (see the module docstring)."""
+    from sesn.agents import load_policy
+    from sesn.mo_metrics import front_quality, simplex_grid
+    from sesn.world.scenario import load_scenario
+    from sesn.world.suites import load_suite
+
+    policy = load_policy(path)
+    difficult = [load_scenario("difficult")]
+    crowd = [m.scenario for m in load_suite("test") if m.group == "crowd"]
+    out: dict[str, Any] = {"policy": str(path), "episodes": episodes,
+                           "edge_episodes": edge_episodes, "grid_episodes": grid_episodes,
+                           "grid_step": grid_step, "styles": {}, "edges": {}}
+    for maps_name, maps in (("difficult", difficult), ("test crowd", crowd)):
+        table = {}
+        for name, w in STYLES.items():
+            table[name] = _row(policy.act, maps, w, episodes, seed)
+            log(f"{path.name} {maps_name} {name}: SR {table[name]['sr']:.2f} "
+                f"clearance_people {table[name]['clearance_people']:.2f}")
+        out["styles"][maps_name] = table
+    for edge in EDGES:
+        out["edges"][edge] = [_row(policy.act, difficult, tuple(w), edge_episodes, seed)
+                              for w in edge_points(edge)]
+        log(f"{path.name} edge {edge} done")
+    grid = simplex_grid(grid_step)
+    rows = [_row(policy.act, difficult, tuple(w), grid_episodes, seed) for w in grid]
+    default = _row(policy.act, difficult, tuple(DEFAULT_PREFERENCE), grid_episodes, seed)
+    from sesn.evaluation import default_ref_point
+
+    ref = default_ref_point(difficult[0].step_limit)
+    returns = np.array([r["vector_return"] for r in rows])
+    out["grid"] = {"rows": rows, "default": default,
+                   **front_quality(returns, grid, ref)}
+    log(f"{path.name} grid done")
+    return out
+
+
+# -- report -----------------------------------------------------------------------------------
+def checks(result: dict[str, Any]) -> dict[str, Any]:
+    """Every target of the report with its value and whether it holds."""
+    out: dict[str, Any] = {"styles": {}, "edges": {}}
+    for maps_name, table in result["styles"].items():
+        out["styles"][maps_name] = [
+            {"target": name, "value": float(fn(table)), "holds": _check(float(fn(table)), op, b)}
+            for name, fn, op, b in TARGETS]
+    for edge, rows in result["edges"].items():
+        out["edges"][edge] = edge_checks(edge, rows)
+    grid = result["grid"]
+    base = grid["default"]["sr"]
+    worst = max(abs(r["sr"] - base) for r in grid["rows"])
+    out["grid_sr_band"] = {"default_sr": base, "largest_gap": worst,
+                           "holds": bool(worst <= SR_BAND + 1e-9)}
+    return out
+
+
+def _fmt(x: float | None, digits: int = 2) -> str:
+    return "-" if x is None or not np.isfinite(x) else f"{x:.{digits}f}"
+
+
+def render(results: dict[str, dict[str, Any]]) -> str:
+    lines = ["# Preference report: does w change the driving style?", "",
+             "Made by `python -m sesn.training.preference_report` (module docstring: what is "
+             "measured). Styles: safety-heavy [0.8, 0.1, 0.1], efficiency-heavy "
+             "[0.1, 0.8, 0.1], smoothness-heavy [0.1, 0.1, 0.8], default "
+             f"{list(DEFAULT_PREFERENCE)}.", ""]
+    for label, res in results.items():
+        ck = checks(res)
+        lines += [f"## {label}", "", f"Policy `{res['policy']}`; {res['episodes']} episodes per "
+                  f"style and map, {res['edge_episodes']} per edge point, "
+                  f"{res['grid_episodes']} per grid point.", ""]
+        for maps_name, table in res["styles"].items():
+            lines += [f"### Styles on {maps_name}", "",
+                      "| w | " + " | ".join(STYLE_METRICS) + " |",
+                      "|---" * (len(STYLE_METRICS) + 1) + "|"]
+            for name, row in table.items():
+                lines.append(f"| {name} | " + " | ".join(_fmt(row[k]) for k in STYLE_METRICS)
+                             + " |")
+            lines += ["", "| target | value | holds |", "|---|---|---|"]
+            for c in ck["styles"][maps_name]:
+                lines.append(f"| {c['target']} | {_fmt(c['value'])} | "
+                             f"{'yes' if c['holds'] else 'no'} |")
+            lines.append("")
+        lines += ["### Edges of the simplex (difficult map)", ""]
+        for edge, rows in res["edges"].items():
+            keys = ["sr", *DRIVERS]
+            lines += [f"{edge} (plot: img/{_slug(label)}-{edge}.png)", "",
+                      "| w | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|"]
+            for r in rows:
+                w = ", ".join(f"{x:.2f}" for x in r["preference"])
+                lines.append(f"| [{w}] | " + " | ".join(_fmt(r[k]) for k in keys) + " |")
+            mono = ", ".join(f"{k} {'yes' if v else 'no'}" for k, v in ck["edges"][edge].items())
+            lines += ["", f"Monotone with its weight: {mono}.", ""]
+        g, band = res["grid"], ck["grid_sr_band"]
+        lines += ["### Simplex grid (difficult map)", "",
+                  f"{len(g['rows'])} preferences (spacing {res['grid_step']}): SR from "
+                  f"{min(r['sr'] for r in g['rows']):.2f} to "
+                  f"{max(r['sr'] for r in g['rows']):.2f}; default w SR {band['default_sr']:.2f},"
+                  f" largest gap {band['largest_gap']:.2f} (target <= {SR_BAND}: "
+                  f"{'holds' if band['holds'] else 'fails'}). Hypervolume "
+                  f"{g['hypervolume']:.4g}, expected utility {g['expected_utility']:.2f}, "
+                  f"front size {g['cardinality']}. Pareto picture: "
+                  f"img/{_slug(label)}-front.png.", ""]
+    return "\n".join(lines) + "\n"
+
+
+def _slug(label: str) -> str:
+    return "".join(c if c.isalnum() or c in "-_" else "-" for c in label)
+
+
+def draw(results: dict[str, dict[str, Any]], img: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    img.mkdir(parents=True, exist_ok=True)
+    for label, res in results.items():
+        for edge, rows in res["edges"].items():
+            keys = list(DRIVERS)
+            fig, axes = plt.subplots(1, len(keys), figsize=(3.0 * len(keys), 2.8))
+            a, b = EDGES[edge]
+            t = [r["preference"][b] for r in rows]
+            for ax, k in zip(axes, keys, strict=True):
+                ax.plot(t, [r[k] for r in rows], "o-")
+                ax.set_title(k, fontsize=9)
+                ax.set_xlabel(f"w[{'sem'[b]}] (w[{'sem'[a]}] = 1 - it)", fontsize=8)
+            fig.suptitle(f"{label}: edge {edge}, difficult map", fontsize=10)
+            fig.tight_layout()
+            fig.savefig(img / f"{_slug(label)}-{edge}.png", dpi=90)
+            plt.close(fig)
+        g = res["grid"]
+        ret = np.array([r["vector_return"] for r in g["rows"]])
+        names = ("safety", "efficiency", "smoothness")
+        fig, axes = plt.subplots(1, 3, figsize=(10, 3.2))
+        for ax, (i, j) in zip(axes, ((0, 1), (1, 2), (0, 2)), strict=True):
+            sc = ax.scatter(ret[:, i], ret[:, j], c=[r["sr"] for r in g["rows"]], cmap="viridis",
+                            vmin=0, vmax=1, s=18)
+            ax.set_xlabel(f"return {names[i]}")
+            ax.set_ylabel(f"return {names[j]}")
+        fig.colorbar(sc, ax=axes, label="SR")
+        fig.suptitle(f"{label}: mean vector return per grid w (difficult map)", fontsize=10)
+        fig.savefig(img / f"{_slug(label)}-front.png", dpi=90)
+        plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    from sesn.jsonio import strict_json
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("policies", nargs="+", type=Path)
+    ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--labels", default=None, help="comma-separated names, one per policy")
+    ap.add_argument("--episodes", type=int, default=100)
+    ap.add_argument("--edge-episodes", type=int, default=100)
+    ap.add_argument("--grid-episodes", type=int, default=100)
+    ap.add_argument("--grid-step", type=float, default=0.1)
+    ap.add_argument("--seed", type=int, default=4242)
+    args = ap.parse_args(argv)
+    labels = (args.labels.split(",") if args.labels
+              else [p.parent.parent.name + "/" + p.stem if p.parent.name == "snapshots"
+                    else p.stem for p in args.policies])
+    if len(labels) != len(args.policies):
+        print(f"preference_report: {len(labels)} labels for {len(args.policies)} policies",
+              file=sys.stderr)
+        return 2
+    for p in args.policies:
+        if not p.is_file():
+            print(f"preference_report: {p}: no such policy file", file=sys.stderr)
+            return 2
+    args.out.mkdir(parents=True, exist_ok=True)
+    results = {}
+    for label, path in zip(labels, args.policies, strict=True):
+        cache = args.out / f"{_slug(label)}.json"
+        key = {"policy": str(path), "episodes": args.episodes,
+               "edge_episodes": args.edge_episodes, "grid_episodes": args.grid_episodes,
+               "grid_step": args.grid_step}
+        res = json.loads(cache.read_text()) if cache.exists() else None
+        if res is None or any(res.get(k) != v for k, v in key.items()):
+            res = evaluate_policy(path, args.episodes, args.edge_episodes, args.grid_episodes,
+                                  args.grid_step, args.seed)
+            cache.write_text(json.dumps(res, indent=1))  # a cache: NaN kept as NaN
+        results[label] = res
+    draw(results, args.out / "img")
+    (args.out / "README.md").write_text(render(results))
+    (args.out / "results.json").write_text(json.dumps(
+        strict_json({label: {**res, "checks": checks(res)} for label, res in results.items()}),
+        indent=1, allow_nan=False))
+    print(f"wrote {args.out / 'README.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,70 @@
+"""The preference report: its checks on hand-made tables, and one small real run."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from sesn.agents import DEFAULT_WEIGHTS
+from sesn.training import preference_report as pr
+
+
+def test_edge_points_run_from_corner_to_corner() -> None:
+    pts = pr.edge_points("safety-efficiency")
+    np.testing.assert_allclose(pts[0], [1, 0, 0])
+    np.testing.assert_allclose(pts[-1], [0, 1, 0])
+    np.testing.assert_allclose(pts.sum(axis=1), 1.0)
+
+
+def test_monotone_and_edge_checks() -> None:
+    assert pr.monotone([3, 2, 2, 1], -1) and not pr.monotone([3, 2, 2.5, 1], -1)
+    assert not pr.monotone([1, float("nan"), 2], +1)
+    # along safety -> efficiency: w_s falls, so clearance should fall, AT should fall
+    rows = [{"clearance_people": c, "comfort_time": t, "at": a, "ac": 0.1, "jerk": 0.1}
+            for c, t, a in zip([2.0, 1.8, 1.5, 1.2, 1.0], [0.1, 0.2, 0.3, 0.3, 0.5],
+                               [90, 80, 70, 60, 65], strict=True)]
+    got = pr.edge_checks("safety-efficiency", rows)
+    assert got == {"clearance_people": True, "comfort_time": True, "at": False}
+
+
+def _style(**over):
+    base = {"sr": 0.9, "cr": 0.1, "at": 60.0, "ac": 0.2, "clearance_people": 1.0,
+            "clearance_obstacles": 0.5, "comfort_time": 0.2, "speed": 0.8, "jerk": 0.2}
+    return {**base, **over}
+
+
+def test_targets_hold_and_fail_as_the_issue_states() -> None:
+    good = {"safety-heavy": _style(clearance_people=1.4, comfort_time=0.1, cr=0.05, at=80.0),
+            "efficiency-heavy": _style(at=60.0),
+            "smoothness-heavy": _style(ac=0.1, jerk=0.1), "default": _style()}
+    res = {"styles": {"difficult": good}, "edges": {},
+           "grid": {"default": {"sr": 0.9}, "rows": [{"sr": 0.86}, {"sr": 0.93}]}}
+    ck = pr.checks(res)
+    assert all(c["holds"] for c in ck["styles"]["difficult"])
+    assert ck["grid_sr_band"]["holds"]
+    bad = dict(good, **{"safety-heavy": _style(clearance_people=1.1)})
+    res["styles"]["difficult"] = bad
+    res["grid"]["rows"].append({"sr": 0.8})
+    ck = pr.checks(res)
+    assert not ck["styles"]["difficult"][0]["holds"] and not ck["grid_sr_band"]["holds"]
+
+
+def test_one_small_real_report(tmp_path) -> None:
+    out = tmp_path / "pref"
+    code = pr.main([str(DEFAULT_WEIGHTS), "--out", str(out), "--labels", "shipped",
+                    "--episodes", "1", "--edge-episodes", "1", "--grid-episodes", "1",
+                    "--grid-step", "0.5"])
+    assert code == 0
+    text = (out / "README.md").read_text()
+    assert "### Styles on difficult" in text and "### Styles on test crowd" in text
+    results = json.loads((out / "results.json").read_text())["shipped"]
+    assert len(results["grid"]["rows"]) == 6 and len(results["edges"]) == 3
+    assert {"clearance_people", "jerk"} <= set(results["styles"]["difficult"]["default"])
+    assert (out / "img" / "shipped-front.png").stat().st_size > 0
+    assert (out / "img" / "shipped-safety-efficiency.png").stat().st_size > 0
+    cached = (out / "shipped.json").stat().st_mtime
+    assert pr.main([str(DEFAULT_WEIGHTS), "--out", str(out), "--labels", "shipped",
+                    "--episodes", "1", "--edge-episodes", "1", "--grid-episodes", "1",
+                    "--grid-step", "0.5"]) == 0
+    assert (out / "shipped.json").stat().st_mtime == cached  # reused, not re-run
