@@ -230,3 +230,15 @@ def test_bad_config_names_the_key(tmp_path):
     with pytest.raises(ConfigError, match=r"bad.yaml.run.*batch_sise"):
         load_config(bad)
     assert Path(bad).exists()
+
+
+def test_device_choice_names_what_is_missing():
+    from sesn.agents import resolve_device
+
+    assert resolve_device("cpu") == "cpu"
+    assert resolve_device("auto") == ("cuda" if torch.cuda.is_available() else "cpu")
+    with pytest.raises(ValueError, match="must be auto, cpu or cuda"):
+        resolve_device("tpu")
+    if not torch.cuda.is_available():
+        with pytest.raises(ValueError, match="sees no CUDA device"):
+            resolve_device("cuda")

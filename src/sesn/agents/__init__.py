@@ -29,14 +29,31 @@ def uses_preference(method: str) -> bool:
     return method in ("sesn", "sesn-no-acl")
 
 
-def make_agent(method: str, td3: TD3Config, ddpg: TD3Config) -> Agent:
-    """The agent of ``method`` (``ddpg``: the ``ddpg`` settings); the baselines get networks
-    without w."""
+def resolve_device(name: str = "auto") -> str:
+    """The torch device of ``--device``: ``auto`` is the GPU when torch sees one, else the CPU;
+    ValueError for a device this machine does not have."""
+    import torch
+
+    if name == "auto":
+        return "cuda" if torch.cuda.is_available() else "cpu"
+    if name == "cpu":
+        return name
+    if name.startswith("cuda"):
+        if not torch.cuda.is_available():
+            raise ValueError(f"--device {name}: torch {torch.__version__} sees no CUDA device "
+                             f"here; use --device cpu or auto")
+        return name
+    raise ValueError(f"--device must be auto, cpu or cuda[:N], got {name!r}")
+
+
+def make_agent(method: str, td3: TD3Config, ddpg: TD3Config, device: str = "cpu") -> Agent:
+    """The agent of ``method`` (``ddpg``: the ``ddpg`` settings) on ``device``; the baselines
+    get networks without w."""
     if method == "ddpg":
         ddpg.network.use_preference = False
-        return TD3(ddpg)
+        return TD3(ddpg, device)
     td3.network.use_preference = uses_preference(method)
-    return TD3(td3)
+    return TD3(td3, device)
 
 
 __all__ = [
@@ -53,6 +70,7 @@ __all__ = [
     "load_checkpoint",
     "load_policy",
     "make_agent",
+    "resolve_device",
     "save_checkpoint",
     "uses_preference",
 ]

@@ -1,4 +1,5 @@
-"""``sesn bench sim``: simulator throughput on a scenario (default: the difficult map).
+"""``sesn bench sim``: simulator throughput on a scenario (default: the difficult map);
+``sesn bench learner``: the learner's updates per second and its share of the sgemm peak.
 
 Prints env-steps per second for 1, 16 and 64 worlds (people moving, FCL checks on, the
 observation and vector reward computed, auto-reset), LiDAR scans per second (compiled kernel,
@@ -237,7 +238,14 @@ def _memory_of_worlds(scenario: str, n: int) -> tuple[float, float]:
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("target", choices=["sim"], help="what to benchmark")
+    parser.add_argument("target", choices=["sim", "learner"], help="what to benchmark")
+    parser.add_argument("--config", default="factory",
+                        help="learner: the training config whose networks are measured")
+    parser.add_argument("--batches", type=int, nargs="+", default=[256, 1024],
+                        help="learner: mini-batch sizes to measure")
+    parser.add_argument("--seconds", type=float, default=5.0,
+                        help="learner: seconds per measurement")
+    parser.add_argument("--device", default="auto", help="learner: auto, cpu or cuda[:N]")
     parser.add_argument("--scenario", default="difficult", help="scenario name or file")
     parser.add_argument("--steps", type=int, default=1000, help="batch steps per measurement")
     parser.add_argument("--worlds", type=int, nargs="+", default=[1, 16, 64],
@@ -250,7 +258,36 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="episodes of the scripted reference driver per test map (0: skip)")
 
 
+def run_learner(args: argparse.Namespace) -> int:
+    from sesn.agents import resolve_device
+    from sesn.training.benchmark import learner_report
+    from sesn.training.config import load_config
+
+    cfg = load_config(args.config)
+    device = resolve_device(args.device)
+    rep = learner_report(cfg, args.seconds, args.batches, device)
+    net = cfg.td3.network
+    print(f"sesn bench learner: config {args.config} (hidden {list(net.hidden)}, "
+          f"{cfg.td3.critic} critic), device {device}, torch threads {rep['torch_threads']}, "
+          f"load average {rep['load_average']:.2f}")
+    print(f"sgemm peak (1024 x 1024 float32, same threads): {rep['sgemm_gflops']:.1f} GFLOP/s")
+    print(f"config: {rep['config_updates']:,.0f} updates of batch {rep['config_batch']}")
+    print(f"{'batch':>6} {'bf16':>5} {'updates/s':>10} {'samples/s':>10} {'GFLOP/s':>8} "
+          f"{'of peak':>8} {'learner min for the config':>27}")
+    base = rep["rows"][0]["samples_per_s"]
+    for r in rep["rows"]:
+        print(f"{r['batch']:>6} {'yes' if r['bf16'] else 'no':>5} {r['updates_per_s']:>10.1f} "
+              f"{r['samples_per_s']:>10,.0f} {r['gflops']:>8.2f} {r['peak_fraction']:>8.1%} "
+              f"{r['learner_minutes_for_config_samples']:>27.1f}"
+              f"   ({r['samples_per_s'] / base:.2f}x samples/s of the first row)")
+    print("(GFLOP/s from an analytic count of the networks' multiply-adds, backward = 2 x "
+          "forward; the minutes keep the config's sampled transitions, in batches of this size)")
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
+    if args.target == "learner":
+        return run_learner(args)
     import numba
 
     print(f"sesn bench sim: scenario {args.scenario}, {args.steps} batch steps per size, "

@@ -31,6 +31,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-minutes", type=float, default=None,
                         help="override run.max_minutes (wall-clock stop)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--device", default="auto",
+                        help="where the learner runs: auto (the GPU when torch sees one, "
+                             "default), cpu or cuda[:N]")
     parser.add_argument("--backend", choices=["process", "ros"], default="process",
                         help="process: the in-process vectorised worlds (fast); ros: the sim node "
                              "in lockstep with goals from the curriculum node (slow, the paper's "
@@ -66,9 +69,11 @@ def run(args: argparse.Namespace) -> int:
                                        command=command, run_overrides=overrides)
             print(json.dumps(summary, indent=2))
             return 0
+        from sesn.agents import resolve_device
+
         trainer = Trainer(cfg, args.method, args.seed, args.out, resume=args.resume,
                           progress=not args.no_progress, command=command,
-                          run_overrides=overrides)
+                          run_overrides=overrides, device=resolve_device(args.device))
         summary = trainer.train()
     except (ConfigError, CheckpointError, ValueError) as exc:
         print(f"sesn train: {exc}", file=sys.stderr)

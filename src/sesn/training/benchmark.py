@@ -61,6 +61,103 @@ def bench_updates(cfg: TrainConfig, seconds: float) -> float:
     return k / (time.perf_counter() - t0)
 
 
+def sgemm_gflops(threads: int, size: int = 1024, seconds: float = 2.0) -> float:
+    """The machine's float32 matrix-multiply rate (GFLOP/s) on ``threads`` torch threads."""
+    old = torch.get_num_threads()
+    torch.set_num_threads(threads)
+    a, b = torch.randn(size, size), torch.randn(size, size)
+    for _ in range(3):
+        torch.mm(a, b)
+    k, t0 = 0, time.perf_counter()
+    while time.perf_counter() - t0 < seconds:
+        torch.mm(a, b)
+        k += 1
+    dt = time.perf_counter() - t0
+    torch.set_num_threads(old)
+    return 2.0 * size**3 * k / dt / 1e9
+
+
+def trunk_flops(cfg: TrainConfig, critic: bool) -> float:
+    """Multiply-add FLOPs of one forward pass of one actor or critic trunk for one sample."""
+    net = cfg.td3.network
+    beams = 180 // net.scan_pool
+    flops = 2 * 2 * beams * net.scan_features
+    width = 2 * net.scan_features + 4 + (3 if net.use_preference else 0) + (2 if critic else 0)
+    for h in net.hidden:
+        flops += 2 * width * h
+        width = h
+    outputs = (3 if cfg.td3.critic == "vector" else 1) if critic else 2
+    return float(flops + 2 * width * outputs)
+
+
+def update_flops(cfg: TrainConfig, batch: int) -> float:
+    """Estimated FLOPs of one TD3 update (backward = 2 x forward): target actor and critics,
+    critic forward and backward, and the delayed actor step's share."""
+    a, q = trunk_flops(cfg, False), trunk_flops(cfg, True)
+    n = cfg.td3.n_critics
+    per_critic_step = a + n * q + 3 * n * q
+    per_actor_step = 3 * a + 3 * n * q
+    return batch * (per_critic_step + per_actor_step / cfg.td3.actor_update_every)
+
+
+def bench_learner(cfg: TrainConfig, batch: int, seconds: float, device: str = "cpu",
+                  bf16: bool = False) -> float:
+    """Updates per second of the config's agent at mini-batch ``batch`` (optionally under
+    bfloat16 autocast)."""
+    from sesn.agents import make_agent
+    from sesn.training.buffer import Batch, ReplayBuffer
+
+    rng = np.random.default_rng(0)
+    n = 20_000
+    buf = ReplayBuffer(n)
+    buf.add(rng.random((n, 367), dtype=np.float32), rng.uniform(-1, 1, (n, 2)).astype(np.float32),
+            rng.normal(size=(n, 3)).astype(np.float32), rng.random((n, 367), dtype=np.float32),
+            rng.random(n) < 0.01)
+    agent = make_agent("sesn", cfg.td3, cfg.ddpg, device)
+    dev = torch.device(device)
+
+    def one() -> None:
+        b = buf.sample(batch, rng, relabel_fraction=0.0)
+        b = Batch(*(None if t is None else t.to(dev) for t in b))
+        with torch.autocast(dev.type, dtype=torch.bfloat16, enabled=bf16):
+            agent.update(b)
+
+    for _ in range(5):
+        one()
+    k, t0 = 0, time.perf_counter()
+    while time.perf_counter() - t0 < seconds:
+        one()
+        k += 1
+    if dev.type == "cuda":
+        torch.cuda.synchronize()
+    return k / (time.perf_counter() - t0)
+
+
+def learner_report(cfg: TrainConfig, seconds: float, batches: list[int], device: str = "cpu",
+                   ) -> dict[str, object]:
+    """``sesn bench learner``: updates/s and the share of the sgemm peak, per mini-batch and
+    precision, and how long the config's updates take at each setting."""
+    threads = max(1, cfg.run.torch_threads)
+    torch.set_num_threads(threads)
+    peak = sgemm_gflops(threads) if device == "cpu" else float("nan")
+    total_updates = cfg.run.total_env_steps * cfg.run.updates_per_step
+    samples = total_updates * cfg.run.batch_size
+    rows = []
+    for batch in batches:
+        for bf16 in (False, True):
+            ups = bench_learner(cfg, batch, seconds, device, bf16)
+            gflops = update_flops(cfg, batch) * ups / 1e9
+            # the same number of sampled transitions as the config, in batches of this size
+            minutes = samples / batch / ups / 60.0
+            rows.append({"batch": batch, "bf16": bf16, "updates_per_s": ups,
+                         "samples_per_s": ups * batch, "gflops": gflops,
+                         "peak_fraction": gflops / peak if peak == peak else float("nan"),
+                         "learner_minutes_for_config_samples": minutes})
+    return {"device": device, "torch_threads": threads, "sgemm_gflops": peak,
+            "config_updates": total_updates, "config_batch": cfg.run.batch_size,
+            "rows": rows, "load_average": os.getloadavg()[0]}
+
+
 def bench_act(cfg: TrainConfig) -> float:
     from sesn.agents.networks import Actor
     from sesn.agents.policy import Policy

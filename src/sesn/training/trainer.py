@@ -42,7 +42,7 @@ from sesn.preferences import (
     sample_paper_preference,
     sample_simplex_preference,
 )
-from sesn.training.buffer import ReplayBuffer
+from sesn.training.buffer import Batch, ReplayBuffer
 from sesn.training.config import TrainConfig, config_from_dict, config_to_dict
 from sesn.training.logger import RunLogger
 
@@ -148,9 +148,11 @@ class Trainer:
 
     def __init__(self, cfg: TrainConfig, method: str, seed: int, out: Path,
                  resume: bool = False, progress: bool = True, command: str = "",
-                 run_overrides: dict[str, Any] | None = None) -> None:
+                 run_overrides: dict[str, Any] | None = None, device: str = "cpu") -> None:
         """``run_overrides`` (e.g. total_env_steps, max_minutes) replace fields of
-        ``cfg.run``, also of the config a resumed run restores from its checkpoint."""
+        ``cfg.run``, also of the config a resumed run restores from its checkpoint. ``device``
+        is where the learner runs (the worlds and the replay buffer stay on the CPU; on a GPU
+        the run is not bit-repeatable, CUDA's random stream is not checkpointed)."""
         if method not in METHODS:
             raise ValueError(f"unknown method '{method}'; choose one of {', '.join(METHODS)}")
         self.out = Path(out)
@@ -181,7 +183,8 @@ class Trainer:
         self.env_reward = {k: v for k, v in cfg.env.reward_params.items() if k in ENV_REWARD_KEYS}
         self.learner_reward = {k: v for k, v in cfg.env.reward_params.items()
                                if k in LEARNER_REWARD_KEYS}
-        self.agent: Agent = make_agent(method, cfg.td3, cfg.ddpg)
+        self.device = torch.device(device)
+        self.agent: Agent = make_agent(method, cfg.td3, cfg.ddpg, device)
         self.buffer = ReplayBuffer(cfg.run.buffer_capacity)
         self.sample_w = preference_sampler(method, cfg.env.preference_sampling)
         self.relabel = cfg.run.relabel_fraction if uses_preference(method) else 0.0
@@ -283,7 +286,8 @@ class Trainer:
 
         def act(obs: np.ndarray) -> np.ndarray:
             with torch.no_grad():
-                return actor(torch.from_numpy(obs.astype(np.float32))).numpy()
+                x = torch.from_numpy(obs.astype(np.float32)).to(self.device)
+                return actor(x).cpu().numpy()
 
         eps = run_tasks(act, tasks, venv=self.test_env, seed=int(self.rng.integers(1 << 30)))
         return [eps[i * m:(i + 1) * m] for i in range(len(goals))]
@@ -419,7 +423,7 @@ class Trainer:
         if self.counters.env_steps < run.random_steps:
             return self.rng.uniform(-1.0, 1.0, size=shape).astype(np.float32)
         with torch.no_grad():
-            action = self.agent.actor(torch.from_numpy(obs)).numpy()
+            action = self.agent.actor(torch.from_numpy(obs).to(self.device)).cpu().numpy()
         action = action + self.rng.normal(0.0, run.exploration_noise, size=action.shape)
         return np.clip(action, -1.0, 1.0).astype(np.float32)
 
@@ -455,6 +459,9 @@ class Trainer:
             cadence.credit -= 1.0
             batch = self.buffer.sample(run.batch_size, self.rng, self.cfg.env.reward_scale,
                                        self.relabel, self._relabel_sampler)
+            if self.device.type != "cpu":
+                batch = Batch(*(None if t is None else t.to(self.device, non_blocking=True)
+                                for t in batch))
             for k, v in self.agent.update(batch).items():
                 cadence.metric_sums[k] = cadence.metric_sums.get(k, 0.0) + v
             cadence.metric_count += 1

@@ -1,0 +1,24 @@
+"""`sesn bench learner` runs and reports every row (speed itself is never asserted here)."""
+
+from __future__ import annotations
+
+from sesn.cli import main
+from sesn.training.benchmark import trunk_flops, update_flops
+from sesn.training.config import load_config
+
+
+def test_flop_count_grows_with_batch_and_vector_outputs() -> None:
+    cfg = load_config("factory")
+    assert update_flops(cfg, 512) == 2 * update_flops(cfg, 256)
+    scalar = trunk_flops(cfg, critic=True)
+    cfg.td3.critic = "vector"
+    assert trunk_flops(cfg, critic=True) > scalar
+
+
+def test_bench_learner_prints_a_row_per_batch_and_precision(capsys) -> None:
+    assert main(["bench", "learner", "--config", "fast", "--seconds", "0.2",
+                 "--batches", "32", "64", "--device", "cpu"]) == 0
+    out = capsys.readouterr().out
+    assert "sgemm peak" in out
+    rows = [line for line in out.splitlines() if line.strip().startswith(("32 ", "64 "))]
+    assert len(rows) == 4, out
