@@ -17,6 +17,7 @@ import os
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -105,7 +106,7 @@ def bench_learner(cfg: TrainConfig, batch: int, seconds: float, device: str = "c
     """Updates per second of the config's agent at mini-batch ``batch`` (optionally under
     bfloat16 autocast)."""
     from sesn.agents import make_agent
-    from sesn.training.buffer import Batch, ReplayBuffer
+    from sesn.training.buffer import ReplayBuffer
 
     rng = np.random.default_rng(0)
     n = 20_000
@@ -118,7 +119,7 @@ def bench_learner(cfg: TrainConfig, batch: int, seconds: float, device: str = "c
 
     def one() -> None:
         b = buf.sample(batch, rng, relabel_fraction=0.0)
-        b = Batch(*(None if t is None else t.to(dev) for t in b))
+        b = b.to(dev)
         with torch.autocast(dev.type, dtype=torch.bfloat16, enabled=bf16):
             agent.update(b)
 
@@ -134,7 +135,7 @@ def bench_learner(cfg: TrainConfig, batch: int, seconds: float, device: str = "c
 
 
 def learner_report(cfg: TrainConfig, seconds: float, batches: list[int], device: str = "cpu",
-                   ) -> dict[str, object]:
+                   ) -> dict[str, Any]:
     """``sesn bench learner``: updates/s and the share of the sgemm peak, per mini-batch and
     precision, and how long the config's updates take at each setting."""
     threads = max(1, cfg.run.torch_threads)

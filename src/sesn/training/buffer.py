@@ -43,6 +43,14 @@ class Batch(NamedTuple):
     vector_reward: torch.Tensor | None = None
     pref: torch.Tensor | None = None
 
+    def to(self, device: torch.device | str) -> Batch:
+        """The same batch with every tensor on ``device``."""
+        def move(t: torch.Tensor | None) -> torch.Tensor | None:
+            return None if t is None else t.to(device, non_blocking=True)
+        return Batch(self.obs.to(device), self.action.to(device), self.reward.to(device),
+                     self.next_obs.to(device), self.done.to(device), move(self.vector_reward),
+                     move(self.pref))
+
 
 def bytes_per_transition(obs_dim: int = OBS_DIM) -> int:
     """Bytes that one stored transition takes."""

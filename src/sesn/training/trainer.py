@@ -42,7 +42,7 @@ from sesn.preferences import (
     sample_paper_preference,
     sample_simplex_preference,
 )
-from sesn.training.buffer import Batch, ReplayBuffer
+from sesn.training.buffer import ReplayBuffer
 from sesn.training.config import TrainConfig, config_from_dict, config_to_dict
 from sesn.training.logger import RunLogger
 
@@ -460,8 +460,7 @@ class Trainer:
             batch = self.buffer.sample(run.batch_size, self.rng, self.cfg.env.reward_scale,
                                        self.relabel, self._relabel_sampler)
             if self.device.type != "cpu":
-                batch = Batch(*(None if t is None else t.to(self.device, non_blocking=True)
-                                for t in batch))
+                batch = batch.to(self.device)
             for k, v in self.agent.update(batch).items():
                 cadence.metric_sums[k] = cadence.metric_sums.get(k, 0.0) + v
             cadence.metric_count += 1
