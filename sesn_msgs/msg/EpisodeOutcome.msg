@@ -30,3 +30,17 @@ float64[3] vector_return
 string scenario
 # Seed of the episode's random draws; -1 when the episode was not seeded.
 int64 seed
+# Driving style over the episode (sesn.metrics.STYLE_KEYS); NaN where not measured. Bags
+# recorded before these fields existed read back with NaN.
+# Smallest distance between the robot footprint and any person [m]; NaN when no person.
+float64 clearance_people
+# Smallest distance between the robot footprint and a static obstacle or wall [m].
+float64 clearance_obstacles
+# Fraction of steps with a person within the comfort distance d_s.
+float64 comfort_time
+# Mean linear speed [m/s].
+float64 speed
+# Fraction of steps driven above the limit of the speed zone the robot was in.
+float64 zone_violations
+# Mean |dv| [m/s] + |dphi| [rad/s] of the command per step.
+float64 jerk

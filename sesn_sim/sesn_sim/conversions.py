@@ -14,7 +14,7 @@ from sensor_msgs.msg import LaserScan
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from sesn.metrics import EpisodeMetrics
+from sesn.metrics import STYLE_KEYS, EpisodeMetrics
 from sesn.outcome import Outcome
 from sesn.world.lidar import BEAM_STEP, LIDAR_RANGE, N_BEAMS
 from sesn.world.robot import DT
@@ -119,6 +119,8 @@ def outcome_msg(m: EpisodeMetrics, episode: int, stamp: Time) -> EpisodeOutcome:
     msg.vector_return = [float(x) for x in m.vector_return]
     msg.scenario = m.scenario
     msg.seed = -1 if m.seed is None else int(m.seed)
+    for key in STYLE_KEYS:
+        setattr(msg, key, float(getattr(m, key)))
     return msg
 
 

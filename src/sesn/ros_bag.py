@@ -23,6 +23,7 @@ arrival order. This module never imports rclpy.
 
 from __future__ import annotations
 
+import math
 import os
 import sys
 import time
@@ -33,7 +34,7 @@ from typing import Any
 
 import numpy as np
 
-from sesn.metrics import EpisodeMetrics, aggregate
+from sesn.metrics import STYLE_KEYS, EpisodeMetrics, aggregate
 from sesn.outcome import Outcome
 
 CUSTOM_TYPES = ("sesn_msgs/msg/Preference", "sesn_msgs/msg/EpisodeOutcome")
@@ -71,6 +72,32 @@ def typestore():
         path = dirs[0] / f"{name.rsplit('/', 1)[1]}.msg"
         types.update(get_types_from_msg(path.read_text(), name))
     store.register(types)
+    return store
+
+
+def bag_typestore(connections: Sequence[Any]):
+    """The typestore to decode a bag with: Jazzy's types, and our sesn_msgs types as the bag
+    itself defines them (its embedded message definitions), so bags recorded with an older
+    sesn_msgs still read; ours where the bag embeds none."""
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+    embedded: dict[str, Any] = {}
+    for conn in connections:
+        msgdef = getattr(conn, "msgdef", None)
+        data = getattr(msgdef, "data", "") if msgdef is not None else ""
+        if conn.msgtype in CUSTOM_TYPES and data:
+            try:
+                types = get_types_from_msg(data, conn.msgtype)
+            except Exception:  # noqa: BLE001  (a damaged definition: fall back to ours)
+                continue
+            embedded.update({k: v for k, v in types.items() if k in CUSTOM_TYPES})
+    if not embedded:
+        return typestore()
+    store = get_typestore(Stores.ROS2_JAZZY)
+    ours = typestore()
+    missing = {name: ours.fielddefs[name] for name in CUSTOM_TYPES
+               if name not in embedded and name in ours.fielddefs}
+    store.register({**missing, **embedded})
     return store
 
 
@@ -229,9 +256,9 @@ def read_messages(path: str | Path, topics: Sequence[str] | None = None
 
     path = Path(path)
     require_metadata(path)
-    store = typestore()
     try:
         with Reader(path) as reader:
+            store = bag_typestore(reader.connections)
             conns = [c for c in reader.connections if topics is None or c.topic in topics]
             for conn, t, raw in reader.messages(connections=conns):
                 yield conn.topic, t, store.deserialize_cdr(raw, conn.msgtype)
@@ -285,7 +312,9 @@ def outcome_metrics(msg: Any) -> EpisodeMetrics:
         vector_return=np.asarray(msg.vector_return, dtype=np.float64).copy(),
         goal=(float(msg.goal.x), float(msg.goal.y)),
         preference=np.array([pref.safety, pref.efficiency, pref.smoothness], dtype=np.float64),
-        scenario=str(msg.scenario), seed=None if int(msg.seed) < 0 else int(msg.seed))
+        scenario=str(msg.scenario), seed=None if int(msg.seed) < 0 else int(msg.seed),
+        # bags recorded before the style fields existed carry none of them
+        **{key: float(getattr(msg, key, math.nan)) for key in STYLE_KEYS})
 
 
 def _stamp_ns(header: Any) -> int:
@@ -367,7 +396,8 @@ def bag_result(path: str | Path) -> dict[str, Any]:
     episodes = episodes_from_bag(path)
     metrics = metrics_from_bag(path)
     prefs = sorted({tuple(round(float(x), 4) for x in e.preference) for e in episodes})
-    keys = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std")
+    keys = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std",
+            *STYLE_KEYS, *(f"{k}_std" for k in STYLE_KEYS))
     return {
         "checkpoint": None, "map": ",".join(metrics["scenarios"]), "episodes": len(episodes),
         "seed": None, "preference": list(prefs[0]) if len(prefs) == 1 else None,
