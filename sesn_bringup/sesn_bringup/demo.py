@@ -1,10 +1,12 @@
 """``sesn demo``: the README's main command (``make demo``).
 
-Brings the stack up as separate processes (sim in lockstep on the difficult map, the shipped
-policy, a recorder), drives a sequence of goals from the start corner, first with an
-efficiency-leaning preference and then, from the middle of the run on, a safety-leaning one
-(published on /preference while the nodes run), records everything to a rosbag2 bag, stops the
-stack cleanly and evaluates the bag. Writes into OUT (default out/demo):
+Brings the stack up as separate processes (sim in lockstep on the difficult map, with its
+walking people; the shipped policy; a recorder), drives a sequence of goals from the start
+corner with an efficiency-leaning preference, then the same goals from the same start with the
+same people (the same episode seeds) under a safety-leaning one (published on /preference while
+the nodes run), records everything to a rosbag2 bag, stops the stack cleanly and evaluates the
+bag: the two preferences' rows hold the driving-style figures (clearance to people and
+obstacles, comfort time, speed, jerk) next to SR and AT. Writes into OUT (default out/demo):
 
     bag/               the rosbag2 bag (MCAP, metadata.yaml, sesn_msgs types embedded)
     metrics.json       sesn.metrics.aggregate of the bag's episodes (the keys of
@@ -31,7 +33,8 @@ import numpy as np
 
 EFFICIENCY_LEANING = (0.2, 0.7, 0.1)
 SAFETY_LEANING = (0.7, 0.2, 0.1)
-METRIC_KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std")
+METRIC_KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std",
+               "clearance_people", "clearance_obstacles", "comfort_time", "speed", "jerk")
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
@@ -101,7 +104,8 @@ def plot_trajectories(scenario: Any, episodes: list[Any], out: Path) -> None:
 
 def table(rows: list[tuple[str, np.ndarray, dict[str, float]]]) -> str:
     lines = ["| episodes | preference | n | SR | CR | TR | AT s (std) | AP m (std) "
-             "| AC rad/m (std) |", "|---|---|---|---|---|---|---|---|---|"]
+             "| AC rad/m (std) | clearance people m | clearance obstacles m | comfort time "
+             "| speed m/s | jerk |", "|---" * 14 + "|"]
 
     def cell(m: dict[str, float], key: str, digits: int) -> str:
         v, s = m[key], m[f"{key}_std"]
@@ -113,7 +117,9 @@ def table(rows: list[tuple[str, np.ndarray, dict[str, float]]]) -> str:
         ws = "[" + ", ".join(f"{x:.2f}" for x in w) + "]" if w.size else "all"
         lines.append(f"| {name} | {ws} | {int(m['n'])} | {100 * m['sr']:.0f}% | "
                      f"{100 * m['cr']:.0f}% | {100 * m['tr']:.0f}% | {f('at', 2)} | "
-                     f"{f('ap', 2)} | {f('ac', 2)} |")
+                     f"{f('ap', 2)} | {f('ac', 2)} | {f('clearance_people', 2)} | "
+                     f"{f('clearance_obstacles', 2)} | {f('comfort_time', 2)} | "
+                     f"{f('speed', 2)} | {f('jerk', 3)} |")
     return "\n".join(lines)
 
 
@@ -176,7 +182,9 @@ def run(args: argparse.Namespace) -> int:
                 driver.spin_until(lambda: False, 0.3)  # let it reach the policy and the sim
                 current = w
             left = args.budget - (time.monotonic() - t0)
-            outcome = driver.drive(goal, max(left, 1.0), seed=args.seed + k).outcome
+            # the same seed for the same goal under both preferences: the same people
+            seed = args.seed + k % len(goals)
+            outcome = driver.drive(goal, max(left, 1.0), seed=seed).outcome
             if outcome is None:
                 failures.append(f"episode {k + 1} (goal {goal}) did not finish in time")
                 give_up = True

@@ -171,6 +171,12 @@ def test_demo_writes_bag_metrics_and_picture(tmp_path):
     assert metrics["node_exit_codes"] == {"policy": 0, "sim": 0, "recorder": 0}
     assert [p["preference"] for p in metrics["by_preference"]] == [[0.2, 0.7, 0.1],
                                                                   [0.7, 0.2, 0.1]]
+    # the style figures come from the bag's /episode messages (the empty room has no people)
+    for row in metrics["by_preference"]:
+        assert row["speed"] > 0.0 and row["clearance_obstacles"] > 0.0
+        assert row["clearance_people"] is None  # no person: not measured, not 0
+    episodes = metrics["per_episode"]
+    assert episodes[0]["seed"] == episodes[1]["seed"]  # the same goal, the same world draw
     assert (out / "trajectories.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert metrics_from_bag(out / "bag")["n"] == 2
     assert "metrics from the bag" in proc.stdout
@@ -181,7 +187,7 @@ def test_demo_writes_bag_metrics_and_picture(tmp_path):
         capture_output=True, text=True, timeout=60)
     assert evaluated.returncode == 0, evaluated.stderr[-2000:]
     from_bag = json.loads(evaluated.stdout)
-    for key in ("sr", "cr", "tr", "at", "ap", "ac", "n"):
+    for key in ("sr", "cr", "tr", "at", "ap", "ac", "n", "speed", "jerk"):
         assert from_bag[key] == pytest.approx(metrics[key], nan_ok=True), key
     table = subprocess.run(
         [sys.executable, "-m", "sesn.cli", "evaluate", "--bag", str(out / "bag")],
