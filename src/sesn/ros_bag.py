@@ -305,16 +305,17 @@ def outcome_metrics(msg: Any) -> EpisodeMetrics:
     """EpisodeMetrics of an EpisodeOutcome message (rclpy's or rosbags'); ValueError for an
     unknown status."""
     pref = msg.preference
-    return EpisodeMetrics(
+    m = EpisodeMetrics(
         outcome=Outcome.from_status(msg.status).value,
         steps=int(msg.steps), time=float(msg.time), path_length=float(msg.path_length),
         avg_curvature=float(msg.average_curvature),
         vector_return=np.asarray(msg.vector_return, dtype=np.float64).copy(),
         goal=(float(msg.goal.x), float(msg.goal.y)),
         preference=np.array([pref.safety, pref.efficiency, pref.smoothness], dtype=np.float64),
-        scenario=str(msg.scenario), seed=None if int(msg.seed) < 0 else int(msg.seed),
-        # bags recorded before the style fields existed carry none of them
-        **{key: float(getattr(msg, key, math.nan)) for key in STYLE_KEYS})
+        scenario=str(msg.scenario), seed=None if int(msg.seed) < 0 else int(msg.seed))
+    for key in STYLE_KEYS:  # bags recorded before the style fields existed carry none
+        setattr(m, key, float(getattr(msg, key, math.nan)))
+    return m
 
 
 def _stamp_ns(header: Any) -> int:

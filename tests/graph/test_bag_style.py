@@ -7,11 +7,11 @@ from pathlib import Path
 
 import numpy as np
 from rclpy.serialization import serialize_message
-from sesn_msgs.msg import EpisodeOutcome
+from sesn_sim.conversions import outcome_msg
 
 from sesn.metrics import STYLE_KEYS, EpisodeMetrics
 from sesn.ros_bag import BagWriter, bag_result, episodes_from_bag, msg_definition_dirs
-from sesn_sim.conversions import outcome_msg
+from sesn_msgs.msg import EpisodeOutcome
 
 STYLE = {"clearance_people": 1.25, "clearance_obstacles": 0.5, "comfort_time": 0.125,
          "speed": 0.75, "zone_violations": 0.0, "jerk": 0.0625}
