@@ -240,7 +240,8 @@ def draw(results: dict[str, dict[str, Any]], img: Path) -> None:
     for label, res in results.items():
         for edge, rows in res["edges"].items():
             keys = list(DRIVERS)
-            fig, axes = plt.subplots(1, len(keys), figsize=(3.0 * len(keys), 2.8))
+            fig, axes = plt.subplots(1, len(keys), figsize=(3.0 * len(keys), 3.0),
+                                     constrained_layout=True)
             a, b = EDGES[edge]
             t = [r["preference"][b] for r in rows]
             for ax, k in zip(axes, keys, strict=True):
@@ -248,13 +249,12 @@ def draw(results: dict[str, dict[str, Any]], img: Path) -> None:
                 ax.set_title(k, fontsize=9)
                 ax.set_xlabel(f"w[{'sem'[b]}] (w[{'sem'[a]}] = 1 - it)", fontsize=8)
             fig.suptitle(f"{label}: edge {edge}, difficult map", fontsize=10)
-            fig.tight_layout()
-            fig.savefig(img / f"{_slug(label)}-{edge}.png", dpi=90)
+            fig.savefig(img / f"{_slug(label)}-{edge}.png", dpi=80)
             plt.close(fig)
         g = res["grid"]
         ret = np.array([r["vector_return"] for r in g["rows"]])
         names = ("safety", "efficiency", "smoothness")
-        fig, axes = plt.subplots(1, 3, figsize=(10, 3.2))
+        fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), constrained_layout=True)
         for ax, (i, j) in zip(axes, ((0, 1), (1, 2), (0, 2)), strict=True):
             sc = ax.scatter(ret[:, i], ret[:, j], c=[r["sr"] for r in g["rows"]], cmap="viridis",
                             vmin=0, vmax=1, s=18)
@@ -262,7 +262,7 @@ def draw(results: dict[str, dict[str, Any]], img: Path) -> None:
             ax.set_ylabel(f"return {names[j]}")
         fig.colorbar(sc, ax=axes, label="SR")
         fig.suptitle(f"{label}: mean vector return per grid w (difficult map)", fontsize=10)
-        fig.savefig(img / f"{_slug(label)}-front.png", dpi=90)
+        fig.savefig(img / f"{_slug(label)}-front.png", dpi=80)
         plt.close(fig)
 
 
