@@ -219,6 +219,9 @@ def test_shipped_configs_load():
     assert fast.env.scenario == "training"
     factory = load_config("factory")
     assert "shelving" in factory.env.layouts and factory.env.reward_params["comfort"] == "people"
+    geodesic = load_config("factory-geodesic")
+    assert geodesic.env.reward_params["progress"] == "geodesic"
+    assert geodesic.env.layout_weights["doorways"] == 2.0
 
 
 def test_bad_config_names_the_key(tmp_path):
