@@ -11,7 +11,6 @@ is ``sesn.observation``'s (layout, normalisation, bounds), whose names this modu
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, Protocol
@@ -167,15 +166,16 @@ class _NavBatch:
     def retarget(self, idx: np.ndarray) -> None:
         """After the goals of worlds idx changed: their distance to the goal as r_g measures it
         (and, for geodesic progress, the path-length field to the new goal)."""
+        ia = np.asarray(idx, dtype=np.int64)
         pose = self.world.pose
-        for w in np.asarray(idx, dtype=np.int64):
-            x, y = pose[w, 0], pose[w, 1]
-            if self._geodesic:
-                field = reachability_of(self.scenario).goal_distance(tuple(self.goal[w]))
-                self._goal_fields[w] = field
-                self.dist[w] = field(x, y)
-            else:
-                self.dist[w] = math.hypot(self.goal[w, 0] - x, self.goal[w, 1] - y)
+        if not self._geodesic:
+            self.dist[ia] = np.hypot(self.goal[ia, 0] - pose[ia, 0], self.goal[ia, 1] - pose[ia, 1])
+            return
+        reach = reachability_of(self.scenario)
+        for w in ia:
+            field = reach.goal_distance(tuple(self.goal[w]))
+            self._goal_fields[w] = field
+            self.dist[w] = field(pose[w, 0], pose[w, 1])
 
     def _progress_distances(self) -> np.ndarray:
         if self._geodesic:

@@ -94,10 +94,10 @@ def bag_typestore(connections: Sequence[Any]):
     if not embedded:
         return typestore()
     store = get_typestore(Stores.ROS2_JAZZY)
-    ours = typestore()
-    missing = {name: ours.fielddefs[name] for name in CUSTOM_TYPES
-               if name not in embedded and name in ours.fielddefs}
-    store.register({**missing, **embedded})
+    if any(name not in embedded for name in CUSTOM_TYPES):  # the bag embeds only some of them
+        ours = typestore().fielddefs
+        embedded = {**{name: ours[name] for name in CUSTOM_TYPES}, **embedded}
+    store.register(embedded)
     return store
 
 

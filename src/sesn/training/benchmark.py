@@ -42,24 +42,8 @@ def bench_env(cfg: TrainConfig, seconds: float) -> float:
 
 
 def bench_updates(cfg: TrainConfig, seconds: float) -> float:
-    from sesn.agents import make_agent
-    from sesn.training.buffer import ReplayBuffer
-
-    rng = np.random.default_rng(0)
-    buf = ReplayBuffer(20_000)
-    n = 20_000
-    buf.add(rng.random((n, 367), dtype=np.float32), rng.uniform(-1, 1, (n, 2)).astype(np.float32),
-            rng.normal(size=(n, 3)).astype(np.float32), rng.random((n, 367), dtype=np.float32),
-            rng.random(n) < 0.01)
-    agent = make_agent("sesn", cfg.td3, cfg.ddpg)
-    bs = cfg.run.batch_size
-    for _ in range(10):
-        agent.update(buf.sample(bs, rng))
-    k, t0 = 0, time.perf_counter()
-    while time.perf_counter() - t0 < seconds:
-        agent.update(buf.sample(bs, rng, relabel_fraction=0.0))
-        k += 1
-    return k / (time.perf_counter() - t0)
+    """Updates per second at the config's own mini-batch size."""
+    return bench_learner(cfg, cfg.run.batch_size, seconds)
 
 
 def sgemm_gflops(threads: int, size: int = 1024, seconds: float = 2.0) -> float:
