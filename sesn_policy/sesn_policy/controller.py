@@ -1,9 +1,9 @@
 """The policy node's logic without ROS: inputs in SI units in, a (v, phi) command out.
 
 ``Controller`` assembles the observation of ``sesn.env`` (``sesn.observation``: scan, scan
-difference, goal in the robot frame, last applied command, preference) from what arrives on
-/scan, /odom, /goal_pose and /preference, and asks a ``sesn.agents.Policy`` for the action.
-Every setter validates its input first and raises ``ValueError`` (``PreferenceError`` for w,
+difference, goal in the robot frame, last applied command, preference, pose history) from what
+arrives on /scan, /odom, /goal_pose and /preference, and asks a ``sesn.agents.Policy`` for the
+action. Every setter validates its input first and raises ``ValueError`` (``PreferenceError`` for w,
 ``GoalError`` for goals) without touching the state, so a rejected message never corrupts it.
 Goals are checked by the one shared validator, ``sesn.goals.check_goal``, against the map when
 the controller has one.
@@ -12,6 +12,7 @@ the controller has one.
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
@@ -20,7 +21,7 @@ import numpy as np
 
 from sesn import env as sesn_env
 from sesn.goals import check_goal, goal_in_map
-from sesn.observation import LIDAR_RANGE, N_BEAMS, V_MAX, make_observation
+from sesn.observation import HISTORY_LAGS, LIDAR_RANGE, N_BEAMS, V_MAX, make_observation
 from sesn.preferences import DEFAULT_PREFERENCE, validate_preference
 
 if TYPE_CHECKING:
@@ -64,12 +65,23 @@ def check_pose(pose: Pose2D) -> Pose2D:
     return pose
 
 
+def past_positions(positions: Sequence[tuple[float, float]]) -> np.ndarray | None:
+    """(len(HISTORY_LAGS), 2) positions HISTORY_LAGS steps before the last of ``positions``
+    (one per step of this episode, the start first); before a lag has passed, the start."""
+    if not positions:
+        return None
+    last = len(positions) - 1
+    return np.array([positions[max(last - lag, 0)] for lag in HISTORY_LAGS], dtype=np.float64)
+
+
 def build_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None, pose: Pose2D,
-                      goal: tuple[float, float], w: np.ndarray) -> np.ndarray:
+                      goal: tuple[float, float], w: np.ndarray,
+                      positions: Sequence[tuple[float, float]] = ()) -> np.ndarray:
     """The OBS_DIM float32 observation of sesn.env from SI inputs (``make_observation`` of
-    ``sesn.observation``, which holds the layout)."""
+    ``sesn.observation``, which holds the layout); ``positions`` are the robot's positions at
+    every step of this episode up to and including ``pose`` (empty: the first step)."""
     return make_observation(ranges, prev_ranges, pose.x, pose.y, pose.yaw, pose.v, pose.phi,
-                            goal, w)
+                            goal, w, past_xy=past_positions(positions))
 
 
 class Controller:
@@ -85,6 +97,8 @@ class Controller:
         self.goal: tuple[float, float] | None = None
         self.prev_ranges: np.ndarray | None = None
         self.last_pose: Pose2D | None = None
+        self.positions: deque[tuple[float, float]] = deque(maxlen=max(HISTORY_LAGS) + 1)
+        """The robot's position at each step of this episode (HISTORY), the latest last."""
 
     def set_preference(self, w: Sequence[float]) -> bool:
         """Validate and set w; True when it differs from the one in force."""
@@ -105,8 +119,10 @@ class Controller:
         return changed
 
     def new_episode(self) -> None:
-        """Forget the previous scan: the next scan difference is zero (as after env.reset)."""
+        """Forget the previous scan and the pose history: the next scan difference and
+        HISTORY are zero (as after env.reset)."""
         self.prev_ranges = None
+        self.positions.clear()
 
     def command(self, ranges: Sequence[float] | np.ndarray, pose: Pose2D) -> tuple[float, float]:
         """(v, phi) for this step; (0, 0) without a goal or a policy. Raises on bad input."""
@@ -115,13 +131,14 @@ class Controller:
         if self.last_pose is not None and math.dist(
             (pose.x, pose.y), (self.last_pose.x, self.last_pose.y)
         ) > TELEPORT_DISTANCE:
-            self.prev_ranges = None
+            self.new_episode()
         prev = self.prev_ranges
         self.prev_ranges = r
         self.last_pose = pose
+        self.positions.append((pose.x, pose.y))
         if self.goal is None or self.policy is None:
             return 0.0, 0.0
-        obs = build_observation(r, prev, pose, self.goal, self.preference)
+        obs = build_observation(r, prev, pose, self.goal, self.preference, self.positions)
         action = np.asarray(self.policy.act(obs), dtype=np.float64).reshape(-1)
         v, phi = sesn_env.action_to_command(np.clip(action, -1.0, 1.0))
         return float(v), float(phi)

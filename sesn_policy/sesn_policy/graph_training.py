@@ -75,6 +75,8 @@ class GraphVectorEnv:
         self.ranges = np.zeros(0)
         self.prev_ranges: np.ndarray | None = None
         self.pose = Pose2D(0.0, 0.0, 0.0, 0.0, 0.0)
+        self.positions: list[tuple[float, float]] = []
+        """This episode's position at every step (the observation's HISTORY)."""
         self.goal = (0.0, 0.0)
         self.w = np.zeros(3)
         self.last_outcome: EpisodeOutcome | None = None
@@ -116,8 +118,9 @@ class GraphVectorEnv:
                           prev_pose.phi, prev_dist, self._dist(self.pose),
                           self.scenario.speed_limit_at(self.pose.x, self.pose.y, V_MAX),
                           self.params).astype(np.float32)[None]
+        self.positions.append((self.pose.x, self.pose.y))
         obs = build_observation(ranges, self.ranges if not ended else self.prev_ranges,
-                                self.pose, self.goal, self.w)
+                                self.pose, self.goal, self.w, self.positions)
         info: dict[str, Any] = {"final_obs": np.zeros((1, obs.size), np.float32),
                                 "episodes": [None], "outcomes": ["running"]}
         term = np.zeros(1, dtype=bool)
@@ -187,7 +190,8 @@ class GraphVectorEnv:
         self.stamp = self._pair_after(self.stamp)  # type: ignore[assignment]
         self.ranges, self.pose = self.scans[self.stamp], self.odoms[self.stamp]
         self.prev_ranges = None
-        return build_observation(self.ranges, None, self.pose, self.goal, self.w)
+        self.positions = [(self.pose.x, self.pose.y)]
+        return build_observation(self.ranges, None, self.pose, self.goal, self.w, self.positions)
 
 
 class GraphTrainer(Trainer):

@@ -5,7 +5,7 @@ observations, the vector reward, outcomes and per-episode metrics.
 
 The action, reward and episode-end spec is the docstring of ``FactoryNavEnv``; the observation
 is ``sesn.observation``'s (layout, normalisation, bounds), whose names this module re-exports
-(``OBS_DIM``, ``SCAN``, ``SCAN_DIFF``, ``GOAL``, ``VEL``, ``GOAL_VEL``, ``PREF``,
+(``OBS_DIM``, ``SCAN``, ``SCAN_DIFF``, ``GOAL``, ``VEL``, ``GOAL_VEL``, ``PREF``, ``HISTORY``,
 ``GOAL_DIST_SCALE``, ``observation_space``).
 """
 
@@ -23,11 +23,14 @@ from sesn.observation import (  # noqa: F401  (the layout is re-exported from se
     GOAL,
     GOAL_DIST_SCALE,
     GOAL_VEL,
+    HISTORY,
+    HISTORY_LAGS,
     OBS_DIM,
     PREF,
     SCAN,
     SCAN_DIFF,
     VEL,
+    history_features,
     observation_space,
 )
 from sesn.preferences import sample_paper_preference, validate_preference
@@ -120,6 +123,7 @@ class _NavBatch:
         self._all = np.arange(n)
         self._status = np.zeros(n, dtype=np.int8)
         self._obs_buf = np.zeros((n, OBS_DIM), dtype=np.float32)
+        self._lags = np.asarray(HISTORY_LAGS, dtype=np.int64)
 
     def check_goal(self, goal: tuple[float, float] | np.ndarray) -> np.ndarray:
         g = np.asarray(goal, dtype=np.float64).reshape(-1)
@@ -228,6 +232,7 @@ class _NavBatch:
                   self.path, self.turn, self.vret, self.traj, self._rp, self.goal_radius,
                   self.scenario.step_limit, self.max_range, GOAL_DIST_SCALE, V_MAX, PHI_MAX,
                   obs, r, status, self._comfort, self._progress_distances())
+        obs[:, HISTORY] = self._history()
         self._measure_style(prev_cmd)
         terminated = (status == SUCCESS) | (status == COLLISION)
         truncated = status == TIMEOUT
@@ -236,6 +241,14 @@ class _NavBatch:
             for i in np.flatnonzero(status):
                 outcomes[i] = STATUS_NAMES[status[i]]
         return obs, r, terminated, truncated, outcomes
+
+    def _history(self) -> np.ndarray:
+        """HISTORY of every world from its trajectory (traj[w, k] is the pose after k steps;
+        before a lag has passed, the start)."""
+        back = np.maximum(self.steps[:, None] - self._lags, 0)
+        past = self.traj[self._all[:, None], np.minimum(back, self.traj.shape[1] - 1)]
+        pose = self.world.pose
+        return history_features(past, pose[:, 0], pose[:, 1], pose[:, 2])
 
     def _measure_style(self, prev_cmd: np.ndarray) -> None:
         """Accumulate the style figures of this step (gaps measured before post_step)."""
@@ -279,7 +292,7 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
     ``reset(seed=, options=)`` options: "scenario" (switches the map, kept for later resets),
     "goal" (x, y), "start" (x, y, yaw), "preference" w (these three: that episode only).
 
-    Observation (float32, OBS_DIM = 367): the layout, normalisation and bounds are the module
+    Observation (float32, OBS_DIM = 373): the layout, normalisation and bounds are the module
     docstring of ``sesn.observation`` (SCAN, SCAN_DIFF, GOAL, VEL, PREF); scans are normalised
     by ``WorldOptions.lidar_range``.
 

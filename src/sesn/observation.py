@@ -6,7 +6,7 @@ networks (``sesn.agents.networks``), the replay buffer's preference relabelling,
 expert, and the ROS policy node and graph trainer (``sesn_policy.controller.build_observation``,
 which calls ``make_observation``). ROS-free and torch-free.
 
-Observation (float32, ``OBS_DIM`` = 2 N_BEAMS + 7 = 367):
+Observation (float32, ``OBS_DIM`` = 2 N_BEAMS + 13 = 373):
 
 =========  =========  ==================================================================
 slice      range      meaning
@@ -18,7 +18,15 @@ GOAL       [0,1]x     [min(d, GOAL_DIST_SCALE) / GOAL_DIST_SCALE, angle / pi], g
 VEL        [0,1]x     [v / V_MAX, phi / PHI_MAX] of the last applied command
            [-1,1]
 PREF       [0, 1]     w = [safety, efficiency, smoothness]
+HISTORY    [-1, 1]    where the robot was HISTORY_LAGS = (20, 60, 180) steps (2, 6, 18 s)
+                      ago, in the robot frame: (forward, left) / (lag DT V_MAX) per lag
+                      (zeros at the start; before a lag has passed, the episode's start)
 =========  =========  ==================================================================
+
+HISTORY is the robot's only memory (odometry the node has anyway): it tells a dead end or a
+loop it has just driven from a new corridor. It was appended after PREF so that every older
+offset kept its place: networks built without ``use_history`` read observations of
+``LEGACY_OBS_DIM`` = 367 (policies trained before it existed) and ignore the block.
 
 ``GOAL_VEL`` is GOAL and VEL together (the networks read them as one block). The offsets are
 plain ints (``SCAN_DIFF_START``, ``GOAL_DIST_INDEX``, ...) so that compiled code can use them:
@@ -34,7 +42,7 @@ import gymnasium as gym
 import numpy as np
 
 from sesn.world.lidar import LIDAR_RANGE, N_BEAMS
-from sesn.world.robot import PHI_MAX, V_MAX
+from sesn.world.robot import DT, PHI_MAX, V_MAX
 
 __all__ = [
     "GOAL",
@@ -43,6 +51,10 @@ __all__ = [
     "GOAL_DIST_SCALE",
     "GOAL_START",
     "GOAL_VEL",
+    "HISTORY",
+    "HISTORY_LAGS",
+    "HISTORY_START",
+    "LEGACY_OBS_DIM",
     "LIDAR_RANGE",
     "N_BEAMS",
     "OBS_DIM",
@@ -58,6 +70,7 @@ __all__ = [
     "VEL_START",
     "V_INDEX",
     "V_MAX",
+    "history_features",
     "make_observation",
     "observation_space",
 ]
@@ -83,15 +96,22 @@ PHI_INDEX = VEL_START + 1
 """Index of phi / PHI_MAX."""
 PREF_START = VEL_START + 2
 """First index of PREF."""
-OBS_DIM = PREF_START + 3
-"""Length of the observation vector (367)."""
+HISTORY_LAGS = (20, 60, 180)
+"""Steps back of each HISTORY entry (at DT = 0.1 s: 2, 6 and 18 s)."""
+HISTORY_START = PREF_START + 3
+"""First index of HISTORY."""
+LEGACY_OBS_DIM = HISTORY_START
+"""Observation length before HISTORY existed (367): what older policy files read."""
+OBS_DIM = HISTORY_START + 2 * len(HISTORY_LAGS)
+"""Length of the observation vector (373)."""
 
 SCAN = slice(SCAN_START, SCAN_DIFF_START)
 SCAN_DIFF = slice(SCAN_DIFF_START, GOAL_START)
 GOAL = slice(GOAL_START, VEL_START)
 VEL = slice(VEL_START, PREF_START)
 GOAL_VEL = slice(GOAL_START, PREF_START)
-PREF = slice(PREF_START, OBS_DIM)
+PREF = slice(PREF_START, HISTORY_START)
+HISTORY = slice(HISTORY_START, OBS_DIM)
 
 
 def observation_space() -> gym.spaces.Box:
@@ -101,14 +121,33 @@ def observation_space() -> gym.spaces.Box:
     low[SCAN_DIFF] = -1.0
     low[GOAL_ANGLE_INDEX] = -1.0
     low[PHI_INDEX] = -1.0
+    low[HISTORY] = -1.0
     return gym.spaces.Box(low, high, dtype=np.float32)
+
+
+def history_features(past_xy: np.ndarray, x: np.ndarray | float, y: np.ndarray | float,
+                     yaw: np.ndarray | float) -> np.ndarray:
+    """HISTORY (..., 2 len(HISTORY_LAGS)) from the positions ``past_xy`` (..., len(LAGS), 2)
+    the robot had HISTORY_LAGS steps ago (map frame) and its pose now."""
+    p = np.asarray(past_xy, dtype=np.float64)
+    if p.ndim < 2 or p.shape[-2:] != (len(HISTORY_LAGS), 2):
+        raise ValueError(f"past positions must have shape (..., {len(HISTORY_LAGS)}, 2), "
+                         f"got {p.shape}")
+    x, y, yaw = (np.asarray(a, dtype=np.float64)[..., None] for a in (x, y, yaw))
+    dx, dy = p[..., 0] - x, p[..., 1] - y
+    c, s = np.cos(yaw), np.sin(yaw)
+    scale = 1.0 / (np.asarray(HISTORY_LAGS, dtype=np.float64) * DT * V_MAX)
+    fwd = np.clip((c * dx + s * dy) * scale, -1.0, 1.0)
+    left = np.clip((c * dy - s * dx) * scale, -1.0, 1.0)
+    return np.stack([fwd, left], axis=-1).reshape(*fwd.shape[:-1], 2 * len(HISTORY_LAGS))
 
 
 def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
                      x: np.ndarray | float, y: np.ndarray | float, yaw: np.ndarray | float,
                      v: np.ndarray | float, phi: np.ndarray | float,
                      goal: np.ndarray | tuple[float, float], w: np.ndarray,
-                     max_range: float = LIDAR_RANGE) -> np.ndarray:
+                     max_range: float = LIDAR_RANGE,
+                     past_xy: np.ndarray | None = None) -> np.ndarray:
     """Observation(s) from SI inputs; the numpy twin of ``stepper.observe_row``.
 
     Args: ``ranges`` (..., N_BEAMS) metres (already capped at ``max_range``; callers validate
@@ -116,7 +155,8 @@ def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
     step), the robot's pose ``x, y`` (m), ``yaw`` (rad) and last applied command ``v`` (m/s),
     ``phi`` (rad/s), ``goal`` (..., 2) in the map frame, the preference ``w`` (..., 3), and
     ``max_range`` the LiDAR range the scan is normalised by (the env's
-    ``WorldOptions.lidar_range``).
+    ``WorldOptions.lidar_range``), and ``past_xy`` (..., len(HISTORY_LAGS), 2) the positions
+    HISTORY_LAGS steps ago (None: the first step, HISTORY zero).
 
     Vectorised: the leading dimensions of every input broadcast together, so one row
     (ranges (N_BEAMS,), scalars) gives (OBS_DIM,) and a batch of B gives (B, OBS_DIM).
@@ -137,7 +177,8 @@ def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
     x, y, yaw, v, phi = (np.asarray(a, dtype=np.float64) for a in (x, y, yaw, v, phi))
     batch = np.broadcast_shapes(r.shape[:-1], g.shape[:-1], pw.shape[:-1], x.shape, y.shape,
                                 yaw.shape, v.shape, phi.shape,
-                                () if prev is None else prev.shape[:-1])
+                                () if prev is None else prev.shape[:-1],
+                                () if past_xy is None else np.shape(past_xy)[:-2])
     obs = np.zeros((*batch, OBS_DIM), dtype=np.float32)
     inv = 1.0 / max_range
     obs[..., SCAN] = r * inv
@@ -151,4 +192,6 @@ def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
     obs[..., V_INDEX] = v / V_MAX
     obs[..., PHI_INDEX] = phi / PHI_MAX
     obs[..., PREF] = pw
+    if past_xy is not None:
+        obs[..., HISTORY] = history_features(past_xy, x, y, yaw)
     return obs

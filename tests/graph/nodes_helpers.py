@@ -29,6 +29,7 @@ def untrained_checkpoint(path: Path) -> Path:
     import torch
 
     from sesn.agents import TD3, TD3Config, save_checkpoint
+    from sesn.observation import OBS_DIM
 
     if path.is_file():
         return path
@@ -36,7 +37,7 @@ def untrained_checkpoint(path: Path) -> Path:
     cfg = TD3Config()
     agent = TD3(cfg)
     save_checkpoint(path, {
-        "method": "sesn", "obs_dim": 367, "agent_config": asdict(cfg),
+        "method": "sesn", "obs_dim": OBS_DIM, "agent_config": asdict(cfg),
         "normalisation": {"diff_scale": cfg.network.diff_scale, "reward_scale": 1.0},
         "agent": {"actor": agent.actor.state_dict()}, "git_commit": "test",
     })

@@ -154,3 +154,25 @@ def test_validation_maps_are_not_the_test_maps():
     test = load_scenario("difficult")
     assert len(val.obstacles) == len(test.obstacles) == 20
     assert {(o.x, o.y) for o in val.obstacles}.isdisjoint({(o.x, o.y) for o in test.obstacles})
+
+
+def test_policies_without_history_keep_loading_and_ignore_it(tmp_path):
+    """Files written before HISTORY existed (obs_dim 367) load; a history network needs 373."""
+    from sesn.observation import HISTORY, LEGACY_OBS_DIM
+
+    torch.manual_seed(1)
+    agent = TD3(TD3Config(network=NET))
+    _save(tmp_path / "old.pt", agent, obs_dim=LEGACY_OBS_DIM)
+    old = load_policy(tmp_path / "old.pt")
+    obs = np.random.default_rng(0).random((4, OBS_DIM), dtype=np.float32)
+    moved = obs.copy()
+    moved[:, HISTORY] = -obs[:, HISTORY]
+    np.testing.assert_array_equal(old.act(obs), old.act(moved))
+    mem = TD3(TD3Config(network=NetworkConfig(hidden=(32, 32), scan_features=8, scan_pool=4,
+                                              use_history=True)))
+    _save(tmp_path / "mem.pt", mem)
+    policy = load_policy(tmp_path / "mem.pt")
+    assert not np.array_equal(policy.act(obs), policy.act(moved))
+    _save(tmp_path / "mem_old.pt", mem, obs_dim=LEGACY_OBS_DIM)
+    with pytest.raises(CheckpointError, match="mem_old.pt.*length 367"):
+        load_policy(tmp_path / "mem_old.pt")

@@ -18,6 +18,7 @@ import torch
 from sesn.agents import load_policy
 from sesn.agents.checkpoint import load_checkpoint
 from sesn.evaluation import evaluate
+from sesn.observation import OBS_DIM
 from sesn.training.config import TrainConfig, config_from_dict
 from sesn.training.trainer import Trainer
 
@@ -50,7 +51,7 @@ def test_each_method_runs_a_few_hundred_steps(tmp_path, method):
     assert data["method"] == method
     assert data["agent_config"]["network"]["use_preference"] == (method.startswith("sesn"))
     policy = load_policy(tmp_path / "policy.pt")
-    assert policy.act(np.zeros(367, np.float32)).shape == (2,)
+    assert policy.act(np.zeros(OBS_DIM, np.float32)).shape == (2,)
     rows = (tmp_path / "progress.csv").read_text().splitlines()
     assert rows[0].startswith("env_steps,") and len(rows) >= 4
     assert list((tmp_path / "tb").iterdir())  # TensorBoard event file written
@@ -222,6 +223,25 @@ def test_shipped_configs_load():
     geodesic = load_config("factory-geodesic")
     assert geodesic.env.reward_params["progress"] == "geodesic"
     assert geodesic.env.layout_weights["doorways"] == 2.0
+    memory = load_config("factory-memory")
+    assert memory.td3.network.use_history and not factory.td3.network.use_history
+    assert memory.env.reward_params == geodesic.env.reward_params
+
+
+def test_task_share_gives_every_objective_part_of_r_e(tmp_path):
+    from sesn.training.trainer import share_task
+
+    r = np.array([[-3.0, 2.0, -2.0], [0.0, -1.0, 0.0]], np.float32)
+    out = share_task(r.copy(), 0.5)
+    np.testing.assert_allclose(out, [[-2.0, 2.0, -1.0], [-0.5, -1.0, -0.5]])
+    w = np.array([0.8, 0.1, 0.1])  # w . r' = (w_e + share (w_s + w_m)) r_e + w_s r_s + w_m r_m
+    np.testing.assert_allclose(out @ w, (0.1 + 0.5 * 0.9) * r[:, 1] + 0.8 * r[:, 0]
+                               + 0.1 * r[:, 2], rtol=1e-6)
+    np.testing.assert_array_equal(share_task(r.copy(), 0.0), r)
+    cfg = tiny_config()
+    cfg.env.reward_params["task_share"] = 1.5
+    with pytest.raises(ValueError, match=r"task_share must be a number in \[0, 1\], got 1.5"):
+        Trainer(cfg, "sesn", 0, tmp_path, progress=False)
 
 
 def test_bad_config_names_the_key(tmp_path):

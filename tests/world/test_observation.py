@@ -6,24 +6,28 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
-from sesn_policy.controller import Pose2D, build_observation, check_ranges
+from sesn_policy.controller import Controller, Pose2D, build_observation, check_ranges
 
 from sesn import env as sesn_env
 from sesn import observation as ob
 from sesn.agents import networks
 from sesn.env import FactoryNavEnv, VectorFactoryNav
+from sesn.world.robot import DT
 from sesn.world.sim import WorldOptions
 
 
 def _node_observation(env: FactoryNavEnv, prev_ranges: np.ndarray | None,
-                      goal: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """What the policy node builds from the env's true state (as /scan and /odom carry it)."""
+                      goal: np.ndarray, w: np.ndarray,
+                      positions: list[tuple[float, float]]) -> tuple[np.ndarray, np.ndarray]:
+    """What the policy node builds from the env's true state (as /scan and /odom carry it);
+    ``positions`` (this episode's so far) gets the current one appended."""
     world = env.world
     ranges = check_ranges(world.scans[0])
     x, y, yaw = (float(c) for c in world.pose[0])
     v, phi = (float(c) for c in world.cmd[0])
+    positions.append((x, y))
     obs = build_observation(ranges, prev_ranges, Pose2D(x=x, y=y, yaw=yaw, v=v, phi=phi),
-                            (float(goal[0]), float(goal[1])), w)
+                            (float(goal[0]), float(goal[1])), w, positions)
     return obs, ranges
 
 
@@ -41,19 +45,21 @@ def test_policy_node_observation_equals_the_env_observation() -> None:
         obs, info = env.reset(seed=episode, options=options)
         goal = np.asarray(options["goal"] if options else env.scenario.goal)
         w = info["preference"]
-        node, prev = _node_observation(env, None, goal, w)
+        positions: list[tuple[float, float]] = []
+        node, prev = _node_observation(env, None, goal, w, positions)
         np.testing.assert_allclose(node, obs, rtol=0, atol=1e-6)
         assert space.contains(obs) and space.contains(node)
-        for _ in range(25):
+        for _ in range(200):  # past the longest HISTORY lag (180 steps)
             obs, _, term, trunc, _ = env.step(env.action_space.sample())
-            node, prev = _node_observation(env, prev, goal, w)
+            node, prev = _node_observation(env, prev, goal, w, positions)
             assert node.dtype == np.float32 and node.shape == (ob.OBS_DIM,)
             np.testing.assert_allclose(node, obs, rtol=0, atol=1e-6)
             assert space.contains(obs), "an env observation is outside observation_space()"
             steps += 1
+            moved = np.abs(obs[ob.HISTORY]).max() > 0.0
             if term or trunc:
                 break
-    assert steps >= 30
+    assert steps >= 200 and moved
 
 
 def test_make_observation_batches_like_rows_and_validates_shapes() -> None:
@@ -92,11 +98,15 @@ def test_vector_env_rows_and_another_lidar_range_follow_the_contract() -> None:
     obs, _ = venv.reset(seed=1)
     rng = np.random.default_rng(1)
     prev = None
-    for _ in range(5):
+    track: list[np.ndarray] = []
+    for _ in range(25):
         world = venv.world
+        track.append(world.pose[:, :2].copy())
+        past = np.stack([track[max(len(track) - 1 - lag, 0)] for lag in ob.HISTORY_LAGS], 1)
         expect = ob.make_observation(world.scans, prev, world.pose[:, 0], world.pose[:, 1],
                                      world.pose[:, 2], world.cmd[:, 0], world.cmd[:, 1],
-                                     goals, venv.preferences, max_range=opts.lidar_range)
+                                     goals, venv.preferences, max_range=opts.lidar_range,
+                                     past_xy=past)
         np.testing.assert_allclose(obs, expect, rtol=0, atol=1e-6)
         assert all(ob.observation_space().contains(o) for o in obs)
         prev = world.scans.copy()
@@ -105,13 +115,13 @@ def test_vector_env_rows_and_another_lidar_range_follow_the_contract() -> None:
 
 
 def test_env_and_networks_take_the_layout_from_the_contract() -> None:
-    for name in ("OBS_DIM", "SCAN", "SCAN_DIFF", "GOAL", "VEL", "GOAL_VEL", "PREF",
+    for name in ("OBS_DIM", "SCAN", "SCAN_DIFF", "GOAL", "VEL", "GOAL_VEL", "PREF", "HISTORY",
                  "GOAL_DIST_SCALE", "observation_space"):
         assert getattr(sesn_env, name) is getattr(ob, name), name
-    for name in ("OBS_DIM", "N_BEAMS", "SCAN", "SCAN_DIFF", "GOAL_VEL", "PREF"):
+    for name in ("OBS_DIM", "N_BEAMS", "SCAN", "SCAN_DIFF", "GOAL_VEL", "PREF", "HISTORY"):
         assert getattr(networks, name) is getattr(ob, name), name
-    assert ob.OBS_DIM == 367 and ob.N_BEAMS == 180
-    parts = [ob.SCAN, ob.SCAN_DIFF, ob.GOAL, ob.VEL, ob.PREF]  # contiguous, in order, no gaps
+    assert ob.OBS_DIM == 373 and ob.LEGACY_OBS_DIM == 367 and ob.N_BEAMS == 180
+    parts = [ob.SCAN, ob.SCAN_DIFF, ob.GOAL, ob.VEL, ob.PREF, ob.HISTORY]  # contiguous, in order
     assert parts[0].start == 0 and parts[-1].stop == ob.OBS_DIM
     assert all(a.stop == b.start for a, b in zip(parts, parts[1:], strict=False))
     assert slice(ob.GOAL.start, ob.VEL.stop) == ob.GOAL_VEL
@@ -121,3 +131,56 @@ def test_env_and_networks_take_the_layout_from_the_contract() -> None:
     with torch.no_grad():
         a = actor(torch.zeros(4, ob.OBS_DIM))
     assert a.shape == (4, networks.ACTION_DIM)
+
+
+def test_history_is_where_the_robot_was_in_its_own_frame() -> None:
+    lags = np.asarray(ob.HISTORY_LAGS, dtype=np.float64)
+    reach = lags * DT * ob.V_MAX
+    # heading +y at (0, 0); it was half the reachable distance behind, then to its right
+    past = np.stack([np.zeros_like(lags), -0.5 * reach], 1)
+    f = ob.history_features(past, 0.0, 0.0, np.pi / 2)
+    np.testing.assert_allclose(f.reshape(-1, 2), np.tile([-0.5, 0.0], (len(lags), 1)), atol=1e-12)
+    past = np.stack([0.25 * reach, np.zeros_like(lags)], 1)
+    f = ob.history_features(past, 0.0, 0.0, np.pi / 2)
+    np.testing.assert_allclose(f.reshape(-1, 2), np.tile([0.0, -0.25], (len(lags), 1)), atol=1e-12)
+    far = ob.history_features(np.full((len(lags), 2), 1e3), 0.0, 0.0, 0.0)
+    assert far.max() == 1.0  # clipped into the observation bounds
+    with pytest.raises(ValueError, match="past positions"):
+        ob.history_features(np.zeros((2, 2)), 0.0, 0.0, 0.0)
+    # None is the first step of an episode: no movement yet
+    row = ob.make_observation(np.full(ob.N_BEAMS, 1.0), None, 1.0, 2.0, 0.3, 0.0, 0.0,
+                              (5.0, 5.0), np.array([0.5, 0.4, 0.1]))
+    np.testing.assert_array_equal(row[ob.HISTORY], 0.0)
+
+
+class _Recorder:
+    """Stands in for the policy: keeps what the controller built, drives straight."""
+
+    def __init__(self) -> None:
+        self.seen: list[np.ndarray] = []
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        self.seen.append(obs.copy())
+        return np.array([0.0, 0.3])
+
+
+def test_the_controller_keeps_the_pose_history_of_the_env() -> None:
+    """Controller.command, step after step, builds the env's HISTORY; a jump (a new episode)
+    forgets it."""
+    env = FactoryNavEnv("empty")  # nothing to hit: 190 slow steps stay one episode
+    rec = _Recorder()
+    obs, info = env.reset(seed=4)
+    ctl = Controller(rec, info["preference"])
+    ctl.set_goal(env.scenario.goal)
+    rng = np.random.default_rng(4)
+    for _ in range(190):
+        world = env.world
+        pose = Pose2D(*(float(c) for c in world.pose[0]), *(float(c) for c in world.cmd[0]))
+        ctl.command(world.scans[0], pose)
+        np.testing.assert_allclose(rec.seen[-1], obs, rtol=0, atol=1e-6)
+        obs, _, term, trunc, _ = env.step(rng.uniform([-1.0, -1.0], [-0.4, 1.0]))
+        assert not (term or trunc)
+    assert np.abs(rec.seen[-1][ob.HISTORY]).min() > 0.0
+    x, y, yaw = (float(c) for c in env.world.pose[0])
+    ctl.command(env.world.scans[0], Pose2D(x + 5.0, y, yaw, 0.0, 0.0))
+    np.testing.assert_array_equal(rec.seen[-1][ob.HISTORY], 0.0)

@@ -1,16 +1,18 @@
 """Actor and critic networks for SESN and the baselines.
 
-Both read the flat observation of ``sesn.env`` (OBS_DIM = 367, layout, slices and bounds in
+Both read the flat observation of ``sesn.env`` (OBS_DIM = 373, layout, slices and bounds in
 ``sesn.observation``):
 
     scan o_t (180) --min-pool--> static branch  (Linear + ReLU) --+
     scan diff z_t (180) -------> dynamic branch (Linear + ReLU) --+--> MLP --> head
-    goal (2), velocity (2), [preference w (3)], [action (2), critic only] --+
+    goal (2), velocity (2), [preference w (3)], [history (6)], [action (2), critic only] --+
 
 The dynamic branch sees the difference of the *pooled* scans, min_pool(o_t) - min_pool(o_{t-1}),
 so pooling keeps z_t's meaning. Networks built with ``use_preference=False`` (the DDPG and TD3
-baselines) drop w from their input. Every layer is an ``EnsembleLinear`` so the twin critics run
-as one batched matrix product; the actor is an ensemble of one.
+baselines) drop w from their input; without ``use_history`` (the paper's networks and every
+policy trained before HISTORY existed) they ignore the pose history. Every layer is an
+``EnsembleLinear`` so the twin critics run as one batched matrix product; the actor is an
+ensemble of one.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from torch.nn import functional as F
 
 from sesn.observation import (  # noqa: F401  (OBS_DIM: re-exported for the agents)
     GOAL_VEL,
+    HISTORY,
     N_BEAMS,
     OBS_DIM,
     PREF,
@@ -48,6 +51,9 @@ class NetworkConfig:
     """Fixed normalisation of z_t: multiplied by this, then clipped to [-1, 1]."""
     use_preference: bool = True
     """Feed w to the networks (SESN); False for the single-objective baselines."""
+    use_history: bool = False
+    """Feed HISTORY (where the robot was 2, 6 and 18 s ago) to the networks (not in the
+    paper: a memory for dead ends and loops)."""
 
 
 class EnsembleLinear(nn.Module):
@@ -76,7 +82,8 @@ class Trunk(nn.Module):
         beams = N_BEAMS // cfg.scan_pool
         self.static = EnsembleLinear(n, beams, cfg.scan_features)
         self.dynamic = EnsembleLinear(n, beams, cfg.scan_features)
-        width = 2 * cfg.scan_features + 4 + (3 if cfg.use_preference else 0) + extra_inputs
+        width = (2 * cfg.scan_features + 4 + (3 if cfg.use_preference else 0)
+                 + (HISTORY.stop - HISTORY.start if cfg.use_history else 0) + extra_inputs)
         layers = []
         for h in cfg.hidden:
             layers.append(EnsembleLinear(n, width, h))
@@ -102,6 +109,8 @@ class Trunk(nn.Module):
         parts = [obs[:, GOAL_VEL]]
         if self.cfg.use_preference:
             parts.append(obs[:, PREF])
+        if self.cfg.use_history:
+            parts.append(obs[:, HISTORY])
         if extra is not None:
             parts.append(extra)
         flat = torch.cat(parts, dim=1).expand(n, -1, -1)

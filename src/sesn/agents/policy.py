@@ -2,7 +2,7 @@
 
     >>> from sesn.agents import DEFAULT_WEIGHTS, load_policy
     >>> policy = load_policy(DEFAULT_WEIGHTS)
-    >>> action = policy.act(obs)          # obs (367,) or (N, 367) float -> (2,) or (N, 2)
+    >>> action = policy.act(obs)          # obs (373,) or (N, 373) float -> (2,) or (N, 2)
 
 The action is in [-1, 1]^2; ``sesn.env.action_to_command`` maps it to (v, phi). ``act`` is
 deterministic (no exploration noise). Networks that were trained without w (the baselines)
@@ -24,7 +24,7 @@ from sesn.agents.checkpoint import (
     load_module_state,
 )
 from sesn.agents.networks import Actor, NetworkConfig
-from sesn.observation import OBS_DIM
+from sesn.observation import LEGACY_OBS_DIM, OBS_DIM
 from sesn.training.dataclass_io import ConfigError, from_dict
 
 
@@ -61,13 +61,16 @@ def load_policy(path: str | Path, expect_method: str | None = None) -> Policy:
     """Load the actor of a training checkpoint or of an exported policy file."""
     path = Path(path)
     data = load_checkpoint(path)
-    if int(data["obs_dim"]) != OBS_DIM:
+    cfg = network_config_from(path, data)
+    # files written before HISTORY existed read the first LEGACY_OBS_DIM entries only
+    readable = (OBS_DIM,) if cfg.use_history else (OBS_DIM, LEGACY_OBS_DIM)
+    if int(data["obs_dim"]) not in readable:
         raise CheckpointError(
             f"{path}: networks read observations of length {data['obs_dim']}, expected {OBS_DIM}"
         )
     if expect_method is not None and data["method"] != expect_method:
         raise CheckpointError(f"{path}: method '{data['method']}', expected '{expect_method}'")
-    actor = Actor(network_config_from(path, data))
+    actor = Actor(cfg)
     state = data["agent"].get("actor") if isinstance(data["agent"], dict) else None
     if state is None:
         raise CheckpointError(f"{path}: checkpoint holds no actor weights")

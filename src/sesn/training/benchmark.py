@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 import torch
 
+from sesn.observation import OBS_DIM
 from sesn.training.config import TrainConfig
 
 
@@ -95,9 +96,10 @@ def bench_learner(cfg: TrainConfig, batch: int, seconds: float, device: str = "c
     rng = np.random.default_rng(0)
     n = 20_000
     buf = ReplayBuffer(n)
-    buf.add(rng.random((n, 367), dtype=np.float32), rng.uniform(-1, 1, (n, 2)).astype(np.float32),
-            rng.normal(size=(n, 3)).astype(np.float32), rng.random((n, 367), dtype=np.float32),
-            rng.random(n) < 0.01)
+    buf.add(rng.random((n, OBS_DIM), dtype=np.float32),
+            rng.uniform(-1, 1, (n, 2)).astype(np.float32),
+            rng.normal(size=(n, 3)).astype(np.float32),
+            rng.random((n, OBS_DIM), dtype=np.float32), rng.random(n) < 0.01)
     agent = make_agent("sesn", cfg.td3, cfg.ddpg, device)
     dev = torch.device(device)
 
@@ -148,7 +150,7 @@ def bench_act(cfg: TrainConfig) -> float:
     from sesn.agents.policy import Policy
 
     policy = Policy(Actor(cfg.td3.network), "sesn")
-    obs = np.random.default_rng(0).random(367, dtype=np.float32)
+    obs = np.random.default_rng(0).random(OBS_DIM, dtype=np.float32)
     for _ in range(100):
         policy.act(obs)
     n = 2000

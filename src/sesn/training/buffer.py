@@ -8,8 +8,8 @@ fresh draw w' and scalarises with w' instead. This is sound because the world's 
 vector reward do not depend on w. SESN's fast config uses it (see docs/learning.md); paper.yaml
 sets relabel_fraction 0, i.e. no relabelling.
 
-Memory: float32 s and s' (2 x 367 x 4 B), action (2 x 4 B), vector reward (3 x 4 B) and a bool
-flag (1 B): 2957 bytes per transition, 4.44 GB (4.13 GiB) for Table 1's 1.5M transitions.
+Memory: float32 s and s' (2 x 373 x 4 B), action (2 x 4 B), vector reward (3 x 4 B) and a bool
+flag (1 B): 3005 bytes per transition, 4.51 GB (4.20 GiB) for Table 1's 1.5M transitions.
 numpy allocates lazily, so an unfilled buffer costs only what it holds.
 """
 

@@ -72,6 +72,25 @@ def _summary(run: Path) -> dict[str, Any]:
     return {}
 
 
+def validation_result(weights: Path, episodes: int) -> dict[str, Any]:
+    """The validation suite's rows for one policy file, cached beside it (keyed by its bytes),
+    so snapshots can be scored while the run still trains and selection reuses the scores."""
+    import hashlib
+
+    from sesn.jsonio import strict_json
+
+    cache = weights.with_name(f"{weights.stem}.validation-{episodes}.json")
+    digest = hashlib.sha256(weights.read_bytes()).hexdigest()
+    if cache.exists():
+        saved = json.loads(cache.read_text())
+        if saved.get("sha256") == digest:
+            return dict(saved["result"])
+    res = _suite(weights, "validation", episodes, seed=2024)
+    cache.write_text(json.dumps(strict_json({"sha256": digest, "result": res}),
+                                allow_nan=False))
+    return res
+
+
 def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
                  log: Any = print) -> dict[str, Any]:
     """Selection and test results of one run (cached in RUN/generalisation.json)."""
@@ -86,7 +105,7 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
         raise FileNotFoundError(f"{run}: no snapshots/policy_*.pt and no policy.pt")
     rows: list[dict[str, Any]] = []
     for path in _candidates(run, last):
-        res = _suite(path, "validation", val_episodes, seed=2024)
+        res = validation_result(path, val_episodes)
         rows.append({"path": str(path), "val_sr": res["mean"]["sr"], "val_cr": res["mean"]["cr"],
                      "val_groups": {g["group"]: g["sr"] for g in res["groups"]},
                      "order": len(rows)})

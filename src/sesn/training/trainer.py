@@ -93,7 +93,21 @@ def terminal_bonus(outcome: str, params: dict[str, Any]) -> np.ndarray:
 
 ENV_REWARD_KEYS = ("d_c", "d_s", "d_w", "v_min", "v_c", "phi_c", "gamma_g", "comfort",
                    "progress")
-LEARNER_REWARD_KEYS = ("success_bonus", "collision_penalty", "terminal_on_all_objectives")
+LEARNER_REWARD_KEYS = ("success_bonus", "collision_penalty", "terminal_on_all_objectives",
+                       "task_share")
+
+
+def share_task(rvec: np.ndarray, share: float) -> np.ndarray:
+    """The learner's reward with ``share`` of r_e (living cost, progress, slow penalty: the
+    task of getting there) added to r_s and r_m, in place; (N, 3).
+
+    Then w . r = (w_e + share (w_s + w_m)) r_e + w_s r_s + w_m r_m: every preference keeps at
+    least ``share`` of the task, and w chooses the style on top. With share 0 (the paper) a
+    safety-heavy w values arriving at 0.1 of what the default w does, and crawls."""
+    if share:
+        rvec[:, 0] += share * rvec[:, 1]
+        rvec[:, 2] += share * rvec[:, 1]
+    return rvec
 
 
 class _FamilySource:
@@ -183,6 +197,10 @@ class Trainer:
         self.env_reward = {k: v for k, v in cfg.env.reward_params.items() if k in ENV_REWARD_KEYS}
         self.learner_reward = {k: v for k, v in cfg.env.reward_params.items()
                                if k in LEARNER_REWARD_KEYS}
+        share = self.learner_reward.get("task_share", 0.0)
+        if not (isinstance(share, int | float) and 0.0 <= share <= 1.0):
+            raise ValueError(f"env.reward_params.task_share must be a number in [0, 1], "
+                             f"got {share!r}")
         self.device = torch.device(device)
         self.agent: Agent = make_agent(method, cfg.td3, cfg.ddpg, device)
         self.buffer = ReplayBuffer(cfg.run.buffer_capacity)
@@ -435,7 +453,8 @@ class Trainer:
         their worlds' next tasks; returns the observations to act on next."""
         ended = terminated | truncated
         real_next = next_obs.copy()
-        rvec = rvec.astype(np.float32, copy=True)
+        rvec = share_task(rvec.astype(np.float32, copy=True),
+                          float(self.learner_reward.get("task_share", 0.0)))
         if ended.any():
             real_next[ended] = info["final_obs"][ended]
         for i, ep in enumerate(info["episodes"]):

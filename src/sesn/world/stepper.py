@@ -18,6 +18,7 @@ from numba import njit
 from sesn.observation import (
     GOAL_ANGLE_INDEX,
     GOAL_DIST_INDEX,
+    HISTORY_START,
     N_BEAMS,
     OBS_DIM,
     PHI_INDEX,
@@ -65,8 +66,10 @@ def observe_row(out: np.ndarray, w: int, obs_scan: np.ndarray, prev_scan: np.nda
     out[w, GOAL_ANGLE_INDEX] = min(max(ang / math.pi, -1.0), 1.0)
     out[w, V_INDEX] = cmd[w, 0] / v_max
     out[w, PHI_INDEX] = cmd[w, 1] / phi_max
-    for k in range(OBS_DIM - PREF_START):
+    for k in range(HISTORY_START - PREF_START):
         out[w, PREF_START + k] = pref[w, k]
+    for k in range(HISTORY_START, OBS_DIM):  # HISTORY: written by the env (zero at a reset)
+        out[w, k] = 0.0
 
 
 @njit(cache=True, fastmath=False)
