@@ -293,8 +293,8 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
     "goal" (x, y), "start" (x, y, yaw), "preference" w (these three: that episode only).
 
     Observation (float32, OBS_DIM = 373): the layout, normalisation and bounds are the module
-    docstring of ``sesn.observation`` (SCAN, SCAN_DIFF, GOAL, VEL, PREF); scans are normalised
-    by ``WorldOptions.lidar_range``.
+    docstring of ``sesn.observation`` (SCAN, SCAN_DIFF, GOAL, VEL, PREF, HISTORY); scans are
+    normalised by ``WorldOptions.lidar_range``.
 
     Action: float32 in [-1, 1]^2 -> v = (a0 + 1) / 2 V_MAX, phi = a1 PHI_MAX
     (``action_to_command``).

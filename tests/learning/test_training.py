@@ -100,6 +100,46 @@ def test_resume_refuses_another_method(tmp_path):
 
 
 @pytest.mark.slow
+def test_sigterm_writes_a_checkpoint_then_resume_goes_on(tmp_path):
+    """kill (SIGTERM) stops `sesn train` like Ctrl-C: a checkpoint of where it stood, exit 130.
+    Periodic checkpoints are 10 min apart here, so the checkpoint can only be the signal's."""
+    import yaml
+
+    from sesn.training.config import config_to_dict
+
+    cfg_path = tmp_path / "cfg.yaml"
+    cfg_path.write_text(yaml.safe_dump(config_to_dict(tiny_config(
+        total_env_steps=200_000, checkpoint_minutes=10.0, log_every_steps=400))))
+    out = tmp_path / "run"
+    cmd = [sys.executable, "-m", "sesn.cli", "train", "--config", str(cfg_path), "--seed", "5",
+           "--out", str(out), "--no-progress"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        logged = 0
+        while time.monotonic() < deadline and logged < 1200:
+            rows = (out / "progress.csv").read_text().splitlines()[1:] if (
+                out / "progress.csv").exists() else []
+            logged = int(rows[-1].split(",")[0]) if rows else 0
+            time.sleep(0.3)
+        assert logged >= 1200, "the run did not get going in time"
+        assert not (out / "checkpoint.pt").exists()
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130, err
+    assert "checkpoint written" in err
+    at_stop = load_checkpoint(out / "checkpoint.pt")["trainer"]["counters"]["env_steps"]
+    assert at_stop >= logged
+    resumed = subprocess.run(cmd + ["--resume", "--total-env-steps", str(at_stop + 400)],
+                             capture_output=True, text=True, timeout=300)
+    assert resumed.returncode == 0, resumed.stderr
+    assert json.loads(resumed.stdout)["env_steps"] == at_stop + 400
+
+
+@pytest.mark.slow
 def test_kill_9_then_resume_goes_on_from_last_checkpoint(tmp_path):
     cfg_path = tmp_path / "cfg.yaml"
     import yaml

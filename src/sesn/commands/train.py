@@ -12,7 +12,9 @@ from __future__ import annotations
 import argparse
 import json
 import shlex
+import signal
 import sys
+from types import FrameType
 
 from sesn.agents import METHODS
 
@@ -51,12 +53,25 @@ def training_backend(name: str):
     return found[name].load()
 
 
+def _interrupt(signum: int, frame: FrameType | None) -> None:
+    raise KeyboardInterrupt
+
+
+def stop_on_signals() -> None:
+    """SIGTERM (kill, systemd, a job scheduler) and SIGINT stop the run like Ctrl-C: the trainer
+    writes its checkpoint first. SIGINT is re-armed because a job started in the background by
+    a non-interactive shell inherits it ignored."""
+    signal.signal(signal.SIGTERM, _interrupt)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
 def run(args: argparse.Namespace) -> int:
     from sesn.agents.checkpoint import CheckpointError
     from sesn.training.config import load_config
     from sesn.training.dataclass_io import ConfigError
     from sesn.training.trainer import Trainer
 
+    stop_on_signals()
     try:
         cfg = load_config(args.config)
         overrides = {k: v for k, v in (("total_env_steps", args.total_env_steps),
@@ -79,7 +94,7 @@ def run(args: argparse.Namespace) -> int:
         print(f"sesn train: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("sesn train: interrupted; resume with --resume (last checkpoint kept)",
+        print("sesn train: interrupted; checkpoint written, resume with --resume",
               file=sys.stderr)
         return 130
     print(json.dumps(summary, indent=2))
