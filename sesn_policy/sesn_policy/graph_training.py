@@ -28,7 +28,7 @@ from sensor_msgs.msg import LaserScan
 from sesn_bringup.qos import EPISODES, LATCHED, STREAM
 
 from sesn.env import action_to_command
-from sesn.reward import RewardParams, vector_reward
+from sesn.reward import RewardParams, proximity_range, vector_reward
 from sesn.ros_bag import outcome_metrics
 from sesn.training.trainer import Trainer
 from sesn.world.robot import V_MAX
@@ -114,8 +114,8 @@ class GraphVectorEnv:
         else:
             self.stamp = self._pair_after(self.stamp)  # type: ignore[assignment]
             ranges, self.pose = self.scans[self.stamp], self.odoms[self.stamp]
-        r = vector_reward(float(ranges.min()), self.pose.v, self.pose.phi, prev_pose.v,
-                          prev_pose.phi, prev_dist, self._dist(self.pose),
+        r = vector_reward(proximity_range(ranges, self.params), self.pose.v, self.pose.phi,
+                          prev_pose.v, prev_pose.phi, prev_dist, self._dist(self.pose),
                           self.scenario.speed_limit_at(self.pose.x, self.pose.y, V_MAX),
                           self.params).astype(np.float32)[None]
         self.positions.append((self.pose.x, self.pose.y))

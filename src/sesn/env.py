@@ -11,6 +11,7 @@ is ``sesn.observation``'s (layout, normalisation, bounds), whose names this modu
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, Protocol
@@ -52,6 +53,8 @@ from sesn.world.style import footprint_gaps
 
 GOAL_RADIUS = 0.5
 """Arrival: the goal is within this distance of the robot centre, metres."""
+TIME_LIMIT_MARGIN = 100
+"""Steps added to a task-scaled step limit (``time_limit``): turning round and starting."""
 
 PreferenceSampler = Callable[[np.random.Generator], np.ndarray]
 
@@ -79,9 +82,11 @@ class _NavBatch:
 
     def __init__(self, scenario: Scenario, n: int, reward_params: RewardParams,
                  world_options: WorldOptions, lidar_noise_std: float, lidar_dropout: float,
-                 goal_radius: float, record_trajectory: bool) -> None:
+                 goal_radius: float, record_trajectory: bool, time_limit: float = 0.0) -> None:
         if lidar_noise_std < 0 or not 0 <= lidar_dropout < 1:
             raise ValueError("lidar_noise_std must be >= 0 and lidar_dropout in [0, 1)")
+        if not (math.isfinite(time_limit) and time_limit >= 0.0):
+            raise ValueError(f"time_limit must be a finite number >= 0, got {time_limit!r}")
         self.scenario = scenario
         self.n = n
         self.world = BatchWorld(scenario, n, world_options)
@@ -96,6 +101,8 @@ class _NavBatch:
         self.obs_scan = np.full((n, N_BEAMS), self.max_range)
         self.dist = np.zeros(n)
         self.steps = np.zeros(n, dtype=np.int64)
+        self.time_limit = time_limit
+        self.step_limit = np.full(n, scenario.step_limit, dtype=np.int64)
         self.path = np.zeros(n)
         self.turn = np.zeros(n)
         self.vret = np.zeros((n, 3))
@@ -164,6 +171,7 @@ class _NavBatch:
         self.turn[ia] = 0.0
         self.vret[ia] = 0.0
         self.retarget(ia)
+        self._limit_steps(ia)
         self.traj[ia, 0] = self.world.pose[ia, :2]
         self.obs_scan[ia] = self._observed(ia)
 
@@ -180,6 +188,16 @@ class _NavBatch:
             field = reach.goal_distance(tuple(self.goal[w]))
             self._goal_fields[w] = field
             self.dist[w] = field(pose[w, 0], pose[w, 1])
+
+    def _limit_steps(self, idx: np.ndarray) -> None:
+        """Step limits of new episodes: the scenario's, or with ``time_limit`` > 0 that many
+        times the steps of driving the start-goal distance (the one r_g measures) at full
+        speed, plus ``TIME_LIMIT_MARGIN``, never above the scenario's."""
+        if self.time_limit <= 0.0:
+            return
+        needed = self.dist[idx] / (V_MAX * DT)
+        limit = np.ceil(self.time_limit * needed) + TIME_LIMIT_MARGIN
+        self.step_limit[idx] = np.minimum(limit, self.scenario.step_limit).astype(np.int64)
 
     def _progress_distances(self) -> np.ndarray:
         if self._geodesic:
@@ -230,7 +248,7 @@ class _NavBatch:
         post_step(w.scans, self.obs_scan, prev_scan, w.pose, prev_pose, w.cmd, prev_cmd,
                   self.goal, self.pref, self.dist, w.speed_limit, w.collided, self.steps,
                   self.path, self.turn, self.vret, self.traj, self._rp, self.goal_radius,
-                  self.scenario.step_limit, self.max_range, GOAL_DIST_SCALE, V_MAX, PHI_MAX,
+                  self.step_limit, self.max_range, GOAL_DIST_SCALE, V_MAX, PHI_MAX,
                   obs, r, status, self._comfort, self._progress_distances())
         obs[:, HISTORY] = self._history()
         self._measure_style(prev_cmd)
@@ -300,8 +318,9 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
     (``action_to_command``).
 
     Reward: ``step`` returns w . r (eq. 20) and ``info["vector_reward"]`` = r = [r_s, r_e, r_m]
-    (eqs. 13-19, ``sesn.reward``), with l_min the smallest noise-free range and the speed limit of
-    the zone where the robot is after the step.
+    (eqs. 13-19, ``sesn.reward``), with l_min the smallest noise-free range (or, with
+    ``RewardParams.proximity`` ``footprint``, its footprint form) and the speed limit of the zone
+    where the robot is after the step.
 
     Episode end: ``terminated`` on collision (FCL: the footprint touches an obstacle, wall or
     person; checked first) or arrival (goal within GOAL_RADIUS of the robot centre);
@@ -448,6 +467,12 @@ class VectorFactoryNav:
     episode of each world runs the scenario, start and goal that ``world_source.draw`` gives
     (a procedural family; per-world goals and starts cannot be set then).
 
+    ``time_limit`` > 0 ends (truncates) each episode after that many times the steps of
+    driving its start-goal distance (straight, or geodesic with ``progress: geodesic``) at full
+    speed, plus ``TIME_LIMIT_MARGIN``, at most the scenario's step limit; 0 keeps the
+    scenario's limit. Training uses it so that an episode stuck in front of a doorway stops
+    early and the next one starts somewhere else.
+
     Seeding: world i's k-th episode draws its own seed from world i's generator (seeded from
     ``seed``); ``FactoryNavEnv.reset(seed=that seed)`` with the same task replays it.
     """
@@ -457,13 +482,14 @@ class VectorFactoryNav:
                  reward_params: RewardParams | None = None,
                  world_options: WorldOptions | None = None, lidar_noise_std: float = 0.0,
                  lidar_dropout: float = 0.0, goal_radius: float = GOAL_RADIUS,
-                 record_trajectory: bool = True, world_source: WorldSource | None = None
-                 ) -> None:
+                 record_trajectory: bool = True, world_source: WorldSource | None = None,
+                 time_limit: float = 0.0) -> None:
         if num_envs < 1:
             raise ValueError(f"num_envs must be at least 1, got {num_envs}")
         self.num_envs = num_envs
         self._core_args = (reward_params or RewardParams(), world_options or WorldOptions(),
-                           lidar_noise_std, lidar_dropout, goal_radius, record_trajectory)
+                           lidar_noise_std, lidar_dropout, goal_radius, record_trajectory,
+                           time_limit)
         self.world_source = world_source
         first = _resolve_scenario(scenario)
         if world_source is None:

@@ -8,12 +8,14 @@ adds one does so on top, using the episode outcome that the environment reports)
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit, vectorize
 
-from sesn.world.robot import CIRCUMRADIUS, DT
+from sesn.world.lidar import BEAM_ANGLES
+from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF
 
 R_COLLISION = -10.0
 """r_c when the nearest LiDAR range is within d_c (eq. 14); also the scale of the comfort term."""
@@ -31,6 +33,8 @@ COMFORT_SOURCES = ("nearest", "people")
 """What the comfort term of r_c may measure (``RewardParams.comfort``)."""
 PROGRESS_MEASURES = ("straight", "geodesic")
 """The distance to the goal that r_g differences (``RewardParams.progress``)."""
+PROXIMITY_MEASURES = ("centre", "footprint")
+"""The distance l of r_c's collision and comfort terms (``RewardParams.proximity``)."""
 
 
 @dataclass(frozen=True)
@@ -65,6 +69,13 @@ class RewardParams:
     or ``geodesic``, the shortest footprint-feasible path on the static map
     (``sesn.world.geodesic.GoalDistance``), so that a detour round a wall towards its doorway
     is progress, not a loss. Training signal only: the policy never sees the map."""
+    proximity: str = "centre"
+    """The distance l of r_c (eq. 14): ``centre``, the nearest LiDAR range from the robot
+    centre (the paper), or ``footprint``, the nearest LiDAR return's distance to the footprint
+    rectangle plus the circumradius (``footprint_range``). Both equal the range for a return at
+    the corners; ``footprint`` is up to 0.12 m larger for returns beside the robot, so that a
+    robot centred in a 1.2 m doorway is not charged the collision-level r_c (see
+    docs/learning.md, What was tried 11)."""
 
     def __post_init__(self) -> None:
         if not 0.0 < self.d_c < self.d_s:
@@ -81,6 +92,9 @@ class RewardParams:
         if self.progress not in PROGRESS_MEASURES:
             raise ValueError(f"RewardParams: progress must be one of {PROGRESS_MEASURES}, "
                              f"got {self.progress!r}")
+        if self.proximity not in PROXIMITY_MEASURES:
+            raise ValueError(f"RewardParams: proximity must be one of {PROXIMITY_MEASURES}, "
+                             f"got {self.proximity!r}")
         for name in ("v_min", "v_c", "phi_c", "gamma_g"):
             if getattr(self, name) < 0.0:
                 raise ValueError(f"RewardParams: {name} must not be negative")
@@ -193,12 +207,42 @@ def vector_reward(
     return np.stack(np.broadcast_arrays(r_s, r_e, r_m), axis=-1).astype(np.float64)
 
 
+_BEAM_COS = np.cos(BEAM_ANGLES)
+_BEAM_SIN = np.sin(BEAM_ANGLES)
+_HALF_L, _HALF_W = FOOTPRINT_HALF
+
+
+@njit(cache=True)
+def footprint_range(ranges: np.ndarray) -> float:
+    """l of ``proximity: footprint``: the smallest distance from a LiDAR return (beam i at
+    ``BEAM_ANGLES[i]`` in the robot frame, measured from the centre) to the footprint rectangle,
+    plus the circumradius, so that d_c and d_s keep their meaning for a return at a corner."""
+    best = np.inf
+    for i in range(ranges.shape[0]):
+        r = ranges[i]
+        dx = max(abs(r * _BEAM_COS[i]) - _HALF_L, 0.0)
+        dy = max(abs(r * _BEAM_SIN[i]) - _HALF_W, 0.0)
+        g = math.hypot(dx, dy)
+        if g < best:
+            best = g
+    return best + CIRCUMRADIUS
+
+
+def proximity_range(ranges: np.ndarray, params: RewardParams) -> float:
+    """The l of r_c for one scan (true ranges from the centre), as ``params.proximity`` says."""
+    r = np.ascontiguousarray(ranges, dtype=np.float64).reshape(-1)
+    if params.proximity == "footprint":
+        return float(footprint_range(r))
+    return float(r.min())
+
+
 def params_array(params: RewardParams) -> np.ndarray:
-    """[d_c, d_s, v_min, v_c, phi_c, gamma_g, d_w] for the compiled env kernel (d_w is 0
-    unless comfort is ``people``)."""
+    """[d_c, d_s, v_min, v_c, phi_c, gamma_g, d_w, footprint] for the compiled env kernel (d_w
+    is 0 unless comfort is ``people``; footprint is 1 for ``proximity: footprint``, else 0)."""
     d_w = params.d_w if params.comfort == "people" else 0.0
     return np.array([params.d_c, params.d_s, params.v_min, params.v_c, params.phi_c,
-                     params.gamma_g, d_w], dtype=np.float64)
+                     params.gamma_g, d_w, float(params.proximity == "footprint")],
+                    dtype=np.float64)
 
 
 def scalarise(w: np.ndarray, r: np.ndarray) -> np.ndarray:

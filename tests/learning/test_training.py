@@ -222,7 +222,9 @@ def test_family_training_draws_worlds_and_resumes_its_curriculum(tmp_path):
     cfg.env.layout_pool = 6
     cfg.env.reward_params["comfort"] = "people"
     cfg.env.reward_params["progress"] = "geodesic"
+    cfg.env.reward_params["proximity"] = "footprint"
     cfg.env.layout_weights = {"gap": 2.0}
+    cfg.env.time_limit = 1.5
     cfg.td3.critic = "vector"
     cfg.curriculum.initial_goal_distance = 3.0
     first = Trainer(cfg, "sesn", 3, tmp_path, progress=False)
@@ -232,6 +234,11 @@ def test_family_training_draws_worlds_and_resumes_its_curriculum(tmp_path):
         rows = list(csv.DictReader(f))
     worlds = {r["world"] for r in rows}
     assert len(worlds) >= 2, worlds
+    # the env got the reward's proximity measure and the task-scaled step limit
+    cores = first.venv._cores
+    assert {c.params.proximity for c in cores} == {"footprint"}
+    assert all(c.time_limit == 1.5 and (c.step_limit < c.scenario.step_limit).all()
+               for c in cores)
     saved = load_checkpoint(tmp_path / "checkpoint.pt")["trainer"]["curriculum"]
     assert saved == first.reach.state_dict()
     cfg2 = tiny_config(total_env_steps=1800)
@@ -266,6 +273,18 @@ def test_shipped_configs_load():
     memory = load_config("factory-memory")
     assert memory.td3.network.use_history and not factory.td3.network.use_history
     assert memory.env.reward_params == geodesic.env.reward_params
+    footprint = load_config("factory-footprint")
+    assert footprint.env.reward_params["proximity"] == "footprint"
+    assert footprint.env.time_limit == 3.0 and footprint.td3.network.use_history
+    assert memory.env.time_limit == 0.0
+
+
+@pytest.mark.parametrize("value", [-1.0, 0.5, float("nan"), True, "3"])
+def test_bad_time_limit_fails_at_config_time(value):
+    from sesn.training.dataclass_io import ConfigError
+
+    with pytest.raises(ConfigError, match="env.time_limit"):
+        config_from_dict({"env": {"time_limit": value}})
 
 
 def test_task_share_gives_every_objective_part_of_r_e(tmp_path):

@@ -338,3 +338,52 @@ def test_people_comfort_ignores_walls_and_counts_people() -> None:
         assert info["vector_reward"][0] == pytest.approx(expect[0], abs=1e-5)
         if info["outcome"] != "running":
             break
+
+
+def test_footprint_proximity_is_the_reward_the_env_gives() -> None:
+    from sesn.reward import proximity_range, vector_reward
+
+    params = RewardParams(proximity="footprint")
+    env = FactoryNavEnv("empty", preference=(0.6, 0.3, 0.1), reward_params=params)
+    # heading north 0.5 m from the east wall: the wall is beside the robot
+    env.reset(seed=0, options={"start": (9.5, 5.0, math.pi / 2)})
+    w = env.world
+    seen = []
+    for _ in range(5):
+        cmd_prev = w.cmd[0].copy()
+        _, _, term, _, info = env.step(command_to_action(0.2, 0.0))
+        assert not term
+        l_fp = proximity_range(w.scans[0], params)
+        seen.append((w.scans[0].min(), l_fp))
+        expect = vector_reward(l_fp, w.cmd[0, 0], w.cmd[0, 1], cmd_prev[0], cmd_prev[1],
+                               0.0, 0.0, w.speed_limit[0], params)
+        assert info["vector_reward"][0] == pytest.approx(expect[0], abs=1e-5)
+    # beside a wall the footprint measure is the centre range plus circumradius - half width
+    l_centre, l_fp = seen[-1]
+    assert l_centre == pytest.approx(0.5, abs=0.02)
+    assert l_fp == pytest.approx(l_centre + 0.32 - 0.2, abs=0.01)
+
+
+def test_time_limit_scales_the_episode_with_its_task() -> None:
+    from sesn.env import TIME_LIMIT_MARGIN
+
+    scn = load_scenario("empty")
+    dist = math.dist(scn.start[:2], scn.goal)
+    stand = np.array([[-1.0, 0.0]], np.float32)  # v = 0: never arrives
+
+    def steps_until_end(time_limit: float) -> tuple[int, bool]:
+        venv = VectorFactoryNav(1, "empty", seed=0, time_limit=time_limit)
+        venv.reset()
+        for k in range(1, scn.step_limit + 1):
+            _, _, term, trunc, info = venv.step(stand)
+            if term[0] or trunc[0]:
+                return k, bool(trunc[0])
+        raise AssertionError("the episode never ended")
+
+    k, truncated = steps_until_end(2.0)
+    assert truncated and k == math.ceil(2.0 * dist / 0.1) + TIME_LIMIT_MARGIN
+    assert k < scn.step_limit
+    assert steps_until_end(1000.0) == (scn.step_limit, True)  # never above the scenario's
+    assert steps_until_end(0.0) == (scn.step_limit, True)     # 0: the scenario's limit
+    with pytest.raises(ValueError, match="time_limit"):
+        VectorFactoryNav(1, "empty", time_limit=-1.0)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -9,9 +11,11 @@ from sesn.reward import (
     RewardParams,
     angular_smoothness_reward,
     collision_reward,
+    footprint_range,
     goal_progress_reward,
     linear_smoothness_reward,
     living_reward,
+    proximity_range,
     proximity_reward,
     scalarise,
     slow_reward,
@@ -113,3 +117,48 @@ def test_params_validation() -> None:
         RewardParams(d_c=0.1)
     defaults = RewardParams()
     assert defaults.gamma_g == pytest.approx(20.0)
+
+
+def _one_return(angle: float, r: float) -> np.ndarray:
+    """A 360-degree scan with one return at ``angle`` (robot frame) and nothing else in range."""
+    from sesn.world.lidar import BEAM_ANGLES, LIDAR_RANGE
+
+    ranges = np.full(BEAM_ANGLES.size, LIDAR_RANGE)
+    ranges[int(np.argmin(np.abs(np.angle(np.exp(1j * (BEAM_ANGLES - angle))))))] = r
+    return ranges
+
+
+def test_footprint_range_measures_returns_to_the_rectangle() -> None:
+    from sesn.world.lidar import BEAM_ANGLES
+    from sesn.world.robot import CIRCUMRADIUS, FOOTPRINT_HALF
+
+    half_l, half_w = FOOTPRINT_HALF
+    # beside the robot (90 deg): 0.5 m from the centre is 0.3 m from the 0.2 m half-width side
+    assert footprint_range(_one_return(math.pi / 2, 0.5)) == pytest.approx(
+        0.3 + CIRCUMRADIUS, abs=1e-9)
+    # ahead: 0.5 m from the centre is 0.25 m from the front
+    assert footprint_range(_one_return(0.0, 0.5)) == pytest.approx(0.25 + CIRCUMRADIUS, abs=1e-9)
+    # behind counts as well as ahead (the LiDAR sees all round)
+    assert footprint_range(_one_return(-math.pi, 0.5)) == pytest.approx(
+        0.25 + CIRCUMRADIUS, abs=1e-9)
+    # at a corner direction the distance to the rectangle is range - circumradius (plus the
+    # 2-degree beam's offset), so l equals the range there: the paper's measure
+    k = int(np.argmin(np.abs(BEAM_ANGLES - math.atan2(half_w, half_l))))
+    r = 0.45
+    x, y = r * math.cos(BEAM_ANGLES[k]), r * math.sin(BEAM_ANGLES[k])
+    expected = math.hypot(max(abs(x) - half_l, 0.0), max(abs(y) - half_w, 0.0)) + CIRCUMRADIUS
+    assert footprint_range(_one_return(float(BEAM_ANGLES[k]), r)) == pytest.approx(expected)
+    assert expected == pytest.approx(r, abs=0.01)
+    # never less than the centre range's measure, the nearest return decides
+    ranges = np.minimum(_one_return(math.pi / 2, 0.5), _one_return(0.3, 1.2))
+    assert footprint_range(ranges) >= ranges.min() - 1e-9
+    assert footprint_range(ranges) == pytest.approx(0.3 + CIRCUMRADIUS, abs=1e-9)
+
+
+def test_proximity_range_follows_the_params() -> None:
+    side = _one_return(math.pi / 2, 0.5)
+    assert proximity_range(side, RewardParams()) == pytest.approx(0.5)
+    assert proximity_range(side, RewardParams(proximity="footprint")) == pytest.approx(
+        footprint_range(side))
+    with pytest.raises(ValueError, match="proximity must be one of"):
+        RewardParams(proximity="bumper")

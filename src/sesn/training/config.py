@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -46,6 +47,10 @@ class EnvConfig:
     own_task_share: float = 0.3
     """Share of family episodes that run the world's characteristic task (aisle end, room
     behind the last wall, ...) instead of a random start and goal."""
+    time_limit: float = 0.0
+    """Training episodes end (truncated) after this many times the steps of driving the
+    start-goal distance at full speed, plus 100, at most the scenario's step limit (0 = the
+    scenario's limit, as in the paper; evaluation always uses the scenario's)."""
 
 
 @dataclass
@@ -116,6 +121,10 @@ class TrainConfig:
                 WorldFamily(self.env.layouts, self.env.layout_pool, self.env.own_task_share)
             except LayoutError as exc:
                 raise ConfigError(f"env.layouts: {exc}") from exc
+        t = self.env.time_limit
+        if not math.isfinite(t) or t < 0.0 or 0.0 < t < 1.0:
+            raise ConfigError(f"env.time_limit must be 0 (the scenario's step limit) or a "
+                              f"number >= 1 (times the full-speed steps of the task), got {t!r}")
         if not 0.0 <= self.run.relabel_fraction <= 1.0:
             raise ConfigError(
                 f"run.relabel_fraction must be in [0, 1], got {self.run.relabel_fraction}"

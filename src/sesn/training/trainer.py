@@ -24,7 +24,7 @@ import json
 import sys
 import time
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
@@ -42,6 +42,7 @@ from sesn.preferences import (
     sample_paper_preference,
     sample_simplex_preference,
 )
+from sesn.reward import RewardParams
 from sesn.training.buffer import ReplayBuffer
 from sesn.training.config import TrainConfig, config_from_dict, config_to_dict
 from sesn.training.logger import RunLogger
@@ -91,8 +92,7 @@ def terminal_bonus(outcome: str, params: dict[str, Any]) -> np.ndarray:
     return bonus
 
 
-ENV_REWARD_KEYS = ("d_c", "d_s", "d_w", "v_min", "v_c", "phi_c", "gamma_g", "comfort",
-                   "progress")
+ENV_REWARD_KEYS = tuple(f.name for f in fields(RewardParams))
 LEARNER_REWARD_KEYS = ("success_bonus", "collision_penalty", "terminal_on_all_objectives",
                        "task_share")
 
@@ -233,9 +233,9 @@ class Trainer:
     # ------------------------------------------------------------------ set-up helpers
     def _make_env(self, seed: int) -> Any:
         kwargs: dict[str, Any] = {"preference_sampler": self.sample_w}
+        if self.cfg.env.time_limit > 0.0:
+            kwargs["time_limit"] = self.cfg.env.time_limit
         if self.env_reward:
-            from sesn.reward import RewardParams
-
             kwargs["reward_params"] = RewardParams(**self.env_reward)
         env = self.cfg.env
         if env.layouts:

@@ -28,7 +28,7 @@ from sesn.observation import (
     V_INDEX,
 )
 from sesn.outcome import Outcome
-from sesn.reward import vector_reward_scalar
+from sesn.reward import footprint_range, vector_reward_scalar
 
 RUNNING = 0
 """Status code: the episode goes on."""
@@ -80,17 +80,22 @@ def post_step(true_scans, obs_scans, prev_scans, pose, prev_pose, cmd, prev_cmd,
     """Reward, accumulators, status and observation of every world after a world step.
 
     ``comfort[w]`` is the distance the comfort term of r_c measures in world w; NaN means the
-    nearest true range l_min (the paper's eq. 14). ``progress_dist[w]`` is the distance to the
+    nearest true range l_min (the paper's eq. 14); with ``rp[7]`` set, r_c's l is
+    ``footprint_range`` of the true scan instead. ``step_limit[w]`` is world w's episode length.
+    ``progress_dist[w]`` is the distance to the
     goal that r_g differences (``dist`` keeps the previous one); NaN means the straight line.
     Arrival is always the straight distance within ``goal_radius``."""
     n = pose.shape[0]
     nb = true_scans.shape[1]
     last = traj.shape[1] - 1
     for w in range(n):
-        l_min = true_scans[w, 0]
-        for i in range(1, nb):
-            if true_scans[w, i] < l_min:
-                l_min = true_scans[w, i]
+        if rp[7] > 0.5:
+            l_min = footprint_range(true_scans[w])
+        else:
+            l_min = true_scans[w, 0]
+            for i in range(1, nb):
+                if true_scans[w, i] < l_min:
+                    l_min = true_scans[w, i]
         d = math.hypot(goal[w, 0] - pose[w, 0], goal[w, 1] - pose[w, 1])
         c = l_min if math.isnan(comfort[w]) else comfort[w]
         d_r = d if math.isnan(progress_dist[w]) else progress_dist[w]
@@ -115,7 +120,7 @@ def post_step(true_scans, obs_scans, prev_scans, pose, prev_pose, cmd, prev_cmd,
             status_out[w] = COLLISION
         elif d <= goal_radius:
             status_out[w] = SUCCESS
-        elif steps[w] >= step_limit:
+        elif steps[w] >= step_limit[w]:
             status_out[w] = TIMEOUT
         else:
             status_out[w] = RUNNING
