@@ -20,6 +20,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "bench": ("sesn.commands.bench", "benchmark the simulator (the ROS graph: make bench-graph)"),
     "train": ("sesn.commands.train", "train a policy (SESN, SESN without ACL, TD3, DDPG)"),
     "evaluate": ("sesn.commands.evaluate", "evaluate a checkpoint or a recorded bag"),
+    "probe": ("sesn.commands.probe", "which doorway widths a policy drives through"),
     "bag": ("sesn.commands.bag", "rosbag2 bag tools: reindex a bag whose recorder was killed"),
     "sweep": ("sesn.commands.sweep", "train and evaluate methods x seeds as Ray tasks, resumably"),
     "report": ("sesn.commands.report", "the paper's tables and figures from a sweep directory"),

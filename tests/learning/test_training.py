@@ -275,7 +275,7 @@ def test_shipped_configs_load():
     assert memory.env.reward_params == geodesic.env.reward_params
     footprint = load_config("factory-footprint")
     assert footprint.env.reward_params["proximity"] == "footprint"
-    assert footprint.env.time_limit == 3.0 and footprint.td3.network.use_history
+    assert footprint.env.time_limit == 3.0 and not footprint.td3.network.use_history
     assert memory.env.time_limit == 0.0
 
 

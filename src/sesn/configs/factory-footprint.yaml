@@ -1,14 +1,15 @@
-# factory-memory.yaml plus two changes aimed at the doorway and gap worlds (docs/learning.md,
+# factory-geodesic.yaml plus two changes aimed at the doorway and gap worlds (docs/learning.md,
 # What was tried 11): r_c measures the LiDAR returns to the footprint rectangle (reward
 # proximity: footprint), so a robot centred in a 1.2 m doorway is no longer charged r_c = -10
 # per step, and a training episode ends after 3x the full-speed steps of its shortest path plus
 # 100 (env time_limit), so that runs stuck in front of a door stop early and the next episode
 # starts somewhere else (in the memory runs, timeouts of 1500 steps took about 60 % of the steps).
-# factory-memory.yaml's notes: factory-geodesic.yaml plus a memory: the networks read HISTORY (sesn.observation: where the
-# robot was 2, 6 and 18 s ago, in its own frame), so that a policy can tell a wall or loop it has
-# just driven along from a new one (docs/learning.md, What was tried 9).
-# factory-geodesic.yaml's notes: Experiment of docs/learning.md, What was tried 7: factory.yaml
-# plus geodesic progress for r_g and more episodes on the doorway, gap, aisle and pocket worlds.
+# No pose history: the three factory-memory runs refuse openings that the three
+# factory-geodesic runs drive through (sesn probe, What was tried 11).
+# factory-geodesic.yaml's notes: Experiment of docs/learning.md, What was tried 7 (measured no better than factory.yaml; kept so
+# the runs can be repeated): factory.yaml plus geodesic progress for r_g and more episodes on the
+# doorway, gap, aisle and pocket worlds. The vector-critic run of item 7 adds `critic: vector`
+# under td3.
 # The procedural family on a 2-core CPU: fast.yaml's learner, trained on a fresh factory world
 # every episode (sesn.world.layouts) with a random start and goal, preferences over the whole
 # simplex and the comfort term measured to people only. See docs/learning.md.
@@ -42,7 +43,6 @@ td3:
     scan_pool: 4                   # 180 beams min-pooled to 45 sectors
     diff_scale: 10.0
     use_preference: true
-    use_history: true              # departure: the pose history (HISTORY) as input
   gamma: 0.99
   lr_actor: 0.0003
   lr_critic: 0.0003
@@ -59,7 +59,6 @@ ddpg:
     scan_pool: 4
     diff_scale: 10.0
     use_preference: false
-    use_history: true
   gamma: 0.99
   lr_actor: 0.0003
   lr_critic: 0.0003
