@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections import deque
 from pathlib import Path
 from typing import Any
 
@@ -28,6 +29,7 @@ from sensor_msgs.msg import LaserScan
 from sesn_bringup.qos import EPISODES, LATCHED, STREAM
 
 from sesn.env import action_to_command
+from sesn.observation import HISTORY_LAGS
 from sesn.reward import RewardParams, proximity_range, vector_reward
 from sesn.ros_bag import outcome_metrics
 from sesn.training.trainer import Trainer
@@ -75,8 +77,8 @@ class GraphVectorEnv:
         self.ranges = np.zeros(0)
         self.prev_ranges: np.ndarray | None = None
         self.pose = Pose2D(0.0, 0.0, 0.0, 0.0, 0.0)
-        self.positions: list[tuple[float, float]] = []
-        """This episode's position at every step (the observation's HISTORY)."""
+        self.positions: deque[tuple[float, float]] = deque(maxlen=max(HISTORY_LAGS) + 1)
+        """This episode's last positions, one per step (the observation's HISTORY)."""
         self.goal = (0.0, 0.0)
         self.w = np.zeros(3)
         self.last_outcome: EpisodeOutcome | None = None
@@ -190,7 +192,8 @@ class GraphVectorEnv:
         self.stamp = self._pair_after(self.stamp)  # type: ignore[assignment]
         self.ranges, self.pose = self.scans[self.stamp], self.odoms[self.stamp]
         self.prev_ranges = None
-        self.positions = [(self.pose.x, self.pose.y)]
+        self.positions.clear()
+        self.positions.append((self.pose.x, self.pose.y))
         return build_observation(self.ranges, None, self.pose, self.goal, self.w, self.positions)
 
 
