@@ -21,9 +21,11 @@ adds a column for a policy file (e.g. the shipped one) scored the same way witho
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import platform
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -72,76 +74,71 @@ def _summary(run: Path) -> dict[str, Any]:
     return {}
 
 
+def _cached(cache: Path, key: dict[str, Any], compute: Callable[[], dict[str, Any]]
+            ) -> dict[str, Any]:
+    """``{"key": key, **compute()}``, stored as strict JSON in ``cache``; a stored result with
+    the same key is returned instead of computing it again."""
+    from sesn.jsonio import strict_json
+
+    if cache.exists():
+        saved = json.loads(cache.read_text())
+        if saved.get("key") == key:
+            return dict(saved)
+    out = {"key": key, **compute()}
+    cache.parent.mkdir(parents=True, exist_ok=True)
+    cache.write_text(json.dumps(strict_json(out), indent=1, allow_nan=False))
+    return dict(json.loads(cache.read_text()))
+
+
+def _digest(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
 def validation_result(weights: Path, episodes: int) -> dict[str, Any]:
     """The validation suite's rows for one policy file, cached beside it (keyed by its bytes),
     so snapshots can be scored while the run still trains and selection reuses the scores."""
-    import hashlib
-
-    from sesn.jsonio import strict_json
-
     cache = weights.with_name(f"{weights.stem}.validation-{episodes}.json")
-    digest = hashlib.sha256(weights.read_bytes()).hexdigest()
-    if cache.exists():
-        saved = json.loads(cache.read_text())
-        if saved.get("sha256") == digest:
-            return dict(saved["result"])
-    res = _suite(weights, "validation", episodes, seed=2024)
-    cache.write_text(json.dumps(strict_json({"sha256": digest, "result": res}),
-                                allow_nan=False))
-    return res
+    return _cached(cache, {"sha256": _digest(weights), "episodes": episodes},
+                   lambda: _suite(weights, "validation", episodes, seed=2024))
 
 
 def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
                  log: Any = print) -> dict[str, Any]:
     """Selection and test results of one run (cached in RUN/generalisation.json)."""
-    cache = run / "generalisation.json"
+    candidates = _candidates(run, last)
     key = {"episodes": episodes, "validation_episodes": val_episodes, "snapshots": last,
-           "candidates": [str(p) for p in _candidates(run, last)]}
-    if cache.exists():
-        saved = json.loads(cache.read_text())
-        if saved.get("key") == key:
-            return saved
-    if not key["candidates"]:
+           "candidates": [str(p) for p in candidates]}
+    if not candidates:
         raise FileNotFoundError(f"{run}: no snapshots/policy_*.pt and no policy.pt")
-    rows: list[dict[str, Any]] = []
-    for path in _candidates(run, last):
-        res = validation_result(path, val_episodes)
-        rows.append({"path": str(path), "val_sr": res["mean"]["sr"], "val_cr": res["mean"]["cr"],
-                     "val_groups": {g["group"]: g["sr"] for g in res["groups"]},
-                     "order": len(rows)})
-        log(f"{path}: validation SR {rows[-1]['val_sr']:.3f} CR {rows[-1]['val_cr']:.3f}")
-    best = max(rows, key=lambda r: (r["val_sr"], -r["val_cr"], r["order"]))
-    log(f"{run}: selected {best['path']}")
-    test = _suite(Path(best["path"]), "test", episodes, seed=4096)
-    paper = _suite(Path(best["path"]), "paper", episodes, seed=8192)
-    out = {"key": key, "rule": RULE, "selection": rows, "selected": best["path"],
-           "test": test, "paper": paper, "summary": _summary(run),
-           "run": json.loads((run / "run.json").read_text()) if (run / "run.json").exists()
-           else {}}
-    from sesn.jsonio import strict_json
 
-    cache.write_text(json.dumps(strict_json(out), indent=1, allow_nan=False))
-    return json.loads(cache.read_text())
+    def select_and_test() -> dict[str, Any]:
+        rows: list[dict[str, Any]] = []
+        for path in candidates:
+            res = validation_result(path, val_episodes)
+            rows.append({"path": str(path), "val_sr": res["mean"]["sr"],
+                         "val_cr": res["mean"]["cr"],
+                         "val_groups": {g["group"]: g["sr"] for g in res["groups"]},
+                         "order": len(rows)})
+            log(f"{path}: validation SR {rows[-1]['val_sr']:.3f} CR {rows[-1]['val_cr']:.3f}")
+        best = max(rows, key=lambda r: (r["val_sr"], -r["val_cr"], r["order"]))
+        log(f"{run}: selected {best['path']}")
+        return {"rule": RULE, "selection": rows, "selected": best["path"],
+                "test": _suite(Path(best["path"]), "test", episodes, seed=4096),
+                "paper": _suite(Path(best["path"]), "paper", episodes, seed=8192),
+                "summary": _summary(run),
+                "run": json.loads((run / "run.json").read_text())
+                if (run / "run.json").exists() else {}}
+
+    return _cached(run / "generalisation.json", key, select_and_test)
 
 
 def evaluate_weights(weights: Path, episodes: int, cache: Path) -> dict[str, Any]:
     """Test and paper suite results of one policy file (cached by its bytes and episodes)."""
-    import hashlib
-
-    key = {"weights": str(weights), "sha256": hashlib.sha256(weights.read_bytes()).hexdigest(),
-           "episodes": episodes}
-    if cache.exists():
-        saved = json.loads(cache.read_text())
-        if saved.get("key") == key:
-            return saved
-    out = {"key": key, "test": _suite(weights, "test", episodes, seed=4096),
-           "paper": _suite(weights, "paper", episodes, seed=8192),
-           "run": {"seed": f"baseline {weights.name}"}}
-    from sesn.jsonio import strict_json
-
-    cache.parent.mkdir(parents=True, exist_ok=True)
-    cache.write_text(json.dumps(strict_json(out), indent=1, allow_nan=False))
-    return json.loads(cache.read_text())
+    key = {"weights": str(weights), "sha256": _digest(weights), "episodes": episodes}
+    return _cached(cache, key, lambda: {
+        "test": _suite(weights, "test", episodes, seed=4096),
+        "paper": _suite(weights, "paper", episodes, seed=8192),
+        "run": {"seed": f"baseline {weights.name}"}})
 
 
 def _row(res: dict[str, Any], suite: str, name: str) -> dict[str, Any]:
