@@ -51,9 +51,10 @@ def test_bad_requests_name_the_limit() -> None:
 def test_probe_command(capsys: pytest.CaptureFixture[str]) -> None:
     from sesn.cli import main
 
-    assert main(["probe", str(WEIGHTS), "--widths", "2", "--offsets", "0,1", "--json"]) == 0
+    assert main(["probe", "--widths", "2", "--offsets", "0,1", "--json"]) == 0  # shipped policy
     out = json.loads(capsys.readouterr().out)
     assert out["offsets"] == [0.0, 1.0] and len(out["rows"]) == 1
+    assert Path(out["checkpoint"]).resolve() == WEIGHTS
     assert len(out["rows"][0]["outcomes"]) == 2
     assert main(["probe", str(WEIGHTS), "--widths", "1,x"]) == 2
     err = capsys.readouterr().err.strip().splitlines()

@@ -1,4 +1,4 @@
-"""``sesn probe CHECKPOINT``: which opening widths a policy drives through (sesn.probe)."""
+"""``sesn probe [CHECKPOINT]``: which opening widths a policy drives through (sesn.probe)."""
 
 from __future__ import annotations
 
@@ -6,13 +6,14 @@ import argparse
 import json
 import sys
 
-from sesn.commands.evaluate import parse_vector
+from sesn.commands.evaluate import DEFAULT_WEIGHTS, parse_vector
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
     from sesn.probe import PROBE_OFFSETS, PROBE_WIDTHS
 
-    parser.add_argument("checkpoint", help="policy or training checkpoint (.pt)")
+    parser.add_argument("checkpoint", nargs="?", default=str(DEFAULT_WEIGHTS),
+                        help="checkpoint or policy file (default: the shipped policy)")
     parser.add_argument("--widths", default=",".join(f"{w:g}" for w in PROBE_WIDTHS),
                         help="opening widths in metres, comma-separated (default %(default)s)")
     parser.add_argument("--offsets", default=",".join(f"{d:g}" for d in PROBE_OFFSETS),
