@@ -6,10 +6,11 @@ import argparse
 import json
 import sys
 
-from sesn.commands.evaluate import DEFAULT_WEIGHTS, parse_vector
+from sesn.commands.evaluate import parse_vector
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
+    from sesn.agents import DEFAULT_WEIGHTS
     from sesn.probe import PROBE_OFFSETS, PROBE_WIDTHS
 
     parser.add_argument("checkpoint", nargs="?", default=str(DEFAULT_WEIGHTS),
