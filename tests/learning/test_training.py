@@ -324,3 +324,25 @@ def test_device_choice_names_what_is_missing():
     if not torch.cuda.is_available():
         with pytest.raises(ValueError, match="sees no CUDA device"):
             resolve_device("cuda")
+
+
+def test_baseline_trains_on_its_fixed_preference(tmp_path):
+    import csv
+
+    from sesn.cli import main
+
+    cfg = tiny_config(total_env_steps=1300)  # the empty room's step limit is 300
+    cfg.env.baseline_preference = [0.8, 0.1, 0.1]
+    Trainer(cfg, "td3", 0, tmp_path, progress=False).train()
+    with open(tmp_path / "episodes.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert rows
+    assert {(r["w_s"], r["w_e"], r["w_m"]) for r in rows} == {("0.800", "0.100", "0.100")}
+    # the command line sets it for baselines only, and not on a resumed run
+    out = str(tmp_path / "cli")
+    assert main(["train", "--method", "sesn", "--baseline-preference", "1,0,0", "--out", out]) == 2
+    assert main(["train", "--method", "td3", "--baseline-preference", "0.5,0.6,0", "--out", out,
+                 "--resume"]) == 2
+    assert main(["train", "--method", "td3", "--baseline-preference", "0.5,0.6,0", "--out",
+                 out]) == 2
+    assert not Path(out).exists()

@@ -15,6 +15,7 @@ import shlex
 import signal
 import sys
 from types import FrameType
+from typing import Any
 
 from sesn.agents import METHODS
 
@@ -33,6 +34,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-minutes", type=float, default=None,
                         help="override run.max_minutes (wall-clock stop)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--baseline-preference", default=None, metavar="W",
+                        help="td3 / ddpg only: the fixed w = safety,efficiency,smoothness of "
+                             "the baseline's reward (default: the config's, 0.5,0.4,0.1)")
     parser.add_argument("--device", default="auto",
                         help="where the learner runs: auto (the GPU when torch sees one, "
                              "default), cpu or cuda[:N]")
@@ -65,6 +69,22 @@ def stop_on_signals() -> None:
     signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
+def set_baseline_preference(cfg: Any, args: argparse.Namespace) -> None:
+    """``--baseline-preference`` into the config; refused where it would mean nothing."""
+    from sesn.agents import uses_preference
+    from sesn.commands.evaluate import parse_vector
+    from sesn.preferences import validate_preference
+
+    if uses_preference(args.method):
+        raise ValueError(f"--baseline-preference is the fixed w of td3 and ddpg; "
+                         f"{args.method} draws w every episode")
+    if args.resume:
+        raise ValueError("--baseline-preference cannot change a run being resumed "
+                         "(it goes on with its stored config)")
+    w = validate_preference(parse_vector(args.baseline_preference, "--baseline-preference"))
+    cfg.env.baseline_preference = w.tolist()
+
+
 def run(args: argparse.Namespace) -> int:
     from sesn.agents.checkpoint import CheckpointError
     from sesn.training.config import load_config
@@ -74,6 +94,8 @@ def run(args: argparse.Namespace) -> int:
     stop_on_signals()
     try:
         cfg = load_config(args.config)
+        if args.baseline_preference is not None:
+            set_baseline_preference(cfg, args)
         overrides = {k: v for k, v in (("total_env_steps", args.total_env_steps),
                                        ("max_minutes", args.max_minutes)) if v is not None}
         command = "sesn train " + shlex.join(sys.argv[2:] if len(sys.argv) > 2 else [])

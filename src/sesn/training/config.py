@@ -12,6 +12,7 @@ import yaml
 
 from sesn.agents.td3 import TD3Config, ddpg_config
 from sesn.curriculum import CurriculumConfig
+from sesn.preferences import BASELINE_PREFERENCE, PreferenceError, validate_preference
 from sesn.training.dataclass_io import ConfigError, from_dict, to_dict
 
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs"
@@ -47,6 +48,8 @@ class EnvConfig:
     own_task_share: float = 0.3
     """Share of family episodes that run the world's characteristic task (aisle end, room
     behind the last wall, ...) instead of a random start and goal."""
+    baseline_preference: list[float] = field(default_factory=lambda: list(BASELINE_PREFERENCE))
+    """The fixed w of the td3 and ddpg baselines' reward (SESN draws w every episode instead)."""
     time_limit: float = 0.0
     """Training episodes end (truncated) after this many times the steps of driving the
     start-goal distance at full speed, plus 100, at most the scenario's step limit (0 = the
@@ -121,6 +124,11 @@ class TrainConfig:
                 WorldFamily(self.env.layouts, self.env.layout_pool, self.env.own_task_share)
             except LayoutError as exc:
                 raise ConfigError(f"env.layouts: {exc}") from exc
+        try:
+            self.env.baseline_preference = validate_preference(
+                self.env.baseline_preference).tolist()
+        except PreferenceError as exc:
+            raise ConfigError(f"env.baseline_preference: {exc}") from exc
         t = self.env.time_limit
         if not math.isfinite(t) or t < 0.0 or 0.0 < t < 1.0:
             raise ConfigError(f"env.time_limit must be 0 (the scenario's step limit) or a "

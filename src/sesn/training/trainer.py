@@ -24,6 +24,7 @@ import json
 import sys
 import time
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
@@ -51,10 +52,12 @@ CHECKPOINT = "checkpoint.pt"
 BUFFER = "replay.npz"
 
 
-def preference_sampler(method: str, mode: str) -> Any:
+def preference_sampler(method: str, mode: str,
+                       baseline: Sequence[float] = BASELINE_PREFERENCE) -> Any:
     """rng -> w for each training episode: the fixed baseline w, or SESN's sampling mode."""
     if not uses_preference(method):
-        return lambda rng: np.array(BASELINE_PREFERENCE)
+        fixed = np.array(baseline, dtype=np.float64)
+        return lambda rng: fixed.copy()
     if mode == "paper":
         return sample_paper_preference
     if mode == "simplex":
@@ -204,7 +207,8 @@ class Trainer:
         self.device = torch.device(device)
         self.agent: Agent = make_agent(method, cfg.td3, cfg.ddpg, device)
         self.buffer = ReplayBuffer(cfg.run.buffer_capacity)
-        self.sample_w = preference_sampler(method, cfg.env.preference_sampling)
+        self.sample_w = preference_sampler(method, cfg.env.preference_sampling,
+                                           cfg.env.baseline_preference)
         self.relabel = cfg.run.relabel_fraction if uses_preference(method) else 0.0
         self.outcomes: deque[str] = deque(maxlen=100)
         self.last_metrics: dict[str, float] = {}
