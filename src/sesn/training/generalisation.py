@@ -21,17 +21,16 @@ adds a column for a policy file (e.g. the shipped one) scored the same way witho
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import platform
 import sys
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from sesn.preferences import DEFAULT_PREFERENCE
+from sesn.training.result_cache import cached, file_digest
 
 RULE = "max validation-suite mean SR, then min mean CR, then the later snapshot"
 TARGETS = {
@@ -74,31 +73,11 @@ def _summary(run: Path) -> dict[str, Any]:
     return {}
 
 
-def _cached(cache: Path, key: dict[str, Any], compute: Callable[[], dict[str, Any]]
-            ) -> dict[str, Any]:
-    """``{"key": key, **compute()}``, stored as strict JSON in ``cache``; a stored result with
-    the same key is returned instead of computing it again."""
-    from sesn.jsonio import strict_json
-
-    if cache.exists():
-        saved = json.loads(cache.read_text())
-        if saved.get("key") == key:
-            return dict(saved)
-    out = {"key": key, **compute()}
-    cache.parent.mkdir(parents=True, exist_ok=True)
-    cache.write_text(json.dumps(strict_json(out), indent=1, allow_nan=False))
-    return dict(json.loads(cache.read_text()))
-
-
-def _digest(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
-
-
 def validation_result(weights: Path, episodes: int) -> dict[str, Any]:
     """The validation suite's rows for one policy file, cached beside it (keyed by its bytes),
     so snapshots can be scored while the run still trains and selection reuses the scores."""
     cache = weights.with_name(f"{weights.stem}.validation-{episodes}.json")
-    return _cached(cache, {"sha256": _digest(weights), "episodes": episodes},
+    return cached(cache, {"sha256": file_digest(weights), "episodes": episodes},
                    lambda: _suite(weights, "validation", episodes, seed=2024))
 
 
@@ -129,13 +108,13 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
                 "run": json.loads((run / "run.json").read_text())
                 if (run / "run.json").exists() else {}}
 
-    return _cached(run / "generalisation.json", key, select_and_test)
+    return cached(run / "generalisation.json", key, select_and_test)
 
 
 def evaluate_weights(weights: Path, episodes: int, cache: Path) -> dict[str, Any]:
     """Test and paper suite results of one policy file (cached by its bytes and episodes)."""
-    key = {"weights": str(weights), "sha256": _digest(weights), "episodes": episodes}
-    return _cached(cache, key, lambda: {
+    key = {"weights": str(weights), "sha256": file_digest(weights), "episodes": episodes}
+    return cached(cache, key, lambda: {
         "test": _suite(weights, "test", episodes, seed=4096),
         "paper": _suite(weights, "paper", episodes, seed=8192),
         "run": {"seed": f"baseline {weights.name}"}})
