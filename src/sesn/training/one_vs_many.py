@@ -1,0 +1,210 @@
+"""One policy against many: the front of one SESN policy over the simplex grid against the front
+of fixed-w baselines (the preference issue, item 4), by hypervolume and expected utility.
+
+    python -m sesn.training.one_vs_many --sesn POLICY --fixed POLICY [POLICY ...] --out DIR
+        [--map difficult] [--episodes 20] [--grid-step 0.1]
+
+SESN runs every w of the simplex grid (``--grid-step``) and contributes one point (its mean
+undiscounted vector return [safety, efficiency, smoothness]) per w. A fixed-w policy (``sesn
+train --method td3 --baseline-preference W``) does not read w, so it runs once and contributes one
+point. Both fronts are measured against the same reference point
+(``sesn.evaluation.default_ref_point`` of the map) and, for the expected utility, the same
+weights (the grid): EU = mean over the grid's w of the best w . v that the set offers
+(``sesn.mo_metrics``). The env steps that trained each policy are read from its run directory
+(the snapshot's name, else the run's final summary), so the table shows whether the totals are
+equal.
+
+Writes OUT/README.md (the comparison, every point), OUT/results.json and OUT/img/front.png (pairs
+of objectives); evaluations are cached per policy file in OUT/cache/ (keyed by its bytes).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sesn.training.result_cache import cached, file_digest
+
+
+def training_steps(policy: Path) -> int | None:
+    """Env steps that produced a policy file: policy_<steps>.pt, else its run's final summary."""
+    m = re.fullmatch(r"policy_(\d+)", policy.stem)
+    if m:
+        return int(m.group(1))
+    from sesn.agents.checkpoint import load_checkpoint
+
+    final = policy.parent / "final.pt"
+    if final.exists():
+        return int(load_checkpoint(final)["trainer"]["summary"]["env_steps"])
+    return None
+
+
+def training_preference(policy: Path) -> list[float] | None:
+    """The fixed w a baseline was trained on, from its run's run.json (None if not found)."""
+    for run in (policy.parent, policy.parent.parent):
+        info = run / "run.json"
+        if info.exists():
+            cfg = json.loads(info.read_text()).get("config", {})
+            return cfg.get("env", {}).get("baseline_preference")
+    return None
+
+
+def _points(policy: Path, scenario: Any, prefs: np.ndarray, episodes: int, seed: int
+            ) -> dict[str, Any]:
+    from sesn.agents import load_policy
+    from sesn.evaluation import preference_rows
+
+    act = load_policy(policy).act
+    rows, _ = preference_rows(act, scenario, [tuple(w) for w in prefs], episodes, seed=seed)
+    return {"rows": rows}
+
+
+def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
+                  grid_step: float, out: Path, seed: int = 5150,
+                  log: Any = print) -> dict[str, Any]:
+    """Both fronts and their quality (see the module docstring)."""
+    from sesn.evaluation import default_ref_point
+    from sesn.mo_metrics import front_quality, simplex_grid
+    from sesn.world.scenario import load_scenario
+
+    scenario = load_scenario(map_name)
+    grid = simplex_grid(grid_step)
+    ref = default_ref_point(scenario.step_limit)
+
+    def points(policy: Path, prefs: np.ndarray) -> dict[str, Any]:
+        key = {"policy": str(policy), "sha256": file_digest(policy), "map": map_name,
+               "episodes": episodes, "preferences": prefs.round(6).tolist(), "seed": seed}
+        res = cached(out / "cache" / f"{file_digest(policy)[:16]}-{map_name}.json", key,
+                     lambda: _points(policy, scenario, prefs, episodes, seed))
+        log(f"{policy}: {len(res['rows'])} point(s) on {map_name}")
+        return res
+
+    sesn_rows = points(sesn, grid)["rows"]
+    fixed_rows = []
+    for p in fixed:
+        w = training_preference(p)
+        (row,) = points(p, np.array([w if w is not None else [1 / 3] * 3]))["rows"]
+        fixed_rows.append({**row, "policy": str(p), "trained_w": w,
+                           "steps": training_steps(p)})
+    sets = {
+        "SESN (one policy)": {
+            "points": sesn_rows, "policies": [str(sesn)], "steps": training_steps(sesn),
+            **front_quality(np.array([r["vector_return"] for r in sesn_rows]), grid, ref)},
+        f"fixed w ({len(fixed)} policies)": {
+            "points": fixed_rows, "policies": [str(p) for p in fixed],
+            "steps": (sum(r["steps"] for r in fixed_rows)
+                      if all(r["steps"] is not None for r in fixed_rows) else None),
+            **front_quality(np.array([r["vector_return"] for r in fixed_rows]), grid, ref)},
+    }
+    return {"map": map_name, "episodes": episodes, "grid_step": grid_step,
+            "ref_point": [float(x) for x in ref], "sets": sets}
+
+
+def _fmt_w(w: Any) -> str:
+    return "-" if w is None else "[" + ", ".join(f"{x:.2f}" for x in w) + "]"
+
+
+def _num(x: float | None, digits: int = 2) -> str:
+    return "-" if x is None or not np.isfinite(x) else f"{x:.{digits}f}"
+
+
+def render(res: dict[str, Any]) -> str:
+    ref = ", ".join(f"{x:.0f}" for x in res["ref_point"])
+    lines = ["# One policy against many", "",
+             "Made by `python -m sesn.training.one_vs_many` (its docstring says what is "
+             f"measured). Map `{res['map']}`, {res['episodes']} episodes per point, simplex grid "
+             f"spacing {res['grid_step']}; reference point [{ref}].", "",
+             "| set | policies | env steps in all | hypervolume | expected utility | "
+             "front size |", "|---|---|---|---|---|---|"]
+    for name, s in res["sets"].items():
+        steps = "-" if s["steps"] is None else f"{s['steps']:,}"
+        lines.append(f"| {name} | {len(s['policies'])} | {steps} | {s['hypervolume']:.4g} | "
+                     f"{s['expected_utility']:.2f} | {s['cardinality']} |")
+    names = list(res["sets"])
+    a, b = (res["sets"][n]["hypervolume"] for n in names[:2])
+    ratio = f"{a / b:.3f}" if b > 0 else "- (the fixed-w front has no hypervolume)"
+    lines += ["", f"Hypervolume ratio {names[0]} / {names[1]}: {ratio}.", ""]
+    lines += ["## Fixed-w policies", "",
+              "| policy | trained w | env steps | SR | CR | AT (s) | vector return |",
+              "|---|---|---|---|---|---|---|"]
+    for r in res["sets"][names[1]]["points"]:
+        v = ", ".join(f"{x:.0f}" for x in r["vector_return"])
+        lines.append(f"| `{r['policy']}` | {_fmt_w(r['trained_w'])} | {r['steps']} | "
+                     f"{_num(r['sr'])} | {_num(r['cr'])} | {_num(r['at'], 1)} | [{v}] |")
+    lines += ["", "## SESN over the grid", "", "| w | SR | CR | AT (s) | vector return |",
+              "|---|---|---|---|---|"]
+    for r in res["sets"][names[0]]["points"]:
+        v = ", ".join(f"{x:.0f}" for x in r["vector_return"])
+        lines.append(f"| {_fmt_w(r['preference'])} | {_num(r['sr'])} | {_num(r['cr'])} | "
+                     f"{_num(r['at'], 1)} | [{v}] |")
+    lines += ["", "Pareto picture: img/front.png (pairs of objectives).", ""]
+    return "\n".join(lines)
+
+
+def draw(res: dict[str, Any], out: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from sesn.plots import pareto_front
+
+    out.parent.mkdir(parents=True, exist_ok=True)
+    names = ("safety", "efficiency", "smoothness")
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.2), constrained_layout=True)
+    for ax, (i, j) in zip(axes, ((0, 1), (1, 2), (0, 2)), strict=True):
+        for (label, s), colour, marker in zip(res["sets"].items(), ("#1f77b4", "#d62728"),
+                                              ("o", "s"), strict=True):
+            p = np.array([r["vector_return"] for r in s["points"]])
+            ax.scatter(p[:, i], p[:, j], s=20, color=colour, marker=marker, label=label,
+                       alpha=0.8)
+            f = p[pareto_front(p[:, [i, j]])]
+            f = f[np.argsort(f[:, i])]
+            ax.plot(f[:, i], f[:, j], "-", color=colour, lw=1)
+        ax.set_xlabel(f"return {names[i]}")
+        ax.set_ylabel(f"return {names[j]}")
+        ax.grid(alpha=0.3)
+    axes[0].legend(frameon=False, fontsize=8)
+    fig.suptitle(f"Mean vector returns on {res['map']}: one SESN policy over the simplex grid "
+                 f"against fixed-w policies (lines: 2-D non-dominated points)", fontsize=10)
+    fig.savefig(out, dpi=80)
+    plt.close(fig)
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    from sesn.jsonio import strict_json
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sesn", type=Path, required=True, help="the SESN policy file")
+    ap.add_argument("--fixed", type=Path, nargs="+", required=True,
+                    help="fixed-w policy files (td3 runs with --baseline-preference)")
+    ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--map", default="difficult")
+    ap.add_argument("--episodes", type=int, default=20)
+    ap.add_argument("--grid-step", type=float, default=0.1)
+    args = ap.parse_args(argv)
+    for p in (args.sesn, *args.fixed):
+        if not p.is_file():
+            print(f"one_vs_many: {p}: no such policy file", file=sys.stderr)
+            return 2
+    if args.episodes < 1:
+        print("one_vs_many: --episodes must be at least 1", file=sys.stderr)
+        return 2
+    res = evaluate_sets(args.sesn, args.fixed, args.map, args.episodes, args.grid_step, args.out)
+    draw(res, args.out / "img" / "front.png")
+    (args.out / "README.md").write_text(render(res))
+    (args.out / "results.json").write_text(json.dumps(strict_json(res), indent=1,
+                                                      allow_nan=False))
+    print(f"wrote {args.out / 'README.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
