@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from sesn.evaluation import default_ref_point
-from sesn.mo_metrics import front_quality, simplex_grid
+from sesn.mo_metrics import front_quality, hypervolume, simplex_grid
 from sesn.training.one_vs_many import main, training_preference, training_steps
 
 WEIGHTS = Path(__file__).resolve().parents[2] / "src" / "sesn" / "weights" / "sesn_default.pt"
@@ -37,6 +37,10 @@ def test_report_compares_the_fronts_on_the_same_reference(tmp_path: Path) -> Non
                           simplex_grid(0.5), ref)
         assert s["hypervolume"] == pytest.approx(q["hypervolume"])
         assert s["expected_utility"] == pytest.approx(q["expected_utility"])
+        nadir = np.array(res["nadir_ref_point"])
+        assert s["hypervolume_nadir"] == pytest.approx(hypervolume(np.array(
+            [p["vector_return"] for p in s["points"]]), nadir))
+        assert s["hypervolume_nadir"] > 0  # every point lies above the nadir
     assert many["steps"] == 200_000 and many["points"][0]["trained_w"] == [0.8, 0.1, 0.1]
     text = (out / "README.md").read_text()
     assert "| SESN (one policy) | 1 |" in text and "| fixed w (1 policies) | 1 | 200,000 |" in text

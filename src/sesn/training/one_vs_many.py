@@ -70,7 +70,7 @@ def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
                   log: Any = print) -> dict[str, Any]:
     """Both fronts and their quality (see the module docstring)."""
     from sesn.evaluation import default_ref_point
-    from sesn.mo_metrics import front_quality, simplex_grid
+    from sesn.mo_metrics import front_quality, hypervolume, simplex_grid
     from sesn.world.scenario import load_scenario
 
     scenario = load_scenario(map_name)
@@ -102,8 +102,16 @@ def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
                       if all(r["steps"] is not None for r in fixed_rows) else None),
             **front_quality(np.array([r["vector_return"] for r in fixed_rows]), grid, ref)},
     }
+    # the default reference point (the worst return the step limit allows) is far from every
+    # point, so a second one: 1 below the worst return of any point of either set
+    every = np.array([r["vector_return"] for s in sets.values() for r in s["points"]])
+    nadir = every.min(axis=0) - 1.0
+    for s in sets.values():
+        s["hypervolume_nadir"] = hypervolume(np.array([r["vector_return"] for r in s["points"]]),
+                                             nadir)
     return {"map": map_name, "episodes": episodes, "grid_step": grid_step,
-            "ref_point": [float(x) for x in ref], "sets": sets}
+            "ref_point": [float(x) for x in ref], "nadir_ref_point": nadir.tolist(),
+            "sets": sets}
 
 
 def _fmt_w(w: Any) -> str:
@@ -116,20 +124,27 @@ def _num(x: float | None, digits: int = 2) -> str:
 
 def render(res: dict[str, Any]) -> str:
     ref = ", ".join(f"{x:.0f}" for x in res["ref_point"])
+    nadir = ", ".join(f"{x:.0f}" for x in res["nadir_ref_point"])
     lines = ["# One policy against many", "",
              "Made by `python -m sesn.training.one_vs_many` (its docstring says what is "
              f"measured). Map `{res['map']}`, {res['episodes']} episodes per point, simplex grid "
-             f"spacing {res['grid_step']}; reference point [{ref}].", "",
-             "| set | policies | env steps in all | hypervolume | expected utility | "
-             "front size |", "|---|---|---|---|---|---|"]
+             f"spacing {res['grid_step']}; reference point [{ref}] (the worst returns the "
+             f"step limit allows); nadir reference point [{nadir}] (1 below the worst return of "
+             "any point of either set).", "",
+             "| set | policies | env steps in all | hypervolume | hypervolume (nadir ref.) | "
+             "expected utility | front size |", "|---|---|---|---|---|---|---|"]
     for name, s in res["sets"].items():
         steps = "-" if s["steps"] is None else f"{s['steps']:,}"
         lines.append(f"| {name} | {len(s['policies'])} | {steps} | {s['hypervolume']:.4g} | "
-                     f"{s['expected_utility']:.2f} | {s['cardinality']} |")
+                     f"{s['hypervolume_nadir']:.4g} | {s['expected_utility']:.2f} | "
+                     f"{s['cardinality']} |")
+    lines.append("")
     names = list(res["sets"])
-    a, b = (res["sets"][n]["hypervolume"] for n in names[:2])
-    ratio = f"{a / b:.3f}" if b > 0 else "- (the fixed-w front has no hypervolume)"
-    lines += ["", f"Hypervolume ratio {names[0]} / {names[1]}: {ratio}.", ""]
+    for key, what in (("hypervolume", "Hypervolume"), ("hypervolume_nadir", "Nadir hypervolume")):
+        a, b = (res["sets"][n][key] for n in names[:2])
+        ratio = f"{a / b:.3f}" if b > 0 else "- (the fixed-w set has none)"
+        lines.append(f"{what} ratio {names[0]} / {names[1]}: {ratio}.")
+    lines.append("")
     lines += ["## Fixed-w policies", "",
               "| policy | trained w | env steps | SR | CR | AT (s) | vector return |",
               "|---|---|---|---|---|---|---|"]
