@@ -3,7 +3,7 @@
 # proximity: footprint), so a robot centred in a 1.2 m doorway is no longer charged r_c = -10
 # per step, and a training episode ends after 3x the full-speed steps of its shortest path plus
 # 100 (env time_limit), so that runs stuck in front of a door stop early and the next episode
-# starts somewhere else (in the memory runs, timeouts of 1500 steps took about 60 % of the steps).
+# starts somewhere else (in the memory and geodesic runs, timeouts took 52-62 % of the steps).
 # No pose history: the three factory-memory runs refuse openings that the three
 # factory-geodesic runs drive through (sesn probe, What was tried 11).
 # factory-geodesic.yaml's notes: Experiment of docs/learning.md, What was tried 7 (measured no better than factory.yaml; kept so
