@@ -23,8 +23,9 @@ def _dominates(a: np.ndarray, b: np.ndarray) -> bool:
     return bool(np.all(a >= b) and np.any(a > b))
 
 
-def pareto_front(points: np.ndarray) -> np.ndarray:
-    """The non-dominated rows of ``points`` (n, d), each distinct row once, in input order."""
+def pareto_indices(points: np.ndarray) -> np.ndarray:
+    """Indices of the non-dominated rows of ``points`` (n, d), each distinct row once, in input
+    order."""
     pts = np.asarray(points, dtype=np.float64)
     if pts.ndim != 2:
         raise ValueError(f"points must be (n, d), got shape {pts.shape}")
@@ -35,7 +36,13 @@ def pareto_front(points: np.ndarray) -> np.ndarray:
         if any(np.array_equal(pts[j], p) for j in keep):
             continue
         keep.append(i)
-    return pts[keep]
+    return np.array(keep, dtype=np.int64)
+
+
+def pareto_front(points: np.ndarray) -> np.ndarray:
+    """The non-dominated rows of ``points`` (n, d), each distinct row once, in input order."""
+    pts = np.asarray(points, dtype=np.float64)
+    return pts[pareto_indices(pts)]
 
 
 def _hv2d(p: np.ndarray) -> float:

@@ -16,6 +16,7 @@ from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.patches import Circle, Polygon, Rectangle  # noqa: E402
 
 from sesn.metrics import EpisodeMetrics  # noqa: E402
+from sesn.mo_metrics import pareto_indices  # noqa: E402
 from sesn.world.geometry import box_corners  # noqa: E402
 from sesn.world.scenario import Scenario  # noqa: E402
 
@@ -193,7 +194,7 @@ def plot_pareto(points: np.ndarray, out: str | Path, labels: Sequence[str] = (),
     for k, text in enumerate(labels[: len(p)]):
         ax.annotate(text, (p[k, a], p[k, b]), fontsize=7, xytext=(3, 3),
                     textcoords="offset points")
-    front = pareto_front(p[:, [a, b]])
+    front = pareto_indices(p[:, [a, b]])
     f = p[front][np.argsort(p[front, a])]
     ax.plot(f[:, a], f[:, b], "-o", color="#d62728", ms=4, label="non-dominated")
     ax.set_xlabel(names[a])
@@ -204,17 +205,6 @@ def plot_pareto(points: np.ndarray, out: str | Path, labels: Sequence[str] = (),
         ax.set_title(title)
     fig.tight_layout()
     return _save(fig, out)
-
-
-def pareto_front(points: np.ndarray) -> np.ndarray:
-    """Indices of the non-dominated rows of points (K, M), all objectives maximised."""
-    p = np.asarray(points, dtype=np.float64)
-    keep = []
-    for i in range(len(p)):
-        dominated = np.any(np.all(p >= p[i], axis=1) & np.any(p > p[i], axis=1))
-        if not dominated:
-            keep.append(i)
-    return np.array(keep, dtype=np.int64)
 
 
 def _save(fig: plt.Figure, out: str | Path) -> Path:

@@ -1,4 +1,4 @@
-"""Plots write real PNG files; the Pareto filter is checked by hand."""
+"""Plots write real PNG files; the Pareto filter they draw is checked by hand."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ from pathlib import Path
 import numpy as np
 
 from sesn.metrics import EpisodeMetrics
+from sesn.mo_metrics import pareto_indices
 from sesn.plots import (
-    pareto_front,
     plot_episodes,
     plot_learning_curves,
     plot_map,
@@ -26,7 +26,7 @@ def _is_png(path: Path) -> bool:
 
 def test_pareto_front_by_hand() -> None:
     pts = np.array([[1.0, 5.0], [2.0, 4.0], [1.5, 3.0], [3.0, 1.0], [3.0, 0.5], [0.0, 0.0]])
-    assert pareto_front(pts).tolist() == [0, 1, 3]
+    assert pareto_indices(pts).tolist() == [0, 1, 3]
 
 
 def test_all_plots_write_pngs(tmp_path: Path) -> None:

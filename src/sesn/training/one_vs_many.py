@@ -168,7 +168,7 @@ def draw(res: dict[str, Any], out: Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from sesn.plots import pareto_front
+    from sesn.mo_metrics import pareto_indices
 
     out.parent.mkdir(parents=True, exist_ok=True)
     names = ("safety", "efficiency", "smoothness")
@@ -179,7 +179,7 @@ def draw(res: dict[str, Any], out: Path) -> Path:
             p = np.array([r["vector_return"] for r in s["points"]])
             ax.scatter(p[:, i], p[:, j], s=20, color=colour, marker=marker, label=label,
                        alpha=0.8)
-            f = p[pareto_front(p[:, [i, j]])]
+            f = p[pareto_indices(p[:, [i, j]])]
             f = f[np.argsort(f[:, i])]
             ax.plot(f[:, i], f[:, j], "-", color=colour, lw=1)
         ax.set_xlabel(f"return {names[i]}")
