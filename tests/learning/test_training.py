@@ -225,6 +225,7 @@ def test_family_training_draws_worlds_and_resumes_its_curriculum(tmp_path):
     cfg.env.reward_params["proximity"] = "footprint"
     cfg.env.layout_weights = {"gap": 2.0}
     cfg.env.time_limit = 1.5
+    cfg.env.detour_share = 0.5
     cfg.td3.critic = "vector"
     cfg.curriculum.initial_goal_distance = 3.0
     first = Trainer(cfg, "sesn", 3, tmp_path, progress=False)
@@ -239,6 +240,7 @@ def test_family_training_draws_worlds_and_resumes_its_curriculum(tmp_path):
     assert {c.params.proximity for c in cores} == {"footprint"}
     assert all(c.time_limit == 1.5 and (c.step_limit < c.scenario.step_limit).all()
                for c in cores)
+    assert first.venv.world_source.family.detour_share == 0.5
     saved = load_checkpoint(tmp_path / "checkpoint.pt")["trainer"]["curriculum"]
     assert saved == first.reach.state_dict()
     cfg2 = tiny_config(total_env_steps=1800)
@@ -277,6 +279,9 @@ def test_shipped_configs_load():
     assert footprint.env.reward_params["proximity"] == "footprint"
     assert footprint.env.time_limit == 3.0 and not footprint.td3.network.use_history
     assert memory.env.time_limit == 0.0
+    detour = load_config("factory-detour")
+    assert detour.env.detour_share == 0.5 and footprint.env.detour_share == 0.0
+    assert detour.env.reward_params == footprint.env.reward_params
 
 
 @pytest.mark.parametrize("value", [-1.0, 0.5, float("nan"), True, "3"])

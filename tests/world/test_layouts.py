@@ -10,6 +10,7 @@ import pytest
 from sesn.curriculum import CurriculumConfig, ReachCurriculum
 from sesn.env import OBS_DIM, VectorFactoryNav
 from sesn.world.family import (
+    DETOUR_GIVE_UP,
     STREAM_SIZE,
     TEST_STREAM,
     TRAINING_STREAM,
@@ -17,7 +18,14 @@ from sesn.world.family import (
     WorldFamily,
 )
 from sesn.world.geodesic import Reachability, shortest_path_length
-from sesn.world.layouts import LAYOUT_KINDS, MIN_PASSAGE, LayoutError, generate_layout, random_task
+from sesn.world.layouts import (
+    LAYOUT_KINDS,
+    MIN_PASSAGE,
+    LayoutError,
+    detour_task,
+    generate_layout,
+    random_task,
+)
 from sesn.world.planning import path_exists
 from sesn.world.scenario import WALL_KIND, load_scenario
 from sesn.world.suites import (
@@ -142,6 +150,46 @@ def test_family_draws_many_worlds_and_stays_within_reach() -> None:
     assert len(names) >= 4
     with pytest.raises(LayoutError, match="unknown layout kind"):
         WorldFamily(["maze"], 4)
+
+
+def test_detour_tasks_go_round_the_wall() -> None:
+    scn = generate_layout("gap", 5)
+    reach = Reachability(scn)
+    rng = np.random.default_rng(3)
+    found = 0
+    for _ in range(15):
+        task = detour_task(reach, rng, 2.0, 10.0, ratio=1.3)
+        if task is None:
+            continue
+        found += 1
+        start, goal = task
+        straight = math.dist(start[:2], goal)
+        assert 2.0 <= straight <= 10.0
+        # checked with a fresh Dijkstra from the start, not the field the task was drawn with
+        assert reach.path_length(start, goal) >= 1.3 * straight - 0.15
+        assert scn.free_point(*start[:2], clearance=0.6) and scn.free_point(*goal, clearance=0.6)
+    assert found >= 10
+    # the field to the task's goal is kept for the episode's reward: the same object again
+    assert reach.goal_distance(goal) is reach.goal_distance(goal)
+    # an empty room has no detour
+    assert detour_task(Reachability(load_scenario("empty")), rng, 2.0, 10.0) is None
+
+
+def test_family_detour_share_and_open_floors() -> None:
+    family = WorldFamily(["gap", "empty"], pool_size=2, own_task_share=0.0, detour_share=1.0)
+    rng = np.random.default_rng(4)
+    ratios = {"gap": [], "empty": []}
+    for _ in range(24):
+        scn, start, goal, own = family.draw(rng, max_distance=12.0)
+        r = Reachability(scn).path_length(start, goal) / math.dist(start[:2], goal)
+        ratios["gap" if scn.name.startswith("train-gap") else "empty"].append(r)
+    assert ratios["gap"] and min(ratios["gap"]) >= 1.3 - 0.05
+    assert ratios["empty"]  # after DETOUR_GIVE_UP failures the empty room gets random tasks
+    assert family._no_detour[1] == DETOUR_GIVE_UP
+    with pytest.raises(LayoutError, match=r"detour_share must be in \[0, 1\]"):
+        WorldFamily(["gap"], 2, detour_share=1.5)
+    with pytest.raises(LayoutError, match="detour_ratio must be a number > 1"):
+        WorldFamily(["gap"], 2, detour_ratio=1.0)
 
 
 def test_reach_curriculum_grows_and_shrinks() -> None:

@@ -48,6 +48,9 @@ class EnvConfig:
     own_task_share: float = 0.3
     """Share of family episodes that run the world's characteristic task (aisle end, room
     behind the last wall, ...) instead of a random start and goal."""
+    detour_share: float = 0.0
+    """Share of the family's random tasks that are detour tasks: the shortest path at least 1.3
+    times the straight line (round a wall through its doorway, round a shelf row); 0 = none."""
     baseline_preference: list[float] = field(default_factory=lambda: list(BASELINE_PREFERENCE))
     """The fixed w of the td3 and ddpg baselines' reward (SESN draws w every episode instead)."""
     time_limit: float = 0.0
@@ -121,7 +124,8 @@ class TrainConfig:
             from sesn.world.layouts import LayoutError
 
             try:
-                WorldFamily(self.env.layouts, self.env.layout_pool, self.env.own_task_share)
+                WorldFamily(self.env.layouts, self.env.layout_pool, self.env.own_task_share,
+                            detour_share=self.env.detour_share)
             except LayoutError as exc:
                 raise ConfigError(f"env.layouts: {exc}") from exc
         try:

@@ -246,7 +246,8 @@ class Trainer:
             from sesn.world.family import WorldFamily
 
             family = WorldFamily(env.layouts, env.layout_pool, env.own_task_share,
-                                 kind_weights=env.layout_weights)
+                                 kind_weights=env.layout_weights,
+                                 detour_share=env.detour_share)
             kwargs["world_source"] = _FamilySource(family, self.reach)
             first = family.world(0).scenario
             return make_vector_env(first, env.num_envs, seed, **kwargs)

@@ -6,7 +6,10 @@ suites (``sesn.world.suites``) use their own streams, so no suite world is ever 
 ``WorldFamily.draw(rng, max_distance)`` gives one episode's (scenario, start, goal): a world
 picked uniformly from the pool (generated on first use and kept), and either the world's own
 task (its characteristic start and goal) or a random start and a goal joined to it, at most
-``max_distance`` apart in a straight line (the curriculum's current reach). ``kind_weights``
+``max_distance`` apart in a straight line (the curriculum's current reach). ``detour_share``
+of the random tasks are detour tasks (``sesn.world.layouts.detour_task``: the shortest path at
+least ``detour_ratio`` times the straight line, i.e. round a wall through its doorway, round a
+shelf row, out of a pocket), within the same reach. ``kind_weights``
 makes some kinds more frequent than others (a kind first, by weight, then one of its worlds).
 Shipped scenario names (e.g. ``training``) may be listed among the kinds: they join the pool
 with random tasks.
@@ -20,7 +23,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from sesn.world.geodesic import Reachability, reachability_of
-from sesn.world.layouts import LAYOUT_KINDS, LayoutError, generate_layout, random_task
+from sesn.world.layouts import (
+    LAYOUT_KINDS,
+    LayoutError,
+    detour_task,
+    generate_layout,
+    random_task,
+)
 from sesn.world.scenario import SHIPPED, Scenario, load_scenario
 
 TRAINING_STREAM = 10_000_000
@@ -31,6 +40,10 @@ TEST_STREAM = 30_000_000
 """Seeds of test-suite worlds start here."""
 STREAM_SIZE = 10_000_000
 """Worlds per stream (pool sizes and suite indices stay below it)."""
+DETOUR_RATIO = 1.3
+"""A detour task's shortest path is at least this many times its straight line."""
+DETOUR_GIVE_UP = 3
+"""Detour draws in a row that find none before a world gets random tasks only (open floors)."""
 
 
 @dataclass
@@ -48,7 +61,8 @@ class WorldFamily:
 
     def __init__(self, kinds: list[str] | tuple[str, ...], pool_size: int,
                  own_task_share: float = 0.3, min_distance: float = 2.0,
-                 kind_weights: dict[str, float] | None = None) -> None:
+                 kind_weights: dict[str, float] | None = None, detour_share: float = 0.0,
+                 detour_ratio: float = DETOUR_RATIO) -> None:
         kinds = list(kinds)
         if not kinds:
             raise LayoutError("a world family needs at least one layout kind")
@@ -60,6 +74,10 @@ class WorldFamily:
             raise LayoutError(f"pool_size must be in 1..{STREAM_SIZE}, got {pool_size}")
         if not 0.0 <= own_task_share <= 1.0:
             raise LayoutError(f"own_task_share must be in [0, 1], got {own_task_share}")
+        if not 0.0 <= detour_share <= 1.0:
+            raise LayoutError(f"detour_share must be in [0, 1], got {detour_share}")
+        if not (math.isfinite(detour_ratio) and detour_ratio > 1.0):
+            raise LayoutError(f"detour_ratio must be a number > 1, got {detour_ratio}")
         weights = dict(kind_weights or {})
         stray = sorted(set(weights) - set(kinds))
         if stray:
@@ -79,6 +97,9 @@ class WorldFamily:
         self.kinds = kinds
         self.pool_size = pool_size
         self.own_task_share = own_task_share
+        self.detour_share = detour_share
+        self.detour_ratio = detour_ratio
+        self._no_detour: dict[int, int] = {}  # world -> detour draws in a row that found none
         self.min_distance = min_distance
         self._worlds: dict[int, FamilyWorld] = {}
 
@@ -106,13 +127,20 @@ class WorldFamily:
              ) -> tuple[Scenario, tuple[float, float, float], tuple[float, float], bool]:
         """(scenario, start, goal, own_task) of a new episode."""
         while True:
-            fw = self.world(self._pick(rng))
+            k = self._pick(rng)
+            fw = self.world(k)
             scn = fw.scenario
             if fw.own_task and rng.random() < self.own_task_share \
                     and math.dist(scn.start[:2], scn.goal) <= max_distance:
                 start = (scn.start[0], scn.start[1], float(rng.uniform(-math.pi, math.pi)))
                 return scn, start, scn.goal, True
-            task = random_task(fw.reach, rng, self.min_distance,
-                               max(max_distance, self.min_distance + 1.0))
+            reach_m = max(max_distance, self.min_distance + 1.0)
+            task = None
+            if self.detour_share > 0.0 and self._no_detour.get(k, 0) < DETOUR_GIVE_UP \
+                    and rng.random() < self.detour_share:
+                task = detour_task(fw.reach, rng, self.min_distance, reach_m, self.detour_ratio)
+                self._no_detour[k] = 0 if task is not None else self._no_detour.get(k, 0) + 1
+            if task is None:
+                task = random_task(fw.reach, rng, self.min_distance, reach_m)
             if task is not None:
                 return scn, task[0], task[1], False

@@ -16,6 +16,7 @@ so that driving round a wall towards a doorway counts as progress. ``reachabilit
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 
 import numpy as np
 from scipy import ndimage
@@ -27,6 +28,8 @@ from sesn.world.scenario import Scenario
 
 RESOLUTION = 0.1
 """Grid cell size, metres."""
+FIELDS_KEPT = 16
+"""Goal fields kept over all worlds (``Reachability.goal_distance``), most recent first out last."""
 _STEPS = ((0, 1, 1.0), (1, 0, 1.0), (1, 1, math.sqrt(2.0)), (1, -1, math.sqrt(2.0)))
 
 
@@ -119,7 +122,14 @@ class Reachability:
         """The field of shortest path lengths to ``goal`` (see ``GoalDistance``).
 
         The edge graph is built for this call and dropped (a pool of worlds keeping theirs
-        would hold gigabytes); Dijkstra plus the fill take ~20-60 ms on a 40 x 80 m world."""
+        would hold gigabytes); Dijkstra plus the fill take ~20-60 ms on a 40 x 80 m world. The
+        last ``FIELDS_KEPT`` fields of all worlds are kept (keyed by world and goal cell), so a
+        task drawn with its field (``sesn.world.layouts.detour_task``) does not pay twice."""
+        key = (id(self), *self.cell(goal[0], goal[1]))
+        hit = _FIELDS.get(key)
+        if hit is not None and hit[0] is self:
+            _FIELDS.move_to_end(key)
+            return hit[1]
         graph_was_cached = self._graph is not None
         lengths = self.path_lengths(goal)
         if not graph_was_cached:
@@ -131,8 +141,12 @@ class Reachability:
         else:
             gap, (ii, jj) = ndimage.distance_transform_edt(~reached, return_indices=True)
             lengths = lengths[ii, jj] + gap * self.resolution
-        return GoalDistance(lengths.astype(np.float64), float(self.xs[0]), float(self.ys[0]),
-                            self.resolution)
+        field = GoalDistance(lengths.astype(np.float64), float(self.xs[0]), float(self.ys[0]),
+                             self.resolution)
+        if len(_FIELDS) >= FIELDS_KEPT:
+            _FIELDS.popitem(last=False)
+        _FIELDS[key] = (self, field)
+        return field
 
     def path_length(self, a: tuple[float, ...], b: tuple[float, ...]) -> float:
         """Length (m) of the shortest certified path from a to b; inf when none exists."""
@@ -142,6 +156,7 @@ class Reachability:
         return float(self.path_lengths(a)[i, j])
 
 
+_FIELDS: OrderedDict[tuple[int, int, int], tuple[Reachability, GoalDistance]] = OrderedDict()
 _CACHE: dict[int, tuple[Scenario, Reachability]] = {}
 _CACHE_SIZE = 2048
 

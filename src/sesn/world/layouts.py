@@ -475,3 +475,37 @@ def random_task(reach: Reachability, rng: np.random.Generator, min_distance: flo
         return ((float(s[0]), float(s[1]), float(rng.uniform(-math.pi, math.pi))),
                 (float(g[0]), float(g[1])))
     return None
+
+
+def detour_task(reach: Reachability, rng: np.random.Generator, min_distance: float = 2.0,
+                max_distance: float = math.inf, ratio: float = 1.3, clearance: float = 0.6,
+                tries: int = 3) -> tuple[tuple[float, float, float], tuple[float, float]] | None:
+    """A random task whose certified shortest path is at least ``ratio`` times its straight
+    line: a wall, shelf row or pocket side stands between start and goal, and the way round it
+    (through a doorway, a gap, an aisle's end) is what the episode is about.
+
+    The goal is drawn first; one shortest-path field to it (``Reachability.goal_distance``,
+    kept for the reward of the episode) gives every start's detour. Start and goal are
+    min..max_distance apart in a straight line and keep ``clearance``; None when ``tries``
+    goals give no such start (open floors have few)."""
+    pts = reach.points(clearance)
+    if len(pts) < 2:
+        return None
+    res = reach.resolution
+    rows = np.rint((pts[:, 1] - reach.ys[0]) / res).astype(np.int64)
+    cols = np.rint((pts[:, 0] - reach.xs[0]) / res).astype(np.int64)
+    labels = reach.labels[rows, cols]
+    for _ in range(tries):
+        g = pts[int(rng.integers(len(pts)))]
+        d = np.hypot(pts[:, 0] - g[0], pts[:, 1] - g[1])
+        ok = (d >= min_distance) & (d <= max_distance) & (labels == reach.region(g[0], g[1]))
+        if not ok.any():
+            continue
+        geo = reach.goal_distance((float(g[0]), float(g[1]))).values[rows, cols]
+        cand = np.flatnonzero(ok & (geo >= ratio * d))
+        if cand.size == 0:
+            continue
+        s = pts[int(cand[rng.integers(cand.size)])]
+        return ((float(s[0]), float(s[1]), float(rng.uniform(-math.pi, math.pi))),
+                (float(g[0]), float(g[1])))
+    return None
