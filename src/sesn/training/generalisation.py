@@ -144,7 +144,8 @@ def _pct(v: float | None) -> str:
 
 def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
                  argv: list[str], pictures: list[str],
-                 baseline: dict[str, Any] | None = None) -> Path:
+                 baseline: dict[str, Any] | None = None,
+                 pictures_of: Path | None = None) -> Path:
     seeds = [r["run"].get("seed", "?") for r in results]
     scored = results + ([baseline] if baseline else [])
     names = [f"seed {s}" for s in seeds] + ([f"`{Path(baseline['key']['weights']).name}` "
@@ -208,7 +209,8 @@ def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
         limit = f"{op} {bound:.2f}" if key == "path_ratio" else f"{op} {100 * bound:.0f} %"
         lines.append(f"| {name} | {limit} | " + " | ".join(cells) + " |")
     if pictures:
-        lines += ["", "## Paths of the shipped policy, one test map per layout kind", ""]
+        whose = f"`{pictures_of}`" if pictures_of is not None else "the pictured policy"
+        lines += ["", f"## Paths of {whose}, one test map per layout kind", ""]
         lines += [f"![{Path(p).stem}](img/{Path(p).name})" for p in pictures]
     out.mkdir(parents=True, exist_ok=True)
     report = out / "README.md"
@@ -258,7 +260,7 @@ def main(argv: list[str] | None = None) -> int:
     baseline = (evaluate_weights(args.baseline, args.episodes, args.out / "baseline.json")
                 if args.baseline else None)
     pictures = draw_pictures(args.pictures, args.out) if args.pictures else []
-    print(write_report(args.runs, results, args.out, argv, pictures, baseline))
+    print(write_report(args.runs, results, args.out, argv, pictures, baseline, args.pictures))
     return 0
 
 
