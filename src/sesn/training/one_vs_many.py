@@ -78,9 +78,10 @@ def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
     ref = default_ref_point(scenario.step_limit)
 
     def points(policy: Path, prefs: np.ndarray) -> dict[str, Any]:
-        key = {"policy": str(policy), "sha256": file_digest(policy), "map": map_name,
+        digest = file_digest(policy)
+        key = {"policy": str(policy), "sha256": digest, "map": map_name,
                "episodes": episodes, "preferences": prefs.round(6).tolist(), "seed": seed}
-        res = cached(out / "cache" / f"{file_digest(policy)[:16]}-{map_name}.json", key,
+        res = cached(out / "cache" / f"{digest[:16]}-{map_name}.json", key,
                      lambda: _points(policy, scenario, prefs, episodes, seed))
         log(f"{policy}: {len(res['rows'])} point(s) on {map_name}")
         return res

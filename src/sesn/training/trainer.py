@@ -236,9 +236,8 @@ class Trainer:
 
     # ------------------------------------------------------------------ set-up helpers
     def _make_env(self, seed: int) -> Any:
-        kwargs: dict[str, Any] = {"preference_sampler": self.sample_w}
-        if self.cfg.env.time_limit > 0.0:
-            kwargs["time_limit"] = self.cfg.env.time_limit
+        kwargs: dict[str, Any] = {"preference_sampler": self.sample_w,
+                                  "time_limit": self.cfg.env.time_limit}
         if self.env_reward:
             kwargs["reward_params"] = RewardParams(**self.env_reward)
         env = self.cfg.env

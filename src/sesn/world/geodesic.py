@@ -88,12 +88,19 @@ class Reachability:
         ra = self.region(a[0], a[1])
         return ra != 0 and ra == self.region(b[0], b[1])
 
-    def points(self, min_clearance: float, region: int | None = None) -> np.ndarray:
-        """(K, 2) centres of free cells with at least min_clearance (m), optionally one region."""
+    def cells(self, min_clearance: float, region: int | None = None
+              ) -> tuple[np.ndarray, np.ndarray]:
+        """(rows, columns) of the free cells with at least min_clearance (m), optionally of one
+        region."""
         mask = self.free & (self.clearance >= min_clearance)
         if region is not None:
             mask &= self.labels == region
         ii, jj = np.nonzero(mask)
+        return ii, jj
+
+    def points(self, min_clearance: float, region: int | None = None) -> np.ndarray:
+        """(K, 2) centres of the cells of ``cells`` (same order)."""
+        ii, jj = self.cells(min_clearance, region)
         return np.stack([self.xs[jj], self.ys[ii]], axis=1)
 
     def _edges(self) -> coo_matrix:

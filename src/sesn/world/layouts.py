@@ -488,12 +488,10 @@ def detour_task(reach: Reachability, rng: np.random.Generator, min_distance: flo
     kept for the reward of the episode) gives every start's detour. Start and goal are
     min..max_distance apart in a straight line and keep ``clearance``; None when ``tries``
     goals give no such start (open floors have few)."""
-    pts = reach.points(clearance)
-    if len(pts) < 2:
+    rows, cols = reach.cells(clearance)
+    if len(rows) < 2:
         return None
-    res = reach.resolution
-    rows = np.rint((pts[:, 1] - reach.ys[0]) / res).astype(np.int64)
-    cols = np.rint((pts[:, 0] - reach.xs[0]) / res).astype(np.int64)
+    pts = np.stack([reach.xs[cols], reach.ys[rows]], axis=1)
     labels = reach.labels[rows, cols]
     for _ in range(tries):
         g = pts[int(rng.integers(len(pts)))]
