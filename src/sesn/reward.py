@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit, vectorize
 
 from sesn.world.lidar import BEAM_ANGLES
-from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF
+from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF, PHI_MAX
 
 R_COLLISION = -10.0
 """r_c when the nearest LiDAR range is within d_c (eq. 14); also the scale of the comfort term."""
@@ -76,6 +76,11 @@ class RewardParams:
     the corners; ``footprint`` is up to 0.12 m larger for returns beside the robot, so that a
     robot centred in a 1.2 m doorway is not charged the collision-level r_c (see
     docs/learning.md, What was tried 11)."""
+    smooth_cost: float = 0.0
+    """k of a continuous part of r_m (0: none, the paper): r_m also gets
+    -k (|dv| / v_c + |dphi| / phi_c + |phi| / PHI_MAX) every step, so that a smoothness-heavy w
+    has a reason to change speed and turn rate less and to turn less, below eqs. 18-19's
+    thresholds too (the paper's r_m is 0 for any motion under them)."""
 
     def __post_init__(self) -> None:
         if not 0.0 < self.d_c < self.d_s:
@@ -95,9 +100,12 @@ class RewardParams:
         if self.proximity not in PROXIMITY_MEASURES:
             raise ValueError(f"RewardParams: proximity must be one of {PROXIMITY_MEASURES}, "
                              f"got {self.proximity!r}")
-        for name in ("v_min", "v_c", "phi_c", "gamma_g"):
+        for name in ("v_min", "v_c", "phi_c", "gamma_g", "smooth_cost"):
             if getattr(self, name) < 0.0:
                 raise ValueError(f"RewardParams: {name} must not be negative")
+        if self.smooth_cost > 0.0 and min(self.v_c, self.phi_c) <= 0.0:
+            raise ValueError("RewardParams: smooth_cost > 0 needs v_c > 0 and phi_c > 0 (its "
+                             "terms are scaled by them)")
 
 
 # Each term is a numba ufunc: it takes scalars or arrays (broadcast like numpy) from Python and
@@ -164,17 +172,30 @@ def angular_smoothness_reward(phi: float, phi_prev: float, phi_c: float) -> floa
     return R_JERK if abs(phi - phi_prev) > phi_c else 0.0
 
 
+@vectorize(["float64(float64, float64, float64, float64, float64, float64, float64)"],
+           cache=True)
+def continuous_smoothness_reward(v: float, v_prev: float, phi: float, phi_prev: float,
+                                 v_c: float, phi_c: float, k: float) -> float:
+    """The continuous part of r_m (``RewardParams.smooth_cost`` = k; a departure):
+    -k (|dv| / v_c + |dphi| / phi_c + |phi| / PHI_MAX)."""
+    if k == 0.0:
+        return 0.0
+    return -k * (abs(v - v_prev) / v_c + abs(phi - phi_prev) / phi_c + abs(phi) / PHI_MAX)
+
+
 @njit(cache=True)
 def vector_reward_scalar(l_min: float, comfort: float, v: float, phi: float, v_prev: float,
                          phi_prev: float, d_prev: float, d: float, v_limit: float, d_c: float,
                          d_s: float, v_min: float, v_c: float, phi_c: float,
-                         gamma_g: float, d_w: float) -> tuple[float, float, float]:
+                         gamma_g: float, d_w: float,
+                         smooth_cost: float) -> tuple[float, float, float]:
     """(r_s, r_e, r_m) of eq. 13 for one step, from the terms of eqs. 14-19 (compiled);
     ``comfort`` is the distance the comfort term measures (l_min itself in the paper)."""
     r_s = proximity_reward(l_min, comfort, d_c, d_s, d_w) + speed_limit_reward(v, v_limit)
     r_e = living_reward(v) + goal_progress_reward(d_prev, d, gamma_g) + slow_reward(v, v_min)
     r_m = (linear_smoothness_reward(v, v_prev, v_c)
-           + angular_smoothness_reward(phi, phi_prev, phi_c))
+           + angular_smoothness_reward(phi, phi_prev, phi_c)
+           + continuous_smoothness_reward(v, v_prev, phi, phi_prev, v_c, phi_c, smooth_cost))
     return r_s, r_e, r_m
 
 
@@ -193,7 +214,8 @@ def vector_reward(
     """r = [r_s, r_e, r_m] of eq. 13, shape (..., 3) float64.
 
     r_s = r_c + r_vl (eqs. 14-15), r_e = r_p + r_g + r_ve (eqs. 16-17), r_m = r_mv + r_mphi
-    (eqs. 18-19). ``comfort``: the distance r_c's comfort term measures (default l_min, eq. 14).
+    (eqs. 18-19; plus ``continuous_smoothness_reward`` when ``params.smooth_cost`` > 0).
+    ``comfort``: the distance r_c's comfort term measures (default l_min, eq. 14).
     """
     v = np.asarray(v, dtype=np.float64)
     c = l_min if comfort is None else comfort
@@ -203,7 +225,9 @@ def vector_reward(
     r_e = (living_reward(v) + goal_progress_reward(d_prev, d, params.gamma_g)
            + slow_reward(v, params.v_min))
     r_m = (linear_smoothness_reward(v, v_prev, params.v_c)
-           + angular_smoothness_reward(phi, phi_prev, params.phi_c))
+           + angular_smoothness_reward(phi, phi_prev, params.phi_c)
+           + continuous_smoothness_reward(v, v_prev, phi, phi_prev, params.v_c, params.phi_c,
+                                          params.smooth_cost))
     return np.stack(np.broadcast_arrays(r_s, r_e, r_m), axis=-1).astype(np.float64)
 
 
@@ -237,11 +261,13 @@ def proximity_range(ranges: np.ndarray, params: RewardParams) -> float:
 
 
 def params_array(params: RewardParams) -> np.ndarray:
-    """[d_c, d_s, v_min, v_c, phi_c, gamma_g, d_w, footprint] for the compiled env kernel (d_w
-    is 0 unless comfort is ``people``; footprint is 1 for ``proximity: footprint``, else 0)."""
+    """[d_c, d_s, v_min, v_c, phi_c, gamma_g, d_w, footprint, smooth_cost] for the compiled env
+    kernel (d_w is 0 unless comfort is ``people``; footprint is 1 for ``proximity: footprint``,
+    else 0)."""
     d_w = params.d_w if params.comfort == "people" else 0.0
     return np.array([params.d_c, params.d_s, params.v_min, params.v_c, params.phi_c,
-                     params.gamma_g, d_w, float(params.proximity == "footprint")],
+                     params.gamma_g, d_w, float(params.proximity == "footprint"),
+                     params.smooth_cost],
                     dtype=np.float64)
 
 

@@ -282,6 +282,11 @@ def test_shipped_configs_load():
     detour = load_config("factory-detour")
     assert detour.env.detour_share == 0.5 and footprint.env.detour_share == 0.0
     assert detour.env.reward_params == footprint.env.reward_params
+    style = load_config("factory-style")  # factory-detour plus two reward departures
+    assert {k: v for k, v in style.env.reward_params.items()
+            if k not in ("d_s", "smooth_cost")} == detour.env.reward_params
+    assert style.env.reward_params["d_s"] == 1.5 and style.env.reward_params["smooth_cost"] == 0.5
+    assert style.env.detour_share == detour.env.detour_share
 
 
 @pytest.mark.parametrize("value", [-1.0, 0.5, float("nan"), True, "3"])

@@ -364,6 +364,26 @@ def test_footprint_proximity_is_the_reward_the_env_gives() -> None:
     assert l_fp == pytest.approx(l_centre + 0.32 - 0.2, abs=0.01)
 
 
+def test_continuous_smoothness_is_the_r_m_the_env_gives() -> None:
+    from sesn.reward import vector_reward
+
+    params = RewardParams(smooth_cost=0.5)
+    env = FactoryNavEnv("empty", preference=(0.1, 0.1, 0.8), reward_params=params)
+    env.reset(seed=0)
+    w = env.world
+    seen = []
+    for v, phi in ((0.3, 0.0), (0.4, 0.3), (0.4, 0.3), (0.2, -0.2)):
+        cmd_prev = w.cmd[0].copy()
+        info = env.step(command_to_action(v, phi))[4]
+        expect = vector_reward(w.scans[0].min(), w.cmd[0, 0], w.cmd[0, 1], cmd_prev[0],
+                               cmd_prev[1], 0.0, 0.0, w.speed_limit[0], params)
+        assert info["vector_reward"][2] == pytest.approx(expect[2], abs=1e-5)
+        seen.append(info["vector_reward"][2])
+    # a steady turn still costs k |phi|; a change of v and phi within the thresholds costs more
+    assert seen[2] == pytest.approx(-0.5 * 0.3, abs=1e-5)
+    assert seen[3] < seen[2] < 0.0
+
+
 def test_time_limit_scales_the_episode_with_its_task() -> None:
     from sesn.env import TIME_LIMIT_MARGIN
 

@@ -11,6 +11,7 @@ from sesn.reward import (
     RewardParams,
     angular_smoothness_reward,
     collision_reward,
+    continuous_smoothness_reward,
     footprint_range,
     goal_progress_reward,
     linear_smoothness_reward,
@@ -81,6 +82,26 @@ def test_smoothness_terms_eq18_eq19() -> None:
     assert linear_smoothness_reward(0.5, 0.25, 0.2) == -2.0
     assert angular_smoothness_reward(-0.3, 0.1, 0.4) == 0.0
     assert angular_smoothness_reward(-0.3, 0.2, 0.4) == -2.0
+
+
+def test_continuous_smoothness_term_by_hand() -> None:
+    # k = 0.5: |dv| 0.1 of v_c 0.2, |dphi| 0.2 of phi_c 0.4, |phi| 0.3 of PHI_MAX 1 ->
+    # -0.5 (0.5 + 0.5 + 0.3) = -0.65, whatever the sign of the turn
+    assert continuous_smoothness_reward(0.6, 0.5, 0.3, 0.1, 0.2, 0.4, 0.5) == pytest.approx(-0.65)
+    assert continuous_smoothness_reward(0.5, 0.6, -0.3, -0.1, 0.2, 0.4, 0.5) == pytest.approx(
+        -0.65)
+    assert continuous_smoothness_reward(0.6, 0.5, 0.3, 0.1, 0.2, 0.4, 0.0) == 0.0  # the paper
+    assert continuous_smoothness_reward(0.5, 0.5, 0.0, 0.0, 0.2, 0.4, 0.5) == 0.0  # straight on
+    # in the vector reward it adds to eqs. 18-19's thresholded terms (here |dv| 0.3 > v_c: -2)
+    smooth = RewardParams(d_c=0.4, d_s=1.0, v_c=0.2, phi_c=0.4, gamma_g=20.0, smooth_cost=0.5)
+    r = vector_reward(3.5, 0.8, 0.2, 0.5, 0.2, 5.0, 4.92, 1.0, smooth)
+    assert r[2] == pytest.approx(-2.0 - 0.5 * (0.3 / 0.2 + 0.0 + 0.2))
+    np.testing.assert_allclose(r[:2], vector_reward(3.5, 0.8, 0.2, 0.5, 0.2, 5.0, 4.92, 1.0,
+                                                    P)[:2])
+    with pytest.raises(ValueError, match="smooth_cost"):
+        RewardParams(smooth_cost=-1.0)
+    with pytest.raises(ValueError, match="smooth_cost > 0 needs"):
+        RewardParams(smooth_cost=0.5, v_c=0.0)
 
 
 def test_vector_reward_by_hand() -> None:
