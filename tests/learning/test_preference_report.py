@@ -68,3 +68,8 @@ def test_one_small_real_report(tmp_path) -> None:
                     "--episodes", "1", "--edge-episodes", "1", "--grid-episodes", "1",
                     "--grid-step", "0.5"]) == 0
     assert (out / "shipped.json").stat().st_mtime == cached  # reused, not re-run
+    from sesn.training.result_cache import file_digest
+
+    saved = json.loads((out / "shipped.json").read_text())
+    # keyed by the file's bytes and the seed too: a retrained policy at the same path re-runs
+    assert saved["sha256"] == file_digest(DEFAULT_WEIGHTS) and saved["seed"] == 4242

@@ -16,7 +16,8 @@ For every policy file (a shipped weights file or a run's snapshot):
   within 5 points of the default w's; the hypervolume and expected utility of the front of mean
   vector returns, and a Pareto-front picture (pairs of objectives).
 
-Results are cached per policy in OUT/<label>.json (a second call only rewrites the report);
+Results are cached per policy in OUT/<label>.json, keyed by the policy file's sha256, the seed and
+the episode counts (a second call only rewrites the report);
 OUT/README.md has the tables, OUT/img/ the plots.
 """
 
@@ -31,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from sesn.preferences import DEFAULT_PREFERENCE
+from sesn.training.result_cache import file_digest
 
 SAFE, FAST, SMOOTH = (0.8, 0.1, 0.1), (0.1, 0.8, 0.1), (0.1, 0.1, 0.8)
 STYLES = {"safety-heavy": SAFE, "efficiency-heavy": FAST, "smoothness-heavy": SMOOTH,
@@ -294,13 +296,13 @@ def main(argv: list[str] | None = None) -> int:
     results = {}
     for label, path in zip(labels, args.policies, strict=True):
         cache = args.out / f"{_slug(label)}.json"
-        key = {"policy": str(path), "episodes": args.episodes,
-               "edge_episodes": args.edge_episodes, "grid_episodes": args.grid_episodes,
-               "grid_step": args.grid_step}
+        key = {"policy": str(path), "sha256": file_digest(path), "seed": args.seed,
+               "episodes": args.episodes, "edge_episodes": args.edge_episodes,
+               "grid_episodes": args.grid_episodes, "grid_step": args.grid_step}
         res = json.loads(cache.read_text()) if cache.exists() else None
         if res is None or any(res.get(k) != v for k, v in key.items()):
-            res = evaluate_policy(path, args.episodes, args.edge_episodes, args.grid_episodes,
-                                  args.grid_step, args.seed)
+            res = {**evaluate_policy(path, args.episodes, args.edge_episodes,
+                                     args.grid_episodes, args.grid_step, args.seed), **key}
             cache.write_text(json.dumps(res, indent=1))  # a cache: NaN kept as NaN
         results[label] = res
     draw(results, args.out / "img")
