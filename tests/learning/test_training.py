@@ -139,6 +139,47 @@ def test_sigterm_writes_a_checkpoint_then_resume_goes_on(tmp_path):
     assert json.loads(resumed.stdout)["env_steps"] == at_stop + 400
 
 
+def _file_size_limit(limit: int):
+    """preexec_fn: files the child writes may not grow past ``limit`` bytes (EFBIG, as a full
+    disk gives ENOSPC: a real failing write, no mock)."""
+    import resource
+
+    def apply() -> None:
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+    return apply
+
+
+@pytest.mark.slow
+def test_a_failing_write_keeps_the_last_checkpoint_and_says_so(tmp_path):
+    import yaml
+
+    from sesn.training.config import config_to_dict
+
+    cfg_path = tmp_path / "cfg.yaml"
+    cfg_path.write_text(yaml.safe_dump(config_to_dict(tiny_config())))
+    out = tmp_path / "run"
+    cmd = [sys.executable, "-m", "sesn.cli", "train", "--config", str(cfg_path), "--seed", "2",
+           "--out", str(out), "--no-progress"]
+    first = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert first.returncode == 0, first.stderr
+    buffer_size = (out / "replay.npz").stat().st_size
+    kept = (out / "checkpoint.pt").read_bytes()
+    # the resumed run's buffer (now larger) cannot be written: the write fails half-way
+    more = cmd + ["--resume", "--total-env-steps", "800"]
+    failed = subprocess.run(more, capture_output=True, text=True, timeout=300,
+                            preexec_fn=_file_size_limit(buffer_size + 1000))
+    assert failed.returncode == 1, failed.stderr
+    assert "could not write the run's files" in failed.stderr and "--resume" in failed.stderr
+    assert "Traceback" not in failed.stderr
+    assert not list(out.glob("*.tmp")) and not list(out.glob(".*.tmp"))  # nothing half-written
+    assert (out / "checkpoint.pt").read_bytes() == kept
+    assert (out / "replay.npz").stat().st_size == buffer_size
+    again = subprocess.run(more, capture_output=True, text=True, timeout=300)
+    assert again.returncode == 0, again.stderr
+    assert json.loads(again.stdout)["env_steps"] == 800
+
+
 @pytest.mark.slow
 def test_kill_9_then_resume_goes_on_from_last_checkpoint(tmp_path):
     cfg_path = tmp_path / "cfg.yaml"

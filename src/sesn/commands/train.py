@@ -119,5 +119,10 @@ def run(args: argparse.Namespace) -> int:
         print("sesn train: interrupted; checkpoint written, resume with --resume",
               file=sys.stderr)
         return 130
+    except OSError as exc:  # a full disk while writing the buffer or checkpoint
+        print(f"sesn train: could not write the run's files: {exc}; the last complete "
+              f"checkpoint in {args.out} is kept: make room, then run the same command with "
+              f"--resume", file=sys.stderr)
+        return 1
     print(json.dumps(summary, indent=2))
     return 0

@@ -131,17 +131,21 @@ class ReplayBuffer:
         path = Path(path)
         tmp = path.with_name(path.name + ".tmp")
         n = self.size
-        with open(tmp, "wb") as f:
-            np.savez(
-                f,
-                obs=self.obs[:n],
-                next_obs=self.next_obs[:n],
-                action=self.action[:n],
-                reward=self.reward[:n],
-                terminated=self.terminated[:n],
-                pos=np.array(self.pos),
-                capacity=np.array(self.capacity),
-            )
+        try:
+            with open(tmp, "wb") as f:
+                np.savez(
+                    f,
+                    obs=self.obs[:n],
+                    next_obs=self.next_obs[:n],
+                    action=self.action[:n],
+                    reward=self.reward[:n],
+                    terminated=self.terminated[:n],
+                    pos=np.array(self.pos),
+                    capacity=np.array(self.capacity),
+                )
+        except BaseException:
+            tmp.unlink(missing_ok=True)  # a full disk must not keep a half-written GB file
+            raise
         tmp.replace(path)
 
     @classmethod
