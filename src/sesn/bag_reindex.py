@@ -29,6 +29,7 @@ from io import BytesIO, StringIO
 from pathlib import Path
 from typing import Any, BinaryIO
 
+from sesn.atomic import atomic_write_text
 from sesn.ros_bag import BagError
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"
@@ -616,7 +617,5 @@ def reindex(path: str | Path, force: bool = False) -> ReindexResult:
             result.dropped_bytes += scan.torn_bytes
     if storage == "sqlite3":
         result.repaired += [f.name for f in files if finish_db3(f, serialized)]
-    tmp = metadata_path.with_suffix(".yaml.tmp")
-    tmp.write_text(_yaml_text({"rosbag2_bagfile_information": info}), "utf8")
-    tmp.replace(metadata_path)
+    atomic_write_text(metadata_path, _yaml_text({"rosbag2_bagfile_information": info}))
     return result

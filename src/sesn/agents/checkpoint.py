@@ -18,13 +18,14 @@ Writes are atomic: the file is written to a temporary name beside it and renamed
 
 from __future__ import annotations
 
-import os
 import subprocess
 import zipfile
 from pathlib import Path
 from typing import Any
 
 import torch
+
+from sesn.atomic import atomic_write
 
 FORMAT = "sesn-checkpoint"
 FORMAT_VERSION = 1
@@ -50,16 +51,8 @@ def atomic_torch_save(obj: Any, path: Path) -> None:
     """torch.save to ``path`` via a temporary file and os.replace."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        with open(tmp, "wb") as f:
-            torch.save(obj, f)
-            f.flush()
-            os.fsync(f.fileno())
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-    os.replace(tmp, path)
+    with atomic_write(path, durable=True) as f:
+        torch.save(obj, f)
 
 
 def plain(obj: Any) -> Any:

@@ -14,9 +14,9 @@ figures: the report's sections.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
+from sesn.atomic import atomic_write_text
 from sesn.report.data import Sweep
 from sesn.report.figures import fig4, fig6, fig7, pareto
 from sesn.report.paper import PAPER_LABEL
@@ -51,7 +51,5 @@ def write_report(sweep_dir: Path, out: Path) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     text = build_report(sweep, out)
     path = out / "README.md"
-    tmp = out / f".README.md.tmp{os.getpid()}"
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    atomic_write_text(path, text)
     return path

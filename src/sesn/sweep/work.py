@@ -27,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from sesn.atomic import atomic_write_text
 from sesn.jsonio import strict_json
 from sesn.sweep.spec import job_id, result_path
 
@@ -38,9 +39,7 @@ TRAJECTORIES_KEPT = 3
 def write_json(path: Path, data: Any) -> None:
     """Atomically write strict JSON (no bare NaN)."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text(json.dumps(strict_json(data), indent=1, allow_nan=False))
-    os.replace(tmp, path)
+    atomic_write_text(path, json.dumps(strict_json(data), indent=1, allow_nan=False))
 
 
 def _failed(error: str, log: Path, sweep_dir: Path) -> dict[str, Any]:

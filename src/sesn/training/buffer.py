@@ -24,6 +24,7 @@ import numpy as np
 import torch
 
 from sesn.agents.networks import ACTION_DIM
+from sesn.atomic import atomic_write
 from sesn.observation import OBS_DIM, PREF
 
 PreferenceSampler = Callable[[np.random.Generator, int], np.ndarray]
@@ -129,24 +130,18 @@ class ReplayBuffer:
     def save(self, path: Path) -> None:
         """Write the filled part to ``path`` (.npz) atomically."""
         path = Path(path)
-        tmp = path.with_name(path.name + ".tmp")
         n = self.size
-        try:
-            with open(tmp, "wb") as f:
-                np.savez(
-                    f,
-                    obs=self.obs[:n],
-                    next_obs=self.next_obs[:n],
-                    action=self.action[:n],
-                    reward=self.reward[:n],
-                    terminated=self.terminated[:n],
-                    pos=np.array(self.pos),
-                    capacity=np.array(self.capacity),
-                )
-        except BaseException:
-            tmp.unlink(missing_ok=True)  # a full disk must not keep a half-written GB file
-            raise
-        tmp.replace(path)
+        with atomic_write(path) as f:
+            np.savez(
+                f,
+                obs=self.obs[:n],
+                next_obs=self.next_obs[:n],
+                action=self.action[:n],
+                reward=self.reward[:n],
+                terminated=self.terminated[:n],
+                pos=np.array(self.pos),
+                capacity=np.array(self.capacity),
+            )
 
     @classmethod
     def load(cls, path: Path, capacity: int | None = None) -> ReplayBuffer:
