@@ -3,7 +3,7 @@
 Both read the flat observation of ``sesn.env`` (OBS_DIM = 373, layout, slices and bounds in
 ``sesn.observation``):
 
-    scan o_t (180) --min-pool--> static branch  (Linear + ReLU) --+
+    scan o_t (180) --min-pool [and max-pool]--> static branch (Linear + ReLU) --+
     scan diff z_t (180) -------> dynamic branch (Linear + ReLU) --+--> MLP --> head
     goal (2), velocity (2), [preference w (3)], [history (6)], [action (2), critic only] --+
 
@@ -47,6 +47,10 @@ class NetworkConfig:
     """Width of each of the static and dynamic scan branches."""
     scan_pool: int = 1
     """Min-pool the 180 beams in groups of this size before the branches (1 = no pooling)."""
+    scan_open: bool = False
+    """Also feed the static branch the max-pooled scan (not in the paper): a min-pooled sector
+    shows its nearest return only, so a doorway narrower than a sector is invisible beyond a few
+    metres; the sector's farthest return shows the opening."""
     diff_scale: float = 10.0
     """Fixed normalisation of z_t: multiplied by this, then clipped to [-1, 1]."""
     use_preference: bool = True
@@ -80,7 +84,7 @@ class Trunk(nn.Module):
         self.cfg = cfg
         self.n = n
         beams = N_BEAMS // cfg.scan_pool
-        self.static = EnsembleLinear(n, beams, cfg.scan_features)
+        self.static = EnsembleLinear(n, beams * (2 if cfg.scan_open else 1), cfg.scan_features)
         self.dynamic = EnsembleLinear(n, beams, cfg.scan_features)
         width = (2 * cfg.scan_features + 4 + (3 if cfg.use_preference else 0)
                  + (HISTORY.stop - HISTORY.start if cfg.use_history else 0) + extra_inputs)
@@ -103,6 +107,9 @@ class Trunk(nn.Module):
 
     def forward(self, obs: torch.Tensor, extra: torch.Tensor | None = None) -> torch.Tensor:
         scan, diff = self.scan_features(obs)
+        if self.cfg.scan_open:
+            scan = torch.cat([scan, F.max_pool1d(obs[:, SCAN].unsqueeze(1),
+                                                 self.cfg.scan_pool).squeeze(1)], dim=1)
         n = self.n
         static = F.relu(self.static(scan.expand(n, -1, -1)))
         dynamic = F.relu(self.dynamic(diff.expand(n, -1, -1)))

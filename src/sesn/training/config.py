@@ -14,6 +14,7 @@ from sesn.agents.td3 import TD3Config, ddpg_config
 from sesn.curriculum import CurriculumConfig
 from sesn.preferences import BASELINE_PREFERENCE, PreferenceError, validate_preference
 from sesn.training.dataclass_io import ConfigError, from_dict, to_dict
+from sesn.world.lidar import LIDAR_RANGE
 
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs"
 PREFERENCE_SAMPLING = ("paper", "simplex", "mixed")
@@ -53,6 +54,10 @@ class EnvConfig:
     times the straight line (round a wall through its doorway, round a shelf row); 0 = none."""
     baseline_preference: list[float] = field(default_factory=lambda: list(BASELINE_PREFERENCE))
     """The fixed w of the td3 and ddpg baselines' reward (SESN draws w every episode instead)."""
+    lidar_range: float = LIDAR_RANGE
+    """LiDAR maximum range of the training worlds, metres (the paper's TurtleBot3 LDS: 3.5 m).
+    The observation's scans are normalised by it and the policy file records it, so evaluation
+    and the policy node use the range the policy was trained with."""
     time_limit: float = 0.0
     """Training episodes end (truncated) after this many times the steps of driving the
     start-goal distance at full speed, plus 100, at most the scenario's step limit (0 = the
@@ -133,6 +138,9 @@ class TrainConfig:
                 self.env.baseline_preference).tolist()
         except PreferenceError as exc:
             raise ConfigError(f"env.baseline_preference: {exc}") from exc
+        r = self.env.lidar_range
+        if not (isinstance(r, int | float) and math.isfinite(r) and r > 0.0):
+            raise ConfigError(f"env.lidar_range must be a positive number of metres, got {r!r}")
         t = self.env.time_limit
         if not math.isfinite(t) or t < 0.0 or 0.0 < t < 1.0:
             raise ConfigError(f"env.time_limit must be 0 (the scenario's step limit) or a "

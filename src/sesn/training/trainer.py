@@ -205,6 +205,9 @@ class Trainer:
             raise ValueError(f"env.reward_params.task_share must be a number in [0, 1], "
                              f"got {share!r}")
         self.device = torch.device(device)
+        from sesn.world.sim import WorldOptions
+
+        self.world_options = WorldOptions(lidar_range=float(cfg.env.lidar_range))
         self.agent: Agent = make_agent(method, cfg.td3, cfg.ddpg, device)
         self.buffer = ReplayBuffer(cfg.run.buffer_capacity)
         self.sample_w = preference_sampler(method, cfg.env.preference_sampling,
@@ -237,7 +240,8 @@ class Trainer:
     # ------------------------------------------------------------------ set-up helpers
     def _make_env(self, seed: int) -> Any:
         kwargs: dict[str, Any] = {"preference_sampler": self.sample_w,
-                                  "time_limit": self.cfg.env.time_limit}
+                                  "time_limit": self.cfg.env.time_limit,
+                                  "world_options": self.world_options}
         if self.env_reward:
             kwargs["reward_params"] = RewardParams(**self.env_reward)
         env = self.cfg.env
@@ -300,7 +304,8 @@ class Trainer:
         if self.test_env is None:
             n = min(len(goals) * m, 3 * 11)
             self.test_env = make_vector_env(self.cfg.env.scenario, n, self.seed + 7,
-                                            preference_sampler=self.sample_w)
+                                            preference_sampler=self.sample_w,
+                                            world_options=self.world_options)
         tasks = [Task(goal=(float(g[0]), float(g[1])),
                       preference=tuple(float(x) for x in self.sample_w(self.rng)))  # type: ignore[arg-type]
                  for g in goals for _ in range(m)]
@@ -328,7 +333,8 @@ class Trainer:
             "obs_dim": OBS_DIM,
             "agent_config": config_to_dict(agent_cfg),  # type: ignore[arg-type]
             "normalisation": {"diff_scale": agent_cfg.network.diff_scale,
-                              "reward_scale": cfg.env.reward_scale},
+                              "reward_scale": cfg.env.reward_scale,
+                              "lidar_range": cfg.env.lidar_range},
             "agent": self.agent.state_dict(),
             "trainer": {
                 "config": config_to_dict(cfg),
@@ -357,7 +363,8 @@ class Trainer:
             "obs_dim": OBS_DIM,
             "agent_config": config_to_dict(agent_cfg),  # type: ignore[arg-type]
             "normalisation": {"diff_scale": agent_cfg.network.diff_scale,
-                              "reward_scale": self.cfg.env.reward_scale},
+                              "reward_scale": self.cfg.env.reward_scale,
+                              "lidar_range": self.cfg.env.lidar_range},
             "agent": {"actor": self.agent.actor.state_dict()},
             "trainer_summary": {"env_steps": self.counters.env_steps,
                                 "episodes": self.counters.episodes,
