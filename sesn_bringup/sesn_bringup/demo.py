@@ -130,7 +130,7 @@ def run(args: argparse.Namespace) -> int:
     from sesn.ros_bag import BagError, bag_result, metrics_from_bag, recorded_episodes
     from sesn.world.scenario import ScenarioError, load_scenario
     from sesn_bringup.harness import GraphProbe
-    from sesn_bringup.up import NODES, Stack, entry_script
+    from sesn_bringup.up import NODES, Stack, entry_script, sensor_range
 
     t0 = time.monotonic()
     out = Path(args.out)
@@ -161,7 +161,8 @@ def run(args: argparse.Namespace) -> int:
     try:
         stack.start("recorder", {"out": str(bag.resolve())})
         stack.start("sim", {"scenario": args.scenario, "mode": "lockstep", "seed": args.seed,
-                            "wait_for_goal": True, "markers_every": 10})
+                            "wait_for_goal": True, "markers_every": 10,
+                            "lidar_range": sensor_range(checkpoint)})
         stack.start("policy", {"checkpoint": checkpoint, "use_sim_time": True,
                                "scenario": args.scenario,
                                "preference": list(EFFICIENCY_LEANING)})

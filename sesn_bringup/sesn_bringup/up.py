@@ -323,10 +323,25 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="do not start the curriculum node")
 
 
+def sensor_range(checkpoint: str) -> float:
+    """The simulated LiDAR's range: the policy's (``checkpoint``, "" = the shipped default), so
+    the sim gives it the scans it was trained on; the paper's 3.5 m when the file does not load
+    (the policy node then reports the file and stands still)."""
+    from sesn.agents import DEFAULT_WEIGHTS, CheckpointError
+    from sesn.agents.policy import trained_lidar_range
+    from sesn.world.lidar import LIDAR_RANGE
+
+    try:
+        return trained_lidar_range(checkpoint or DEFAULT_WEIGHTS)
+    except (CheckpointError, OSError):
+        return LIDAR_RANGE
+
+
 def stack_params(args: argparse.Namespace) -> dict[str, dict[str, Any]]:
     sim: dict[str, Any] = {"scenario": args.scenario, "mode": args.mode,
                            "real_time_factor": float(args.real_time_factor), "seed": args.seed,
-                           "wait_for_goal": bool(args.wait_for_goal)}
+                           "wait_for_goal": bool(args.wait_for_goal),
+                           "lidar_range": sensor_range(args.checkpoint)}
     policy: dict[str, Any] = {"checkpoint": args.checkpoint, "use_sim_time": True,
                               "scenario": args.scenario}
     if args.preference:

@@ -48,9 +48,10 @@ class CheckpointTester:
     def __call__(self, goals: np.ndarray) -> list[list[Any]]:
         policy = self.current_policy()
         m = self.tests
-        if self.venv is None:
+        if self.venv is None or self.venv.world.options.lidar_range != policy.lidar_range:
             seed = int(self.rng.integers(1 << 30))
-            self.venv = make_vector_env(self.scenario, self.num_envs, seed)
+            self.venv = make_vector_env(self.scenario, self.num_envs, seed,
+                                        world_options=policy.world_options)
         tasks = [Task(goal=(float(g[0]), float(g[1])),
                       preference=tuple(float(x) for x in sample_paper_preference(self.rng)))
                  for g in goals for _ in range(m)]

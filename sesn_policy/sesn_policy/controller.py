@@ -46,8 +46,10 @@ class Pose2D:
     phi: float
 
 
-def check_ranges(ranges: Sequence[float] | np.ndarray) -> np.ndarray:
-    """Ranges (N_BEAMS,) in metres, +inf read as "no return" (LIDAR_RANGE); else ValueError."""
+def check_ranges(ranges: Sequence[float] | np.ndarray, max_range: float = LIDAR_RANGE
+                 ) -> np.ndarray:
+    """Ranges (N_BEAMS,) in metres clipped to the policy's ``max_range``, +inf read as "no
+    return" (``max_range``); else ValueError."""
     r = np.asarray(ranges, dtype=np.float64).reshape(-1)
     if r.shape[0] != N_BEAMS:
         raise ValueError(f"scan has {r.shape[0]} beams, expected {N_BEAMS}")
@@ -55,7 +57,7 @@ def check_ranges(ranges: Sequence[float] | np.ndarray) -> np.ndarray:
         raise ValueError(f"scan has {int(np.isnan(r).sum())} NaN ranges")
     if (r < 0.0).any():
         raise ValueError(f"scan has negative ranges (min {float(r.min()):.3g})")
-    return np.minimum(r, LIDAR_RANGE)
+    return np.minimum(r, max_range)
 
 
 def check_pose(pose: Pose2D) -> Pose2D:
@@ -76,12 +78,14 @@ def past_positions(positions: Sequence[tuple[float, float]]) -> np.ndarray | Non
 
 def build_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None, pose: Pose2D,
                       goal: tuple[float, float], w: np.ndarray,
-                      positions: Sequence[tuple[float, float]] = ()) -> np.ndarray:
+                      positions: Sequence[tuple[float, float]] = (),
+                      max_range: float = LIDAR_RANGE) -> np.ndarray:
     """The OBS_DIM float32 observation of sesn.env from SI inputs (``make_observation`` of
     ``sesn.observation``, which holds the layout); ``positions`` are the robot's positions at
-    every step of this episode up to and including ``pose`` (empty: the first step)."""
+    every step of this episode up to and including ``pose`` (empty: the first step);
+    ``max_range`` is the LiDAR range the policy was trained with."""
     return make_observation(ranges, prev_ranges, pose.x, pose.y, pose.yaw, pose.v, pose.phi,
-                            goal, w, past_xy=past_positions(positions))
+                            goal, w, max_range=max_range, past_xy=past_positions(positions))
 
 
 class Controller:
@@ -118,6 +122,12 @@ class Controller:
         self.goal = new
         return changed
 
+    @property
+    def max_range(self) -> float:
+        """The LiDAR range of the policy's observations (the paper's 3.5 m without a policy or
+        for policies that do not say)."""
+        return float(getattr(self.policy, "lidar_range", LIDAR_RANGE))
+
     def new_episode(self) -> None:
         """Forget the previous scan and the pose history: the next scan difference and
         HISTORY are zero (as after env.reset)."""
@@ -126,7 +136,7 @@ class Controller:
 
     def command(self, ranges: Sequence[float] | np.ndarray, pose: Pose2D) -> tuple[float, float]:
         """(v, phi) for this step; (0, 0) without a goal or a policy. Raises on bad input."""
-        r = check_ranges(ranges)
+        r = check_ranges(ranges, self.max_range)
         check_pose(pose)
         if self.last_pose is not None and math.dist(
             (pose.x, pose.y), (self.last_pose.x, self.last_pose.y)
@@ -138,7 +148,8 @@ class Controller:
         self.positions.append((pose.x, pose.y))
         if self.goal is None or self.policy is None:
             return 0.0, 0.0
-        obs = build_observation(r, prev, pose, self.goal, self.preference, self.positions)
+        obs = build_observation(r, prev, pose, self.goal, self.preference, self.positions,
+                                self.max_range)
         action = np.asarray(self.policy.act(obs), dtype=np.float64).reshape(-1)
         v, phi = sesn_env.action_to_command(np.clip(action, -1.0, 1.0))
         return float(v), float(phi)

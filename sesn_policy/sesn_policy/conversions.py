@@ -13,8 +13,14 @@ from sesn_policy.controller import Pose2D
 
 
 def scan_ranges(msg: LaserScan) -> np.ndarray:
-    """The ranges as float64 (validation is the controller's job)."""
-    return np.asarray(msg.ranges, dtype=np.float64)
+    """The ranges as float64, readings at or above the message's ``range_max`` as +inf: no
+    return (REP 117; a sensor of shorter range than the policy's must not read as a wall at its
+    range_max). Validation is the controller's job."""
+    r = np.asarray(msg.ranges, dtype=np.float64)
+    top = float(msg.range_max)
+    if np.isfinite(top) and top > 0.0:
+        r = np.where(r >= top, np.inf, r)
+    return r
 
 
 def odom_pose(msg: Odometry) -> Pose2D:

@@ -29,7 +29,7 @@ from sensor_msgs.msg import LaserScan
 from sesn_bringup.qos import EPISODES, LATCHED, STREAM
 
 from sesn.env import action_to_command
-from sesn.observation import HISTORY_LAGS
+from sesn.observation import HISTORY_LAGS, LIDAR_RANGE
 from sesn.reward import RewardParams, proximity_range, vector_reward
 from sesn.ros_bag import outcome_metrics
 from sesn.training.trainer import Trainer
@@ -52,8 +52,10 @@ class GraphVectorEnv:
 
     def __init__(self, node: Any, executor: Any, scenario: str, preference_sampler: Any,
                  seed: int = 0, reward_params: RewardParams | None = None,
-                 timeout: float = 30.0) -> None:
+                 timeout: float = 30.0, lidar_range: float = LIDAR_RANGE) -> None:
         self.node, self.executor = node, executor
+        self.max_range = float(lidar_range)
+        """The sim node's LiDAR range (its ``lidar_range`` parameter), metres."""
         self.scenario = load_scenario(scenario)
         self.sample_w = preference_sampler
         self.rng = np.random.default_rng(seed)
@@ -122,7 +124,7 @@ class GraphVectorEnv:
                           self.params).astype(np.float32)[None]
         self.positions.append((self.pose.x, self.pose.y))
         obs = build_observation(ranges, self.ranges if not ended else self.prev_ranges,
-                                self.pose, self.goal, self.w, self.positions)
+                                self.pose, self.goal, self.w, self.positions, self.max_range)
         info: dict[str, Any] = {"final_obs": np.zeros((1, obs.size), np.float32),
                                 "episodes": [None], "outcomes": ["running"]}
         term = np.zeros(1, dtype=bool)
@@ -146,7 +148,8 @@ class GraphVectorEnv:
     # -- internals -------------------------------------------------------------------------------
     def _on_scan(self, msg: LaserScan) -> None:
         try:
-            self.scans[conv.stamp_ns(msg.header.stamp)] = check_ranges(conv.scan_ranges(msg))
+            self.scans[conv.stamp_ns(msg.header.stamp)] = check_ranges(conv.scan_ranges(msg),
+                                                                       self.max_range)
         except ValueError as exc:
             self.node.get_logger().error(f"rejected /scan: {exc}")
 
@@ -194,7 +197,8 @@ class GraphVectorEnv:
         self.prev_ranges = None
         self.positions.clear()
         self.positions.append((self.pose.x, self.pose.y))
-        return build_observation(self.ranges, None, self.pose, self.goal, self.w, self.positions)
+        return build_observation(self.ranges, None, self.pose, self.goal, self.w, self.positions,
+                                 self.max_range)
 
 
 class GraphTrainer(Trainer):
@@ -211,7 +215,8 @@ class GraphTrainer(Trainer):
     def _make_env(self, seed: int) -> Any:
         node, executor = self._graph
         params = RewardParams(**self.env_reward) if self.env_reward else None
-        return GraphVectorEnv(node, executor, self.cfg.env.scenario, self.sample_w, seed, params)
+        return GraphVectorEnv(node, executor, self.cfg.env.scenario, self.sample_w, seed, params,
+                              lidar_range=self.cfg.env.lidar_range)
 
 
 def train_over_graph(cfg: Any, method: str, seed: int, out: str | Path, start_nodes: bool = True,
@@ -229,7 +234,8 @@ def train_over_graph(cfg: Any, method: str, seed: int, out: str | Path, start_no
     stack = Stack(log_dir=out / "node_logs", echo=False)
     if start_nodes:
         stack.start("sim", {"scenario": cfg.env.scenario, "mode": "lockstep", "seed": seed,
-                            "wait_for_goal": True, "markers_every": 0})
+                            "wait_for_goal": True, "markers_every": 0,
+                            "lidar_range": float(cfg.env.lidar_range)})
         stack.start("curriculum", {"scenario": cfg.env.scenario, "seed": seed,
                                    "checkpoint": str((out / "checkpoint.pt").resolve()),
                                    "candidates": cfg.curriculum.candidates,

@@ -115,6 +115,7 @@ class PolicyNode(Node):
         self._last_watchdog_tick: int | None = None
         self.stale = False
         self.steps = 0
+        self.warned_range = False
         self.latencies: deque[float] = deque(maxlen=LATENCIES_KEPT)
         """Seconds from /scan arrival to /cmd_vel publish of the last commands (benchmarks)."""
 
@@ -226,6 +227,12 @@ class PolicyNode(Node):
         self._maybe_act()
 
     def _on_scan(self, msg: LaserScan) -> None:
+        trained = self.controller.max_range
+        if not self.warned_range and 0.0 < msg.range_max < trained - 1e-6:
+            self.warned_range = True  # the policy still drives: say once what it sees
+            self.get_logger().warning(
+                f"/scan range_max {msg.range_max:g} m is shorter than the {trained:g} m LiDAR "
+                f"the policy was trained with: beams without a return read as {trained:g} m")
         self.scan = (conv.stamp_ns(msg.header.stamp), conv.scan_ranges(msg), time.perf_counter())
         self.last_input["scan"] = self._steady_ns()
         self._maybe_act()

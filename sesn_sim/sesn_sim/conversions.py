@@ -48,7 +48,8 @@ def clock_msg(stamp: Time) -> Clock:
     return Clock(clock=stamp)
 
 
-def scan_msg(ranges: np.ndarray, stamp: Time) -> LaserScan:
+def scan_msg(ranges: np.ndarray, stamp: Time, range_max: float = LIDAR_RANGE) -> LaserScan:
+    """The scan as the sim sees it: a beam without a return reads ``range_max``."""
     msg = LaserScan()
     msg.header.stamp = stamp
     msg.header.frame_id = SCAN_FRAME
@@ -58,7 +59,7 @@ def scan_msg(ranges: np.ndarray, stamp: Time) -> LaserScan:
     msg.time_increment = 0.0
     msg.scan_time = DT
     msg.range_min = 0.0
-    msg.range_max = LIDAR_RANGE
+    msg.range_max = float(range_max)
     msg.ranges = np.asarray(ranges, dtype=np.float32).tolist()
     return msg
 

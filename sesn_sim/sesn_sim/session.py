@@ -21,6 +21,7 @@ from sesn.preferences import DEFAULT_PREFERENCE, validate_preference
 from sesn.world.lidar import LIDAR_RANGE
 from sesn.world.robot import PHI_MAX, V_MAX
 from sesn.world.scenario import Scenario, load_scenario
+from sesn.world.sim import WorldOptions
 
 PATH_KEEP = 2000
 """Poses of the current episode kept for the path marker."""
@@ -48,10 +49,14 @@ class SimSession:
     """Episodes of one scenario; see the module docstring."""
 
     def __init__(self, scenario: str | Scenario = "difficult", seed: int = 0,
-                 preference: Sequence[float] = DEFAULT_PREFERENCE) -> None:
+                 preference: Sequence[float] = DEFAULT_PREFERENCE,
+                 lidar_range: float = LIDAR_RANGE) -> None:
         self.scenario = load_scenario(scenario)
         self.preference = validate_preference(preference)
-        self.env = FactoryNavEnv(self.scenario, preference=self.preference)
+        self.lidar_range = float(lidar_range)
+        """The simulated LiDAR's maximum range, metres (a ValueError when not positive)."""
+        self.env = FactoryNavEnv(self.scenario, preference=self.preference,
+                                 world_options=WorldOptions(lidar_range=self.lidar_range))
         self.rng = np.random.default_rng(seed)
         self.goal: tuple[float, float] = tuple(self.scenario.goal)  # type: ignore[assignment]
         self.episode = -1
@@ -150,7 +155,7 @@ class SimSession:
         """The observed LiDAR ranges (m) of the current step."""
         from sesn.env import SCAN
 
-        return self.obs[SCAN].astype(np.float64) * LIDAR_RANGE
+        return self.obs[SCAN].astype(np.float64) * self.lidar_range
 
     @property
     def people(self) -> list[tuple[float, float, float]]:

@@ -37,6 +37,7 @@ from visualization_msgs.msg import MarkerArray
 
 from sesn.goals import GoalError, goal_in_map, yaw_from_quaternion
 from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_preference
+from sesn.world.lidar import LIDAR_RANGE
 from sesn.world.robot import DT
 from sesn.world.scenario import load_scenario
 from sesn_msgs.msg import EpisodeOutcome, Preference
@@ -59,13 +60,15 @@ class SimNode(Node):
         self.declare_parameter("kick_period", 1.0)
         self.declare_parameter("markers_every", 5)
         self.declare_parameter("preference", list(DEFAULT_PREFERENCE))
+        self.declare_parameter("lidar_range", LIDAR_RANGE)
         names = ("scenario", "mode", "real_time_factor", "seed", "wait_for_goal", "cmd_timeout",
-                 "kick_period", "markers_every", "preference")
+                 "kick_period", "markers_every", "preference", "lidar_range")
         reason = self._check([self.get_parameter(n) for n in names], startup=True)
         if reason is not None:
             raise ValueError(f"sim_node: bad parameter: {reason}")
         self.mode = self.p("mode")
-        self.session = SimSession(self.p("scenario"), self.p("seed"), self.p("preference"))
+        self.session = SimSession(self.p("scenario"), self.p("seed"), self.p("preference"),
+                                  self.p("lidar_range"))
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.tick = 0                 # global step count: sim time = tick * DT
@@ -128,6 +131,10 @@ class SimNode(Node):
                     load_scenario(v)
                 except Exception as exc:
                     return f"scenario: {exc}"
+            elif p.name == "lidar_range" and not (
+                    startup and isinstance(v, float) and math.isfinite(v) and v > 0.0):
+                return ("lidar_range must be a float > 0 (metres) and is fixed after start; "
+                        "match the policy's (sesn.agents.Policy.lidar_range)")
             elif p.name == "mode" and (v not in MODES or not startup):
                 return f"mode must be one of {MODES} and is fixed after start"
             elif p.name == "real_time_factor" and not (isinstance(v, float) and 0.0 < v <= 100.0):
@@ -180,7 +187,7 @@ class SimNode(Node):
         stamp = self.stamp
         self.odom_pub.publish(conv.odom_msg(s.pose, s.command, stamp))
         if scan:
-            self.scan_pub.publish(conv.scan_msg(s.ranges, stamp))
+            self.scan_pub.publish(conv.scan_msg(s.ranges, stamp, s.lidar_range))
             self.awaiting = True
             self.last_obs_wall = time.monotonic()
         every = self.p("markers_every")

@@ -413,7 +413,7 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
 
         w = self._core.world
         return render_frame(self.scenario, w.pose[0], w.people_pos[0], w.scans[0],
-                            self._core.goal[0])
+                            self._core.goal[0], max_range=self._core.max_range)
 
     def set_goal(self, goal: tuple[float, float] | np.ndarray) -> np.ndarray:
         """Change the goal of the running episode (robot and people stay where they are).

@@ -56,12 +56,17 @@ def run_tasks(
     num_envs: int = 8,
     seed: int = 0,
     venv: Any | None = None,
+    world_options: Any = None,
 ) -> list[EpisodeMetrics]:
-    """One episode per task; returns their metrics in the order of ``tasks``."""
+    """One episode per task; returns their metrics in the order of ``tasks``.
+
+    ``world_options`` (``sesn.world.sim.WorldOptions``) are the new env's: pass a policy's
+    ``Policy.world_options`` so that it sees the LiDAR it was trained with."""
     if not tasks:
         return []
     if venv is None:
-        venv = make_vector_env(scenario, min(num_envs, len(tasks)), seed)
+        venv = make_vector_env(scenario, min(num_envs, len(tasks)), seed,
+                               world_options=world_options)
     n = venv.num_envs
     queues: list[list[int]] = [list(range(i, len(tasks), n)) for i in range(n)]
     running: list[int | None] = [None] * n
@@ -95,11 +100,12 @@ def evaluate(
     preference: Sequence[float],
     num_envs: int = 8,
     seed: int = 0,
+    world_options: Any = None,
 ) -> tuple[dict[str, float], list[EpisodeMetrics]]:
     """The paper's table row (sesn.metrics.aggregate) over ``episodes`` runs of ``scenario``."""
     w = tuple(float(x) for x in preference)
     tasks = [Task(preference=w) for _ in range(episodes)]  # type: ignore[arg-type]
-    eps = run_tasks(act, tasks, scenario, num_envs, seed)
+    eps = run_tasks(act, tasks, scenario, num_envs, seed, world_options=world_options)
     return aggregate(eps), eps
 
 
@@ -111,6 +117,7 @@ def preference_rows(
     num_envs: int = 10,
     seed: int = 0,
     on_row: Callable[[dict[str, Any]], None] | None = None,
+    world_options: Any = None,
 ) -> tuple[list[dict[str, Any]], list[list[EpisodeMetrics]]]:
     """One row per preference (the ``sesn evaluate --json`` row: w, ROW_KEYS, n and the mean
     undiscounted vector return) and each preference's episodes; ``on_row`` sees each row as it
@@ -118,7 +125,7 @@ def preference_rows(
     rows: list[dict[str, Any]] = []
     per_pref: list[list[EpisodeMetrics]] = []
     for w in preferences:
-        m, eps = evaluate(act, scenario, episodes, w, num_envs, seed)
+        m, eps = evaluate(act, scenario, episodes, w, num_envs, seed, world_options)
         vec = np.mean([e.vector_return for e in eps], axis=0)
         rows.append({"preference": [float(x) for x in w], **{k: float(m[k]) for k in ROW_KEYS},
                      "n": int(m["n"]), "vector_return": [float(x) for x in vec]})
@@ -153,6 +160,7 @@ def suite_rows(
     num_envs: int = 10,
     seed: int = 0,
     on_map: Callable[[dict[str, Any]], None] | None = None,
+    world_options: Any = None,
 ) -> dict[str, Any]:
     """Evaluate ``episodes`` episodes on every map of a suite (``sesn.world.suites``).
 
@@ -176,7 +184,7 @@ def suite_rows(
                       start=tuple(pairs[k % len(pairs)][0]),
                       preference=w)  # type: ignore[arg-type]
                  for k in range(episodes)]
-        eps = run_tasks(act, tasks, scn, num_envs, seed + i)
+        eps = run_tasks(act, tasks, scn, num_envs, seed + i, world_options=world_options)
         scored = [(e, shortest[k % len(pairs)]) for k, e in enumerate(eps)]
         row = _suite_row(scored)
         row.update({"group": sm.group, "map": scn.name, "scenario_file": scn.source})

@@ -218,10 +218,13 @@ def _save(fig: plt.Figure, out: str | Path) -> Path:
 def render_frame(scenario: Scenario, pose: np.ndarray, people_xy: np.ndarray | None,
                  ranges: np.ndarray | None, goal: tuple[float, float] | np.ndarray,
                  footprint: tuple[float, float] = (0.5, 0.4), view: float = 8.0,
-                 pixels: int = 480) -> np.ndarray:
+                 pixels: int = 480, max_range: float | None = None) -> np.ndarray:
     """An RGB frame (pixels, pixels, 3) uint8 of the robot's surroundings: map, people, the
-    footprint, the LiDAR returns and the goal, in a view x view metre window about the robot."""
+    footprint, the LiDAR returns (beams shorter than ``max_range``, default the paper's 3.5 m)
+    and the goal, in a view x view metre window about the robot."""
     from sesn.world.lidar import BEAM_ANGLES, LIDAR_RANGE
+
+    max_range = LIDAR_RANGE if max_range is None else max_range
 
     fig, ax = plt.subplots(figsize=(pixels / 100, pixels / 100), dpi=100)
     draw_scenario(ax, scenario, people_xy)
@@ -229,7 +232,7 @@ def render_frame(scenario: Scenario, pose: np.ndarray, people_xy: np.ndarray | N
     if ranges is not None:
         ang = yaw + BEAM_ANGLES
         r = np.asarray(ranges, dtype=np.float64)
-        hit = r < LIDAR_RANGE - 1e-9  # beams that returned something
+        hit = r < max_range - 1e-9  # beams that returned something
         ax.scatter(x + r[hit] * np.cos(ang[hit]), y + r[hit] * np.sin(ang[hit]), s=3,
                    color="#d62728", zorder=5)
     corners = box_corners(x, y, yaw, footprint[0] / 2, footprint[1] / 2)

@@ -92,7 +92,7 @@ def passage_world(width: float) -> Scenario:
 def passage_probe(act: ActFn, widths: Sequence[float] = PROBE_WIDTHS,
                   offsets: Sequence[float] = PROBE_OFFSETS,
                   preference: Sequence[float] = (0.55, 0.35, 0.1), seed: int = 0,
-                  num_envs: int = 8) -> list[dict[str, Any]]:
+                  num_envs: int = 8, world_options: Any = None) -> list[dict[str, Any]]:
     """One row per width: {width, episodes, sr, cr, timeouts, outcomes} where ``outcomes`` is
     a string of one letter per offset (s success, c collision, t timeout), in offset order."""
     widths, offsets = check_widths(widths), check_offsets(offsets)
@@ -103,7 +103,8 @@ def passage_probe(act: ActFn, widths: Sequence[float] = PROBE_WIDTHS,
         y0 = scn.start[1]
         tasks = [Task(start=(HALL / 2 + dx, y0, math.pi / 2), preference=w)  # type: ignore
                  for dx in offsets]
-        eps = run_tasks(act, tasks, scn, min(num_envs, len(tasks)), seed)
+        eps = run_tasks(act, tasks, scn, min(num_envs, len(tasks)), seed,
+                        world_options=world_options)
         letters = "".join(e.outcome[0] for e in eps)
         rows.append({"width": width, "episodes": len(eps),
                      "sr": float(np.mean([e.outcome == "success" for e in eps])),

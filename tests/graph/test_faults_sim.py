@@ -109,6 +109,7 @@ BAD_PARAMETERS = [
     ("sesn_sim", "sim_node", ["-p", "real_time_factor:=2"], "real_time_factor"),
     ("sesn_sim", "sim_node", ["-p", "seed:=abc"], "seed"),
     ("sesn_sim", "sim_node", ["-p", "mode:=bogus"], "mode"),
+    ("sesn_sim", "sim_node", ["-p", "lidar_range:=-1.0"], "lidar_range"),
     ("sesn_sim", "sim_node", ["-p", "seed"], "seed"),  # an override rule rcl cannot parse
     ("sesn_sim", "sim_node", ["--params-file", "BAD_YAML"], "params-file"),
     ("sesn_policy", "policy_node", ["-p", "stale_timeout:=abc"], "stale_timeout"),

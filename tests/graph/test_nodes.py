@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import Odometry
-from nodes_helpers import policy_checkpoint, policy_node, sim_node
+from nodes_helpers import policy_checkpoint, policy_node, sim_node, untrained_checkpoint
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import LaserScan
@@ -82,6 +82,46 @@ def test_robot_reaches_a_near_goal_in_lockstep(ros_graph, checkpoint):
     assert math.hypot(last.x - 4.0, last.y - 2.0) < 0.6
     # one command per observation: the policy acted once per world step
     assert policy.steps >= sim.steps_total
+
+
+def test_a_longer_lidar_runs_end_to_end_and_a_shorter_sensor_is_named(ros_graph, tmp_path,
+                                                                       capfd):
+    """A policy trained on a 10 m LiDAR with a sim of 10 m: the scans carry range_max 10 and
+    returns beyond 3.5 m, the policy reads them with its range and drives; against a 3.5 m sim
+    it drives too and says once that the sensor is shorter."""
+    from sesn.agents.checkpoint import load_checkpoint, save_checkpoint
+    from sesn.agents.policy import trained_lidar_range
+
+    data = load_checkpoint(untrained_checkpoint(tmp_path / "untrained.pt"))
+    data["normalisation"] = {**data["normalisation"], "lidar_range": 10.0}
+    long_policy = tmp_path / "long.pt"
+    header = ("format", "format_version", "sesn_version")
+    save_checkpoint(long_policy, {k: v for k, v in data.items() if k not in header})
+    assert trained_lidar_range(long_policy) == 10.0
+    for sim_range in (10.0, 3.5):
+        sim = ros_graph.add(sim_node(ros_graph.context, scenario="simple", seed=3,
+                                     markers_every=0, lidar_range=sim_range))
+        policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=long_policy))
+        probe = Probe(ros_graph, f"probe_{int(sim_range)}")
+        scans: list[LaserScan] = []
+        probe.node.create_subscription(LaserScan, "/scan", scans.append, 100)
+        probe.wait_connected()
+        probe.send_goal(20.0, 35.0)
+        assert ros_graph.spin_until(lambda c=probe.cmds: len(c) >= 30, timeout=30)
+        assert policy.controller.max_range == 10.0
+        assert {m.range_max for m in scans} == {sim_range}
+        top = max(max(m.ranges) for m in scans)
+        assert top == pytest.approx(sim_range) and (sim_range == 3.5 or
+                                                    any(3.5 < r < 10.0 for m in scans
+                                                        for r in m.ranges))
+        assert any(c.linear.x > 0.0 for c in probe.cmds)
+        err = capfd.readouterr().err
+        assert err.count("shorter than the 10 m LiDAR") == (1 if sim_range == 3.5 else 0), err
+        for node in (sim, policy, probe.node):
+            ros_graph.executor.remove_node(node)
+            if node in ros_graph.nodes:
+                ros_graph.nodes.remove(node)
+            node.destroy_node()
 
 
 def run_seeded(graph, checkpoint, steps: int, switch_at: int | None = None,

@@ -176,3 +176,43 @@ def test_policies_without_history_keep_loading_and_ignore_it(tmp_path):
     _save(tmp_path / "mem_old.pt", mem, obs_dim=LEGACY_OBS_DIM)
     with pytest.raises(CheckpointError, match="mem_old.pt.*length 367"):
         load_policy(tmp_path / "mem_old.pt")
+
+
+def test_the_policy_file_says_which_lidar_it_was_trained_with(tmp_path):
+    """normalisation.lidar_range: recorded by training, 3.5 m for files from before it was."""
+    from sesn.agents.policy import trained_lidar_range
+    from sesn.world.lidar import LIDAR_RANGE
+
+    agent = TD3(TD3Config(network=NET))
+    _save(tmp_path / "old.pt", agent)  # no lidar_range: the paper's LiDAR
+    assert load_policy(tmp_path / "old.pt").lidar_range == LIDAR_RANGE == 3.5
+    _save(tmp_path / "long.pt", agent,
+          normalisation={"diff_scale": 10.0, "reward_scale": 1.0, "lidar_range": 10.0})
+    policy = load_policy(tmp_path / "long.pt")
+    assert policy.lidar_range == 10.0 and policy.world_options.lidar_range == 10.0
+    assert trained_lidar_range(tmp_path / "long.pt") == 10.0
+    for bad in (0.0, -2.0, float("nan"), "far"):
+        _save(tmp_path / "bad.pt", agent,
+              normalisation={"diff_scale": 10.0, "reward_scale": 1.0, "lidar_range": bad})
+        with pytest.raises(CheckpointError, match=r"bad.pt: normalisation.lidar_range"):
+            load_policy(tmp_path / "bad.pt")
+
+
+def test_open_sectors_show_an_opening_that_min_pooling_hides():
+    """network.scan_open: one far beam in a sector of near ones (a doorway seen from afar)
+    changes nothing for the paper's min-pooled branch and changes the action with it."""
+    from sesn.agents.networks import Actor
+    from sesn.observation import SCAN
+
+    obs = np.zeros((1, OBS_DIM), np.float32)
+    obs[0, SCAN] = 0.3
+    door = obs.copy()
+    door[0, SCAN.start + 41] = 1.0  # one beam of the sector of beams 40-43
+    for scan_open in (False, True):
+        torch.manual_seed(0)
+        actor = Actor(NetworkConfig(hidden=(32, 32), scan_features=8, scan_pool=4,
+                                    scan_open=scan_open))
+        assert actor.trunk.static.weight.shape[1] == (90 if scan_open else 45)
+        with torch.no_grad():
+            a, b = actor(torch.from_numpy(obs)), actor(torch.from_numpy(door))
+        assert torch.equal(a, b) != scan_open

@@ -328,6 +328,33 @@ def test_shipped_configs_load():
             if k not in ("d_s", "smooth_cost")} == detour.env.reward_params
     assert style.env.reward_params["d_s"] == 1.5 and style.env.reward_params["smooth_cost"] == 0.5
     assert style.env.detour_share == detour.env.detour_share
+    ranged = load_config("factory-range")  # factory-detour plus a 10 m LiDAR and open sectors
+    assert ranged.env.lidar_range == 10.0 and detour.env.lidar_range == 3.5
+    assert ranged.td3.network.scan_open and not detour.td3.network.scan_open
+    assert ranged.env.reward_params == detour.env.reward_params
+    assert ranged.env.detour_share == detour.env.detour_share
+
+
+@pytest.mark.parametrize("value", [-1.0, 0.0, float("nan"), float("inf"), "10"])
+def test_bad_lidar_range_fails_at_config_time(value):
+    from sesn.training.dataclass_io import ConfigError
+
+    with pytest.raises(ConfigError, match="env.lidar_range"):
+        config_from_dict({"env": {"lidar_range": value}})
+
+
+def test_a_run_on_a_longer_lidar_trains_sees_and_records_it(tmp_path):
+    """The worlds of the run, its curriculum tests and its policy files use env.lidar_range."""
+    cfg = tiny_config(total_env_steps=200, snapshot_every_steps=200)
+    cfg.env.lidar_range = 6.0
+    trainer = Trainer(cfg, "sesn", 0, tmp_path, progress=False)
+    assert trainer.venv.world.options.lidar_range == 6.0
+    trainer.train()
+    assert trainer.test_env is None or trainer.test_env.world.options.lidar_range == 6.0
+    for name in ("final.pt", "policy.pt", "snapshots/policy_000000200.pt"):
+        policy = load_policy(tmp_path / name)
+        assert policy.lidar_range == 6.0, name
+        assert policy.world_options.lidar_range == 6.0
 
 
 @pytest.mark.parametrize("value", [-1.0, 0.5, float("nan"), True, "3"])
@@ -363,6 +390,40 @@ def test_bad_config_names_the_key(tmp_path):
     with pytest.raises(ConfigError, match=r"bad.yaml.run.*batch_sise"):
         load_config(bad)
     assert Path(bad).exists()
+
+
+def test_a_config_extends_another_and_overrides_it_key_by_key(tmp_path):
+    from sesn.training.config import load_config
+    from sesn.training.dataclass_io import ConfigError
+
+    base = load_config("factory-detour")
+    child = tmp_path / "child.yaml"
+    child.write_text("extends: factory-detour\n"
+                     "env: {reward_params: {d_w: 0.4}, layouts: [open, gap]}\n"
+                     "run: {total_env_steps: 1234}\n")
+    cfg = load_config(child)
+    assert cfg.env.reward_params == {**base.env.reward_params, "d_w": 0.4}  # merged
+    assert cfg.env.layouts == ["open", "gap"]  # a list replaces
+    assert cfg.run.total_env_steps == 1234 and cfg.run.batch_size == base.run.batch_size
+    assert cfg.env.detour_share == base.env.detour_share  # from the parent's parent chain
+    grandchild = tmp_path / "grandchild.yaml"  # a path relative to the file
+    grandchild.write_text("extends: child.yaml\nrun: {batch_size: 64}\n")
+    assert load_config(grandchild).run.total_env_steps == 1234
+    loop_a, loop_b = tmp_path / "a.yaml", tmp_path / "b.yaml"
+    loop_a.write_text("extends: b.yaml\n")
+    loop_b.write_text("extends: a.yaml\n")
+    with pytest.raises(ConfigError, match=r"extends itself \(a.yaml -> b.yaml -> a.yaml\)"):
+        load_config(loop_a)
+    missing = tmp_path / "missing.yaml"
+    missing.write_text("extends: no-such-config\n")
+    with pytest.raises(ConfigError, match=r"missing.yaml: extends: config 'no-such-config' not "
+                                          r"found \(shipped configs: .*factory-range"):
+        load_config(missing)
+    for text in ("extends: [a, b]\n", "- 1\n- 2\n"):
+        bad = tmp_path / "bad.yaml"
+        bad.write_text(text)
+        with pytest.raises(ConfigError, match="bad.yaml"):
+            load_config(bad)
 
 
 def test_device_choice_names_what_is_missing():

@@ -184,3 +184,62 @@ def test_the_controller_keeps_the_pose_history_of_the_env() -> None:
     x, y, yaw = (float(c) for c in env.world.pose[0])
     ctl.command(env.world.scans[0], Pose2D(x + 5.0, y, yaw, 0.0, 0.0))
     np.testing.assert_array_equal(rec.seen[-1][ob.HISTORY], 0.0)
+
+
+class _LongRangeRecorder:
+    """A policy trained on a 10 m LiDAR that records what it is given (and stands still)."""
+
+    lidar_range = 10.0
+
+    def __init__(self) -> None:
+        self.seen: list[np.ndarray] = []
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        self.seen.append(np.array(obs, copy=True))
+        return np.array([-1.0, 0.0])
+
+
+def test_a_longer_lidar_policy_sees_through_the_node_what_the_env_gives_it() -> None:
+    """The sim's LaserScan of a 10 m world, read by the policy node's conversion and controller
+    for a 10 m policy, is the env's observation; beams without a return (published at
+    range_max) read as the policy's range."""
+    from builtin_interfaces.msg import Time
+    from sesn_policy.conversions import scan_ranges
+    from sesn_sim.conversions import scan_msg
+
+    opts = WorldOptions(lidar_range=10.0)
+    env = FactoryNavEnv("difficult", world_options=opts)
+    obs, info = env.reset(seed=4, options={"goal": (12.0, 20.0)})
+    rec = _LongRangeRecorder()
+    ctl = Controller(rec, info["preference"])
+    assert ctl.max_range == 10.0
+    ctl.set_goal((12.0, 20.0))
+    rng = np.random.default_rng(4)
+    far = 0
+    for _ in range(40):
+        world = env.world
+        msg = scan_msg(world.scans[0], Time(), opts.lidar_range)
+        assert msg.range_max == 10.0
+        x, y, yaw = (float(c) for c in world.pose[0])
+        v, phi = (float(c) for c in world.cmd[0])
+        ctl.command(scan_ranges(msg), Pose2D(x=x, y=y, yaw=yaw, v=v, phi=phi))
+        np.testing.assert_allclose(rec.seen[-1], obs, rtol=0, atol=1e-6)
+        far += int((world.scans[0] > ob.LIDAR_RANGE).sum())
+        obs, _, term, trunc, _ = env.step(rng.uniform(-1, 1, 2))
+        assert not (term or trunc)
+    assert far > 0, "the 10 m LiDAR never saw beyond 3.5 m: the test shows nothing"
+
+
+def test_readings_at_or_beyond_range_max_are_no_return() -> None:
+    from sensor_msgs.msg import LaserScan
+    from sesn_policy.conversions import scan_ranges
+
+    msg = LaserScan()
+    msg.range_max = 3.5
+    msg.ranges = [1.0, 3.5, 7.0, float("inf")] + [2.0] * (ob.N_BEAMS - 4)
+    r = scan_ranges(msg)
+    assert r[0] == 1.0 and np.isinf(r[1:4]).all()
+    np.testing.assert_array_equal(check_ranges(r, 10.0)[:4], [1.0, 10.0, 10.0, 10.0])
+    np.testing.assert_array_equal(check_ranges(r)[:4], [1.0, 3.5, 3.5, 3.5])
+    msg.range_max = 0.0  # a sensor that does not say: the readings as they are
+    assert scan_ranges(msg)[2] == 7.0

@@ -8,7 +8,8 @@ A checkpoint is a ``torch.save`` of a dict of tensors and plain values, read bac
     method          sesn | sesn-no-acl | td3 | ddpg
     obs_dim         observation length the networks read (373; 367 before HISTORY)
     agent_config    the TD3Config / DDPGConfig as a dict (network sizes included)
-    normalisation   {"diff_scale": z_t scale, "reward_scale": reward multiplier}
+    normalisation   {"diff_scale": z_t scale, "reward_scale": reward multiplier,
+                     "lidar_range": the scans' range in metres (absent: 3.5)}
     agent           the agent's state_dict (networks, targets, optimisers, update count);
                     a policy export keeps only {"actor": ...}
     trainer         (optional) counters, RNG states, curriculum state, config of the run

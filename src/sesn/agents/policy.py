@@ -11,6 +11,7 @@ ignore the preference slice of the observation.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
@@ -24,18 +25,28 @@ from sesn.agents.checkpoint import (
     load_module_state,
 )
 from sesn.agents.networks import Actor, NetworkConfig
-from sesn.observation import LEGACY_OBS_DIM, OBS_DIM
+from sesn.observation import LEGACY_OBS_DIM, LIDAR_RANGE, OBS_DIM
 from sesn.training.dataclass_io import ConfigError, from_dict
 
 
 class Policy:
     """A trained actor pi(s, w); see the module docstring."""
 
-    def __init__(self, actor: Actor, method: str, meta: dict[str, Any] | None = None) -> None:
+    def __init__(self, actor: Actor, method: str, meta: dict[str, Any] | None = None,
+                 lidar_range: float = LIDAR_RANGE) -> None:
         self.actor = actor.eval()
         self.method = method
         self.meta = meta or {}
         self.uses_preference = actor.trunk.cfg.use_preference
+        self.lidar_range = float(lidar_range)
+        """The LiDAR range the policy was trained with, metres: its scans are normalised by it."""
+
+    @property
+    def world_options(self) -> Any:
+        """``WorldOptions`` of a simulated world with this policy's LiDAR (for evaluation)."""
+        from sesn.world.sim import WorldOptions
+
+        return WorldOptions(lidar_range=self.lidar_range)
 
     def act(self, obs: np.ndarray) -> np.ndarray:
         """Action(s) in [-1, 1]^2 for one observation (OBS_DIM,) or a batch (N, OBS_DIM)."""
@@ -76,7 +87,25 @@ def load_policy(path: str | Path, expect_method: str | None = None) -> Policy:
         raise CheckpointError(f"{path}: checkpoint holds no actor weights")
     load_module_state(path, actor, state, "actor weights")
     meta = {k: data.get(k) for k in ("sesn_version", "git_commit", "method", "trainer_summary")}
-    return Policy(actor, str(data["method"]), meta)
+    return Policy(actor, str(data["method"]), meta, lidar_range_from(path, data))
+
+
+def lidar_range_from(path: Path, data: dict[str, Any]) -> float:
+    """The LiDAR range of a checkpoint's normalisation (files from before it was recorded were
+    all trained with the 3.5 m LiDAR)."""
+    norm = data.get("normalisation")
+    value = norm.get("lidar_range", LIDAR_RANGE) if isinstance(norm, dict) else LIDAR_RANGE
+    if not (isinstance(value, int | float) and math.isfinite(value) and value > 0.0):
+        raise CheckpointError(f"{path}: normalisation.lidar_range must be a positive number of "
+                              f"metres, got {value!r}")
+    return float(value)
+
+
+def trained_lidar_range(path: str | Path) -> float:
+    """The LiDAR range the policy file at ``path`` was trained with (for starting a simulator
+    that matches it); raises CheckpointError for a file that does not load."""
+    path = Path(path)
+    return lidar_range_from(path, load_checkpoint(path))
 
 
 def export_policy(checkpoint: str | Path, out: str | Path) -> None:

@@ -120,7 +120,7 @@ def run_suite(args: argparse.Namespace, policy: Any, w: np.ndarray) -> int:
         print(f"suite {args.suite}: {len(maps)} maps, {args.episodes} episodes each, "
               f"w = {[round(float(x), 3) for x in w]}", flush=True)
     res = suite_rows(policy.act, maps, args.episodes, [float(x) for x in w], args.num_envs,
-                     args.seed)
+                     args.seed, world_options=policy.world_options)
     if args.json:
         result = {"checkpoint": args.checkpoint, "suite": args.suite, "seed": args.seed, **res}
         print(json.dumps(strict_json(result), allow_nan=False))
@@ -171,7 +171,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.json:
         print(HEADER)
     rows, _ = preference_rows(policy.act, scenario, prefs, args.episodes, args.num_envs,
-                              args.seed, on_row=print_row)
+                              args.seed, on_row=print_row, world_options=policy.world_options)
 
     result: dict[str, Any] = {"checkpoint": args.checkpoint, "map": scenario.name,
                               "scenario_file": scenario.source, "episodes": args.episodes,

@@ -50,7 +50,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"{'width [m]':>9}  {'SR %':>5}  {'CR %':>5}  outcomes by offset "
               f"({', '.join(f'{d:g}' for d in offsets)} m; s/c/t = success/collision/timeout)")
 
-    rows = passage_probe(policy.act, widths, offsets, tuple(w), args.seed)
+    rows = passage_probe(policy.act, widths, offsets, tuple(w), args.seed,
+                         world_options=policy.world_options)
     if args.json:
         print(json.dumps({"checkpoint": str(args.checkpoint), "preference": w.tolist(),
                           "offsets": offsets, "rows": rows}, indent=2))

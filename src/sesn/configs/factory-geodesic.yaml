@@ -2,75 +2,8 @@
 # the runs can be repeated): factory.yaml plus geodesic progress for r_g and more episodes on the
 # doorway, gap, aisle and pocket worlds. The vector-critic run of item 7 adds `critic: vector`
 # under td3.
-# The procedural family on a 2-core CPU: fast.yaml's learner, trained on a fresh factory world
-# every episode (sesn.world.layouts) with a random start and goal, preferences over the whole
-# simplex and the comfort term measured to people only. See docs/learning.md.
-# fast.yaml's notes: Chosen by measurement (docs/learning.md): the learner's gradient step (~5 ms) costs far
-# more than a simulator step (~0.1 ms per world), so the config runs 8 worlds and makes one
-# update per vector step (update-to-data 1/8) with small networks and mini-batches.
-# Departures from Table 1 are listed in docs/learning.md; the main ones are marked below.
+extends: factory
 env:
-  scenario: training               # unused when layouts are given
-  num_envs: 8                      # departure: 8 worlds side by side (paper: one Gazebo world)
-  preference_sampling: mixed       # departure: half the paper's range, half the whole simplex
   reward_params:
-    success_bonus: 100.0           # departure: + 100 when the goal is reached
-    collision_penalty: -100.0      # departure: - 100 on a collision
-    terminal_on_all_objectives: true  # departure: the bonus and penalty on r_s, r_e and r_m
-    comfort: people                # departure: r_c's comfort term measures people (d_s 1 m) ...
-    d_w: 0.6                       # ... and anything else within 0.6 m only
     progress: geodesic             # departure: r_g differences the shortest path length
-  reward_scale: 1.0
-  random_start_yaw: true           # departure: random start heading each episode
-  layouts: [open, shelving, doorways, gap, pocket, long_haul, crowd, training]
-  layout_pool: 500                 # departure: a fresh world every episode (paper: one map)
   layout_weights: {doorways: 2.0, gap: 2.0, shelving: 2.0, pocket: 1.5, long_haul: 0.5, training: 0.5}
-  own_task_share: 0.3
-td3:
-  network:
-    hidden: [128, 128]             # departure (size not in Table 1): 2x faster than 256
-    scan_features: 32
-    scan_pool: 4                   # 180 beams min-pooled to 45 sectors
-    diff_scale: 10.0
-    use_preference: true
-  gamma: 0.99
-  lr_actor: 0.0003
-  lr_critic: 0.0003
-  tau: 0.01                        # departure: with updates every 2 steps (TD3 paper's delay)
-  target_noise: 0.2
-  noise_clip: 0.5
-  actor_update_every: 2            # departure: Table 1's 5 / 10 target periods -> 2 / 2
-  actor_target_every: 2
-  critic_target_every: 2
-ddpg:
-  network:
-    hidden: [128, 128]
-    scan_features: 32
-    scan_pool: 4
-    diff_scale: 10.0
-    use_preference: false
-  gamma: 0.99
-  lr_actor: 0.0003
-  lr_critic: 0.0003
-  tau: 0.01
-curriculum:                        # ReachCurriculum (sesn.curriculum), not Algorithm 1
-  window: 10
-  successes: 8                     # 8 of the last 10 succeeded: reach + d_min; under 2: - d_min
-  d_min: 5.0
-  initial_goal_distance: 5.0       # first reach of start-goal pairs, metres
-run:
-  total_env_steps: 1000000
-  max_episodes: 0
-  max_minutes: 0.0
-  random_steps: 10000
-  learning_starts: 10000
-  updates_per_step: 0.125          # departure: one update per 8 transitions (Table 1: 1)
-  batch_size: 256                  # departure: Table 1 has 512
-  buffer_capacity: 1000000         # departure: Table 1 has 1.5M
-  exploration_noise: 0.2
-  relabel_fraction: 0.5            # departure: half of each batch relabelled with a fresh w
-  checkpoint_minutes: 10.0
-  save_buffer: true
-  log_every_steps: 10000
-  snapshot_every_steps: 100000
-  torch_threads: 1

@@ -189,8 +189,9 @@ def _evaluate(root: Path, out: Path, policy: str, scenario: str, preference: lis
     from sesn.world.scenario import load_scenario
 
     scn = load_scenario(scenario)
-    act = load_policy(root / policy).act
-    rows, eps = preference_rows(act, scn, [preference], episodes, 10, seed)
+    pol = load_policy(root / policy)
+    rows, eps = preference_rows(pol.act, scn, [preference], episodes, 10, seed,
+                                world_options=pol.world_options)
     write_json(out, {"checkpoint": policy, "map": scn.name, "scenario": scenario,
                      "episodes": episodes, "seed": seed, **rows[0],
                      "trajectories": _trajectories(eps[0])})
@@ -214,9 +215,10 @@ def _grid(root: Path, out: Path, policy: str, scenario: str, step: float, episod
     from sesn.world.scenario import load_scenario
 
     scn = load_scenario(scenario)
-    act = load_policy(root / policy).act
+    pol = load_policy(root / policy)
     prefs = simplex_grid(step)
-    rows, _ = preference_rows(act, scn, list(prefs), episodes, 10, seed)
+    rows, _ = preference_rows(pol.act, scn, list(prefs), episodes, 10, seed,
+                              world_options=pol.world_options)
     mo = front_quality(np.array([r["vector_return"] for r in rows]), prefs,
                        default_ref_point(scn.step_limit))
     write_json(out, {"checkpoint": policy, "map": scn.name, "scenario": scenario,

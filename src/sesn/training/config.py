@@ -164,13 +164,47 @@ def resolve_config_path(name: str | Path) -> Path:
 
 
 def load_config(name: str | Path) -> TrainConfig:
-    """Read a training config file (yaml.safe_load) into a TrainConfig."""
+    """Read a training config file (yaml.safe_load) into a TrainConfig.
+
+    A file may start from another: ``extends: NAME`` (a shipped config's name or a path,
+    relative to the file) takes that file's settings and overrides them with this file's,
+    section by section (mappings merge key by key; lists and values replace)."""
     path = resolve_config_path(name)
+    return config_from_dict(_load_raw(path, ()), str(path))
+
+
+def _load_raw(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:
+    """The plain dict of ``path`` with its ``extends`` chain merged in."""
+    if path.resolve() in chain:
+        names = " -> ".join(p.name for p in (*chain, path.resolve()))
+        raise ConfigError(f"{path}: extends itself ({names})")
     try:
         data = yaml.safe_load(path.read_text()) or {}
     except yaml.YAMLError as exc:
         raise ConfigError(f"{path}: not valid YAML ({exc})") from exc
-    return config_from_dict(data, str(path))
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: a config is a mapping of sections, got {type(data).__name__}")
+    parent = data.pop("extends", None)
+    if parent is None:
+        return data
+    if not isinstance(parent, str) or not parent:
+        raise ConfigError(f"{path}: extends must name one config, got {parent!r}")
+    local = path.parent / parent
+    try:
+        base_path = local if local.is_file() else resolve_config_path(parent)
+    except ConfigError as exc:
+        raise ConfigError(f"{path}: extends: {exc}") from exc
+    return _merge(_load_raw(base_path, (*chain, path.resolve())), data)
+
+
+def _merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    out = dict(base)
+    for key, value in over.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = _merge(out[key], value)
+        else:
+            out[key] = value
+    return out
 
 
 def config_from_dict(data: dict[str, Any], where: str = "config") -> TrainConfig:

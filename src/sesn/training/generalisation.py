@@ -61,7 +61,8 @@ def _suite(policy_path: Path, suite: str, episodes: int, seed: int) -> dict[str,
 
     policy = load_policy(policy_path)
     return suite_rows(policy.act, load_suite(suite), episodes, DEFAULT_PREFERENCE,
-                      num_envs=min(episodes, 50), seed=seed)
+                      num_envs=min(episodes, 50), seed=seed,
+                      world_options=policy.world_options)
 
 
 def _summary(run: Path) -> dict[str, Any]:
@@ -236,7 +237,8 @@ def draw_pictures(weights: Path, out: Path, episodes: int = 10) -> list[str]:
         if sm.group in seen:
             continue
         seen.add(sm.group)
-        m, eps = evaluate(policy.act, sm.scenario, episodes, DEFAULT_PREFERENCE, episodes, 99)
+        m, eps = evaluate(policy.act, sm.scenario, episodes, DEFAULT_PREFERENCE, episodes, 99,
+                          policy.world_options)
         p = plot_episodes(sm.scenario, eps, out / "img" / f"{sm.group}.png",
                           title=f"{sm.group}: {sm.scenario.name}, {episodes} episodes, "
                                 f"SR {100 * m['sr']:.0f} %")

@@ -60,8 +60,9 @@ def _points(policy: Path, scenario: Any, prefs: np.ndarray, episodes: int, seed:
     from sesn.agents import load_policy
     from sesn.evaluation import preference_rows
 
-    act = load_policy(policy).act
-    rows, _ = preference_rows(act, scenario, [tuple(w) for w in prefs], episodes, seed=seed)
+    pol = load_policy(policy)
+    rows, _ = preference_rows(pol.act, scenario, [tuple(w) for w in prefs], episodes, seed=seed,
+                              world_options=pol.world_options)
     return {"rows": rows}
 
 

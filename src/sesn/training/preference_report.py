@@ -106,15 +106,15 @@ def edge_checks(edge: str, rows: list[dict[str, Any]]) -> dict[str, bool]:
 
 
 # -- evaluation -------------------------------------------------------------------------------
-def _row(act: Any, scenarios: list[Any], w: tuple[float, ...], episodes: int,
+def _row(policy: Any, scenarios: list[Any], w: tuple[float, ...], episodes: int,
          seed: int) -> dict[str, Any]:
     from sesn.evaluation import evaluate
     from sesn.metrics import aggregate
 
     eps: list[Any] = []
     for k, scn in enumerate(scenarios):
-        eps.extend(evaluate(act, scn, episodes, w, num_envs=min(50, episodes),
-                            seed=seed + 7919 * k)[1])
+        eps.extend(evaluate(policy.act, scn, episodes, w, num_envs=min(50, episodes),
+                            seed=seed + 7919 * k, world_options=policy.world_options)[1])
     m = aggregate(eps)
     row = {"preference": [float(x) for x in w], "n": int(m["n"]),
            **{k: float(m[k]) for k in STYLE_METRICS},
@@ -139,17 +139,17 @@ def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes
     for maps_name, maps in (("difficult", difficult), ("test crowd", crowd)):
         table = {}
         for name, w in STYLES.items():
-            table[name] = _row(policy.act, maps, w, episodes, seed)
+            table[name] = _row(policy, maps, w, episodes, seed)
             log(f"{path.name} {maps_name} {name}: SR {table[name]['sr']:.2f} "
                 f"clearance_people {table[name]['clearance_people']:.2f}")
         out["styles"][maps_name] = table
     for edge in EDGES:
-        out["edges"][edge] = [_row(policy.act, difficult, tuple(w), edge_episodes, seed)
+        out["edges"][edge] = [_row(policy, difficult, tuple(w), edge_episodes, seed)
                               for w in edge_points(edge)]
         log(f"{path.name} edge {edge} done")
     grid = simplex_grid(grid_step)
-    rows = [_row(policy.act, difficult, tuple(w), grid_episodes, seed) for w in grid]
-    default = _row(policy.act, difficult, tuple(DEFAULT_PREFERENCE), grid_episodes, seed)
+    rows = [_row(policy, difficult, tuple(w), grid_episodes, seed) for w in grid]
+    default = _row(policy, difficult, tuple(DEFAULT_PREFERENCE), grid_episodes, seed)
     from sesn.evaluation import default_ref_point
 
     ref = default_ref_point(difficult[0].step_limit)

@@ -74,7 +74,8 @@ def validate(paths: list[Path], maps: list[Any], episodes: int,
         policy = load_policy(path)
         eps = []
         for m in maps:
-            _, e = evaluate(policy.act, m, episodes, DEFAULT_PREFERENCE, 10, seed=777)
+            _, e = evaluate(policy.act, m, episodes, DEFAULT_PREFERENCE, 10, seed=777,
+                            world_options=policy.world_options)
             eps += e
         sr = float(np.mean([e.outcome == "success" for e in eps]))
         cr = float(np.mean([e.outcome == "collision" for e in eps]))
