@@ -333,6 +333,9 @@ def test_shipped_configs_load():
     assert ranged.td3.network.scan_open and not detour.td3.network.scan_open
     assert ranged.env.reward_params == detour.env.reward_params
     assert ranged.env.detour_share == detour.env.detour_share
+    comfort = load_config("factory-range-comfort")  # factory-range plus people's d_s 1.5 m
+    assert comfort.env.reward_params == {**ranged.env.reward_params, "d_s": 1.5}
+    assert comfort.env.lidar_range == 10.0 and comfort.td3.network.scan_open
 
 
 @pytest.mark.parametrize("value", [-1.0, 0.0, float("nan"), float("inf"), "10"])
