@@ -96,20 +96,20 @@ class Trunk(nn.Module):
         self.head = EnsembleLinear(n, width, out_dim)
 
     def scan_features(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Pooled scan and pooled scan difference, each (B, beams)."""
-        scan, diff = obs[:, SCAN], obs[:, SCAN_DIFF]
-        pool = self.cfg.scan_pool
+        """The static branch's input (pooled scan, and with ``scan_open`` the max-pooled scan
+        after it) and the pooled scan difference, each (B, beams) or (B, 2 beams)."""
+        raw, diff = obs[:, SCAN], obs[:, SCAN_DIFF]
+        scan, pool = raw, self.cfg.scan_pool
         if pool > 1:
-            prev = scan - diff
-            scan = -F.max_pool1d(-scan.unsqueeze(1), pool).squeeze(1)
+            prev = raw - diff
+            scan = -F.max_pool1d(-raw.unsqueeze(1), pool).squeeze(1)
             diff = scan + F.max_pool1d(-prev.unsqueeze(1), pool).squeeze(1)
+        if self.cfg.scan_open:
+            scan = torch.cat([scan, F.max_pool1d(raw.unsqueeze(1), pool).squeeze(1)], dim=1)
         return scan, (diff * self.cfg.diff_scale).clamp(-1.0, 1.0)
 
     def forward(self, obs: torch.Tensor, extra: torch.Tensor | None = None) -> torch.Tensor:
         scan, diff = self.scan_features(obs)
-        if self.cfg.scan_open:
-            scan = torch.cat([scan, F.max_pool1d(obs[:, SCAN].unsqueeze(1),
-                                                 self.cfg.scan_pool).squeeze(1)], dim=1)
         n = self.n
         static = F.relu(self.static(scan.expand(n, -1, -1)))
         dynamic = F.relu(self.dynamic(diff.expand(n, -1, -1)))

@@ -332,9 +332,7 @@ class Trainer:
             "method": self.method,
             "obs_dim": OBS_DIM,
             "agent_config": config_to_dict(agent_cfg),  # type: ignore[arg-type]
-            "normalisation": {"diff_scale": agent_cfg.network.diff_scale,
-                              "reward_scale": cfg.env.reward_scale,
-                              "lidar_range": cfg.env.lidar_range},
+            "normalisation": self._normalisation(agent_cfg),
             "agent": self.agent.state_dict(),
             "trainer": {
                 "config": config_to_dict(cfg),
@@ -354,6 +352,12 @@ class Trainer:
         })
         return path
 
+    def _normalisation(self, agent_cfg: Any) -> dict[str, float]:
+        """The checkpoint's ``normalisation``: what a policy's inputs and rewards were scaled by."""
+        return {"diff_scale": agent_cfg.network.diff_scale,
+                "reward_scale": self.cfg.env.reward_scale,
+                "lidar_range": self.cfg.env.lidar_range}
+
     def snapshot(self) -> Path:
         """An actor-only file snapshots/policy_<env steps>.pt (for learning-curve evaluation)."""
         path = self.out / "snapshots" / f"policy_{self.counters.env_steps:09d}.pt"
@@ -362,9 +366,7 @@ class Trainer:
             "method": self.method,
             "obs_dim": OBS_DIM,
             "agent_config": config_to_dict(agent_cfg),  # type: ignore[arg-type]
-            "normalisation": {"diff_scale": agent_cfg.network.diff_scale,
-                              "reward_scale": self.cfg.env.reward_scale,
-                              "lidar_range": self.cfg.env.lidar_range},
+            "normalisation": self._normalisation(agent_cfg),
             "agent": {"actor": self.agent.actor.state_dict()},
             "trainer_summary": {"env_steps": self.counters.env_steps,
                                 "episodes": self.counters.episodes,
