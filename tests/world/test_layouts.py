@@ -30,6 +30,9 @@ from sesn.world.planning import path_exists
 from sesn.world.scenario import WALL_KIND, load_scenario
 from sesn.world.suites import (
     GENERATED_SUITES,
+    GUARD_GROUP,
+    GUARD_MAPS,
+    GUARD_SEED,
     MAPS_PER_KIND,
     SuiteError,
     generate_suite,
@@ -98,8 +101,10 @@ def test_unknown_kind_lists_the_kinds() -> None:
 def test_suite_files_match_the_generator_and_seeds_are_disjoint() -> None:
     for suite in GENERATED_SUITES:
         maps = load_suite(suite)
-        assert len(maps) == len(LAYOUT_KINDS) * MAPS_PER_KIND
+        guards = GUARD_MAPS if suite == "validation" else 0
+        assert len(maps) == len(LAYOUT_KINDS) * MAPS_PER_KIND + guards
         generated = dict(generate_suite(suite))
+        assert len(generated) == len(maps)
         for sm in maps:
             stem = sm.scenario.name.removeprefix(f"{suite}-")
             assert generated[stem] == sm.scenario, f"{suite}/{stem}.yaml differs from the generator"
@@ -108,6 +113,26 @@ def test_suite_files_match_the_generator_and_seeds_are_disjoint() -> None:
             assert VALIDATION_STREAM <= suite_seed("validation", kind, k) < TEST_STREAM
             assert suite_seed("test", kind, k) >= TEST_STREAM
     assert TRAINING_STREAM + STREAM_SIZE <= VALIDATION_STREAM
+    assert VALIDATION_STREAM + 1000 * len(LAYOUT_KINDS) <= GUARD_SEED
+    assert GUARD_SEED + GUARD_MAPS <= TEST_STREAM
+
+
+def test_validation_guards_the_paper_maps_kind_of_start_without_the_paper_maps() -> None:
+    maps = load_suite("validation")
+    guards = [m for m in maps if m.group == GUARD_GROUP]
+    # after every layout kind, so the earlier maps keep their evaluation seeds (seed + index)
+    assert maps[-GUARD_MAPS:] == guards and len(guards) == GUARD_MAPS
+    paper = [load_scenario(name) for name in ("simple", "difficult")]
+    corners = set()
+    for sm in guards:
+        scn = sm.scenario
+        assert scn.bounds == paper[0].bounds
+        assert scn.start[1] == paper[0].start[1] and scn.start[2] == paper[0].start[2]
+        assert all(scn.obstacles != p.obstacles for p in paper)
+        assert 10 <= len(scn.obstacles) <= 25 and 5 <= len(scn.people) <= 12
+        assert path_exists(scn, scn.start, scn.goal)
+        corners.add(scn.start[0])
+    assert corners == {3.0, 22.0}  # both corners of the start edge occur
 
 
 def test_unknown_suite_lists_the_suites() -> None:

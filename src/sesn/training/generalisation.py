@@ -77,8 +77,11 @@ def _summary(run: Path) -> dict[str, Any]:
 def validation_result(weights: Path, episodes: int) -> dict[str, Any]:
     """The validation suite's rows for one policy file, cached beside it (keyed by its bytes),
     so snapshots can be scored while the run still trains and selection reuses the scores."""
+    from sesn.world.suites import load_suite
+
     cache = weights.with_name(f"{weights.stem}.validation-{episodes}.json")
-    return cached(cache, {"sha256": file_digest(weights), "episodes": episodes},
+    maps = [m.scenario.name for m in load_suite("validation")]  # a changed suite is re-scored
+    return cached(cache, {"sha256": file_digest(weights), "episodes": episodes, "maps": maps},
                    lambda: _suite(weights, "validation", episodes, seed=2024))
 
 

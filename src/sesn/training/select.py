@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -27,27 +25,12 @@ VALIDATION_SEEDS = (1001, 1002, 1003, 1004)
 
 
 def validation_map(seed: int) -> Any:
-    """A difficult-like map from the world generator's building blocks, with its own seed."""
-    from sesn.world import generate as g
-    from sesn.world.planning import path_exists
-    from sesn.world.scenario import Scenario, scenario_from_dict
+    """A difficult-like map (the paper's test-map recipe: 20 obstacles, 10 people, one
+    oblivious) with its own seed."""
+    from sesn.world.generate import paper_recipe_map
 
-    rng = np.random.default_rng(seed)
-    bounds = (0.0, 0.0, 25.0, 40.0)
-    start, goal = (3.0, 1.5, math.pi / 2), (22.0, 38.5)
-    for _ in range(100):
-        obstacles = g.place_obstacles(rng, bounds, 20, [(start[0], start[1], 2.5),
-                                                        (goal[0], goal[1], 2.5)], 1.5)
-        scn = Scenario(f"validation-{seed}", bounds, start, goal, 1500, seed, tuple(obstacles))
-        try:
-            people = g.crossing_people(rng, scn, 10, (4,))
-        except RuntimeError:
-            continue
-        final = scenario_from_dict(replace(scn, people=tuple(people)).to_dict(),
-                                   where=f"validation map {seed}")
-        if path_exists(final, final.start, final.goal):
-            return final
-    raise RuntimeError(f"no navigable validation map for seed {seed}")
+    return paper_recipe_map(f"validation-{seed}", 20, 10, (4,), (), f"validation map {seed}",
+                            seed=seed)
 
 
 def candidates(run_dirs: list[Path]) -> list[Path]:

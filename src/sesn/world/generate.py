@@ -186,13 +186,17 @@ def crossing_people(rng: np.random.Generator, scn: Scenario, count: int,
     return people
 
 
-def _test_map(name: str, n_obstacles: int, n_people: int, oblivious: tuple[int, ...],
-              zones: tuple[SpeedZone, ...], description: str) -> Scenario:
-    seed = SEEDS[name]
+def paper_recipe_map(name: str, n_obstacles: int, n_people: int, oblivious: tuple[int, ...],
+              zones: tuple[SpeedZone, ...], description: str, seed: int | None = None,
+              mirrored: bool = False) -> Scenario:
+    """A 25 x 40 m map of the paper's test-map recipe: start at the edge, facing along the hall,
+    goal in the far corner; ``seed`` defaults to the shipped map's, ``mirrored`` swaps the
+    start and goal corners left for right."""
+    seed = SEEDS[name] if seed is None else seed
     rng = np.random.default_rng(seed)
     bounds = (0.0, 0.0, 25.0, 40.0)
-    start = (3.0, 1.5, math.pi / 2)
-    goal = (22.0, 38.5)
+    start = (22.0, 1.5, math.pi / 2) if mirrored else (3.0, 1.5, math.pi / 2)
+    goal = (3.0, 38.5) if mirrored else (22.0, 38.5)
     for _ in range(MAX_ATTEMPTS):
         obstacles = place_obstacles(rng, bounds, n_obstacles,
                                     [(start[0], start[1], 2.5), (goal[0], goal[1], 2.5)], 1.5)
@@ -212,7 +216,7 @@ def _test_map(name: str, n_obstacles: int, n_people: int, oblivious: tuple[int, 
 def generate_simple() -> Scenario:
     """The 25 x 40 m "simple" test map: 10 static obstacles, 5 walking people."""
     zone = SpeedZone("crossing", 0.5, ((8.0, 18.0), (17.0, 18.0), (17.0, 22.0), (8.0, 22.0)))
-    return _test_map("simple", 10, 5, (), (zone,),
+    return paper_recipe_map("simple", 10, 5, (), (zone,),
                      "Test map (Sec. 5.2): 25 x 40 m, 10 static obstacles, 5 walking people.")
 
 
@@ -221,9 +225,24 @@ def generate_difficult() -> Scenario:
     zones = (SpeedZone("crossing", 0.5, ((6.0, 12.0), (16.0, 12.0), (16.0, 16.0), (6.0, 16.0))),
              SpeedZone("assembly", 0.5, ((10.0, 26.0), (19.0, 26.0), (19.0, 30.0),
                                          (10.0, 30.0))))
-    return _test_map("difficult", 20, 10, (4,), zones,
+    return paper_recipe_map("difficult", 20, 10, (4,), zones,
                      "Test map (Sec. 5.2): 25 x 40 m, 20 static obstacles (twice 'simple'), "
                      "10 walking people, one of them (mid-map) oblivious to the robot.")
+
+
+def generate_paper_style(name: str, seed: int) -> Scenario:
+    """A world of the paper's test-map recipe with a seed of its own: 10-25 obstacles and 5-12
+    people drawn from the seed, the corners mirrored at random, no speed zones. The validation
+    suite's ``paper-style`` maps: they guard snapshot selection against a policy that fails
+    from the paper maps' kind of start (at the edge, facing into the clutter) without ever
+    evaluating the paper maps themselves."""
+    rng = np.random.default_rng([seed, 7])
+    n_obstacles = int(rng.integers(10, 26))
+    n_people = int(rng.integers(5, 13))
+    return paper_recipe_map(name, n_obstacles, n_people, (n_people // 2,), (),
+                     f"Paper-style map: 25 x 40 m, {n_obstacles} static obstacles, {n_people} "
+                     f"walking people (seed {seed}).", seed=seed,
+                     mirrored=bool(rng.random() < 0.5))
 
 
 def generate_training() -> Scenario:

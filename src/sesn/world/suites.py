@@ -6,6 +6,11 @@
   The worlds are shipped as scenario files under ``src/sesn/scenarios/suites/<suite>/`` so a
   later change of the generator cannot silently change a suite; ``python -m
   sesn.world.suites`` rewrites them (a test checks the files still match the generator).
+* ``validation`` also holds ``GUARD_MAPS`` maps of group ``paper-style``: the paper's test-map
+  recipe (``sesn.world.generate.generate_paper_style``) with validation seeds, so selection
+  also sees a start at the edge of a cluttered hall (a snapshot that was best on the layout
+  kinds alone drove from the paper maps' start into the goods ahead). They come after the
+  layout kinds, so every earlier map keeps its place and its evaluation seed.
 * ``paper``: the simple and difficult maps, each from its own start to its own goal and from
   ``PAPER_RANDOM_TASKS`` random start/goal pairs (a seeded draw of joined pairs at least
   ``PAPER_MIN_DISTANCE`` apart).
@@ -23,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from sesn.world.family import TEST_STREAM, VALIDATION_STREAM
+from sesn.world.generate import generate_paper_style
 from sesn.world.geodesic import Reachability
 from sesn.world.layouts import LAYOUT_KINDS, generate_layout, random_task
 from sesn.world.scenario import SCENARIO_DIR, Scenario, load_scenario
@@ -33,6 +39,12 @@ MAPS_PER_KIND = 5
 """Worlds of each layout kind in the validation and test suites."""
 GENERATED_SUITES = {"validation": VALIDATION_STREAM, "test": TEST_STREAM}
 """Seed stream of each generated suite."""
+GUARD_GROUP = "paper-style"
+"""Group of the validation suite's paper-style maps."""
+GUARD_MAPS = 5
+"""Paper-style maps in the validation suite (none in test: its results stay comparable)."""
+GUARD_SEED = VALIDATION_STREAM + 900_000
+"""Seed of paper-style map 0 of the validation suite (map k: + k)."""
 SUITES = ("validation", "test", "paper")
 """Every suite name ``sesn evaluate --suite`` knows."""
 PAPER_RANDOM_TASKS = 20
@@ -72,6 +84,10 @@ def generate_suite(suite: str) -> list[tuple[str, Scenario]]:
             stem = f"{kind}-{k}"
             out.append((stem, generate_layout(kind, suite_seed(suite, kind, k),
                                               name=f"{suite}-{stem}")))
+    if suite == "validation":
+        for k in range(GUARD_MAPS):
+            stem = f"{GUARD_GROUP}-{k}"
+            out.append((stem, generate_paper_style(f"{suite}-{stem}", GUARD_SEED + k)))
     return out
 
 
@@ -101,14 +117,17 @@ def load_suite(suite: str) -> list[SuiteMap]:
     if suite not in GENERATED_SUITES:
         raise SuiteError(f"no suite {suite!r}; suites: {', '.join(SUITES)}")
     folder = SUITE_DIR / suite
+    groups = [(kind, MAPS_PER_KIND) for kind in LAYOUT_KINDS]
+    if suite == "validation":
+        groups.append((GUARD_GROUP, GUARD_MAPS))
     maps = []
-    for kind in LAYOUT_KINDS:
-        for k in range(MAPS_PER_KIND):
-            path = folder / f"{kind}-{k}.yaml"
+    for group, count in groups:
+        for k in range(count):
+            path = folder / f"{group}-{k}.yaml"
             if not path.is_file():
                 raise SuiteError(f"suite {suite!r}: {path} is missing; rewrite the suite files "
                                  f"with `python -m sesn.world.suites`")
-            maps.append(SuiteMap(kind, load_scenario(path)))
+            maps.append(SuiteMap(group, load_scenario(path)))
     return maps
 
 
