@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit, vectorize
 
 from sesn.world.lidar import BEAM_ANGLES
-from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF, PHI_MAX
+from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF, PHI_MAX, V_MAX
 
 R_COLLISION = -10.0
 """r_c when the nearest LiDAR range is within d_c (eq. 14); also the scale of the comfort term."""
@@ -82,6 +82,16 @@ class RewardParams:
     has a reason to change speed and turn rate less and to turn less, below eqs. 18-19's
     thresholds too (the paper's r_m is 0 for any motion under them)."""
 
+    people_speed_cost: float = 0.0
+    """k of a speed cost near people in r_s (0: none, the paper; needs ``comfort: people``): r_s
+    also gets -k (v / V_MAX)^2 f every step, f = clip((d_p - c) / (d_p - d_c), 0, 1) and c the
+    distance to the nearest person's body. Quadratic in v, so that the cost per metre driven
+    grows with the speed: per metre a w pays 10 (k w_s f v + w_e / v) (this term and the
+    living cost), least at v* = sqrt(w_e / (k w_s f)), so a safety-heavy w slows down near
+    people and routes away from them while an efficiency-heavy w keeps full speed."""
+    d_p: float = 2.0
+    """Distance (m) from a person's body within which ``people_speed_cost`` applies."""
+
     def __post_init__(self) -> None:
         if not 0.0 < self.d_c < self.d_s:
             raise ValueError(f"RewardParams: need 0 < d_c < d_s, got d_c={self.d_c}, "
@@ -100,7 +110,12 @@ class RewardParams:
         if self.proximity not in PROXIMITY_MEASURES:
             raise ValueError(f"RewardParams: proximity must be one of {PROXIMITY_MEASURES}, "
                              f"got {self.proximity!r}")
-        for name in ("v_min", "v_c", "phi_c", "gamma_g", "smooth_cost"):
+        if self.people_speed_cost > 0.0 and self.comfort != "people":
+            raise ValueError("RewardParams: people_speed_cost > 0 needs comfort: people (it "
+                             "measures the distance to people)")
+        if self.d_p <= self.d_c:
+            raise ValueError(f"RewardParams: need d_p > d_c, got d_p={self.d_p}")
+        for name in ("v_min", "v_c", "phi_c", "gamma_g", "smooth_cost", "people_speed_cost"):
             if getattr(self, name) < 0.0:
                 raise ValueError(f"RewardParams: {name} must not be negative")
         if self.smooth_cost > 0.0 and min(self.v_c, self.phi_c) <= 0.0:
@@ -183,15 +198,27 @@ def continuous_smoothness_reward(v: float, v_prev: float, phi: float, phi_prev: 
     return -k * (abs(v - v_prev) / v_c + abs(phi - phi_prev) / phi_c + abs(phi) / PHI_MAX)
 
 
+@vectorize(["float64(float64, float64, float64, float64, float64)"], cache=True)
+def people_speed_reward(v: float, people: float, d_c: float, d_p: float, k: float) -> float:
+    """The speed cost near people of r_s (``RewardParams.people_speed_cost`` = k; a
+    departure): -k (v / V_MAX)^2 clip((d_p - people) / (d_p - d_c), 0, 1)."""
+    if k == 0.0 or people >= d_p:
+        return 0.0
+    f = min((d_p - people) / (d_p - d_c), 1.0)
+    return -k * (v / V_MAX) ** 2 * f
+
+
 @njit(cache=True)
 def vector_reward_scalar(l_min: float, comfort: float, v: float, phi: float, v_prev: float,
                          phi_prev: float, d_prev: float, d: float, v_limit: float, d_c: float,
                          d_s: float, v_min: float, v_c: float, phi_c: float,
-                         gamma_g: float, d_w: float,
-                         smooth_cost: float) -> tuple[float, float, float]:
+                         gamma_g: float, d_w: float, smooth_cost: float,
+                         people_speed_cost: float,
+                         d_p: float) -> tuple[float, float, float]:
     """(r_s, r_e, r_m) of eq. 13 for one step, from the terms of eqs. 14-19 (compiled);
     ``comfort`` is the distance the comfort term measures (l_min itself in the paper)."""
-    r_s = proximity_reward(l_min, comfort, d_c, d_s, d_w) + speed_limit_reward(v, v_limit)
+    r_s = (proximity_reward(l_min, comfort, d_c, d_s, d_w) + speed_limit_reward(v, v_limit)
+           + people_speed_reward(v, comfort, d_c, d_p, people_speed_cost))
     r_e = living_reward(v) + goal_progress_reward(d_prev, d, gamma_g) + slow_reward(v, v_min)
     r_m = (linear_smoothness_reward(v, v_prev, v_c)
            + angular_smoothness_reward(phi, phi_prev, phi_c)
@@ -213,7 +240,8 @@ def vector_reward(
 ) -> np.ndarray:
     """r = [r_s, r_e, r_m] of eq. 13, shape (..., 3) float64.
 
-    r_s = r_c + r_vl (eqs. 14-15), r_e = r_p + r_g + r_ve (eqs. 16-17), r_m = r_mv + r_mphi
+    r_s = r_c + r_vl (eqs. 14-15; plus ``people_speed_reward`` when
+    ``params.people_speed_cost`` > 0), r_e = r_p + r_g + r_ve (eqs. 16-17), r_m = r_mv + r_mphi
     (eqs. 18-19; plus ``continuous_smoothness_reward`` when ``params.smooth_cost`` > 0).
     ``comfort``: the distance r_c's comfort term measures (default l_min, eq. 14).
     """
@@ -221,7 +249,8 @@ def vector_reward(
     c = l_min if comfort is None else comfort
     d_w = params.d_w if params.comfort == "people" else 0.0
     r_s = (proximity_reward(l_min, c, params.d_c, params.d_s, d_w)
-           + speed_limit_reward(v, v_limit))
+           + speed_limit_reward(v, v_limit)
+           + people_speed_reward(v, c, params.d_c, params.d_p, params.people_speed_cost))
     r_e = (living_reward(v) + goal_progress_reward(d_prev, d, params.gamma_g)
            + slow_reward(v, params.v_min))
     r_m = (linear_smoothness_reward(v, v_prev, params.v_c)
@@ -261,13 +290,13 @@ def proximity_range(ranges: np.ndarray, params: RewardParams) -> float:
 
 
 def params_array(params: RewardParams) -> np.ndarray:
-    """[d_c, d_s, v_min, v_c, phi_c, gamma_g, d_w, footprint, smooth_cost] for the compiled env
-    kernel (d_w is 0 unless comfort is ``people``; footprint is 1 for ``proximity: footprint``,
-    else 0)."""
+    """[d_c, d_s, v_min, v_c, phi_c, gamma_g, d_w, footprint, smooth_cost, people_speed_cost,
+    d_p] for the compiled env kernel (d_w is 0 unless comfort is ``people``; footprint is 1 for
+    ``proximity: footprint``, else 0)."""
     d_w = params.d_w if params.comfort == "people" else 0.0
     return np.array([params.d_c, params.d_s, params.v_min, params.v_c, params.phi_c,
                      params.gamma_g, d_w, float(params.proximity == "footprint"),
-                     params.smooth_cost],
+                     params.smooth_cost, params.people_speed_cost, params.d_p],
                     dtype=np.float64)
 
 

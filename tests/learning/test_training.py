@@ -336,6 +336,9 @@ def test_shipped_configs_load():
     comfort = load_config("factory-range-comfort")  # factory-range plus people's d_s 1.5 m
     assert comfort.env.reward_params == {**ranged.env.reward_params, "d_s": 1.5}
     assert comfort.env.lidar_range == 10.0 and comfort.td3.network.scan_open
+    social = load_config("factory-range-social")  # factory-range plus a speed cost near people
+    assert social.env.reward_params == {**ranged.env.reward_params, "people_speed_cost": 2.0,
+                                         "d_p": 2.0}
     wide = load_config("factory-wide")  # factory-range with 128 features per scan branch
     assert wide.td3.network.scan_features == 128 and ranged.td3.network.scan_features == 32
     assert wide.env == ranged.env and wide.run == ranged.run

@@ -324,20 +324,29 @@ def test_people_comfort_ignores_walls_and_counts_people() -> None:
     assert r_lidar < -1.0  # the wall costs comfort in the paper's form
     assert r_people == 0.0  # no person in the room: nothing to keep comfortable from
     crowd = load_scenario("simple")
-    env = FactoryNavEnv(crowd, preference=(1.0, 0.0, 0.0),
-                        reward_params=RewardParams(comfort="people"))
-    env.reset(seed=1)
-    w = env.world
-    for _ in range(40):
-        cmd_prev = w.cmd[0].copy()
-        info = env.step(command_to_action(0.3, 0.2))[4]
-        gap = (np.hypot(*(w.people_pos[0] - w.pose[0, :2]).T) - w.crowd.radius).min()
-        expect = vector_reward(w.scans[0].min(), w.cmd[0, 0], w.cmd[0, 1], cmd_prev[0],
-                               cmd_prev[1], 0.0, 0.0, w.speed_limit[0],
-                               RewardParams(comfort="people"), comfort=gap)
-        assert info["vector_reward"][0] == pytest.approx(expect[0], abs=1e-5)
-        if info["outcome"] != "running":
-            break
+    # the same with the speed cost near people (people_speed_cost, d_p 12 m: the people are
+    # 10-11 m away): the env's r_s is the Python reward's, and the term is charged
+    for params in (RewardParams(comfort="people"),
+                   RewardParams(comfort="people", people_speed_cost=2.0, d_p=12.0)):
+        env = FactoryNavEnv(crowd, preference=(1.0, 0.0, 0.0), reward_params=params)
+        env.reset(seed=1)
+        w = env.world
+        charged = 0
+        for _ in range(40):
+            cmd_prev = w.cmd[0].copy()
+            info = env.step(command_to_action(0.3, 0.2))[4]
+            gap = (np.hypot(*(w.people_pos[0] - w.pose[0, :2]).T) - w.crowd.radius).min()
+            expect = vector_reward(w.scans[0].min(), w.cmd[0, 0], w.cmd[0, 1], cmd_prev[0],
+                                   cmd_prev[1], 0.0, 0.0, w.speed_limit[0], params,
+                                   comfort=gap)
+            assert info["vector_reward"][0] == pytest.approx(expect[0], abs=1e-5)
+            charged += expect[0] < vector_reward(  # r_s without the term
+                w.scans[0].min(), w.cmd[0, 0], w.cmd[0, 1], cmd_prev[0], cmd_prev[1], 0.0, 0.0,
+                w.speed_limit[0], RewardParams(comfort="people"), comfort=gap)[0] - 1e-4
+            if info["outcome"] != "running":
+                break
+        if params.people_speed_cost > 0:
+            assert charged > 0
 
 
 def test_footprint_proximity_is_the_reward_the_env_gives() -> None:

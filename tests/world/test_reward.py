@@ -16,6 +16,7 @@ from sesn.reward import (
     goal_progress_reward,
     linear_smoothness_reward,
     living_reward,
+    people_speed_reward,
     proximity_range,
     proximity_reward,
     scalarise,
@@ -102,6 +103,30 @@ def test_continuous_smoothness_term_by_hand() -> None:
         RewardParams(smooth_cost=-1.0)
     with pytest.raises(ValueError, match="smooth_cost > 0 needs"):
         RewardParams(smooth_cost=0.5, v_c=0.0)
+
+
+def test_people_speed_term_by_hand() -> None:
+    # k = 2, d_c 0.35, d_p 2.0: a person 1.175 m away is half way in (f = 0.5);
+    # at v = 0.6 -> -2 * 0.36 * 0.5 = -0.36; at v = 0.3 a quarter of that
+    assert people_speed_reward(0.6, 1.175, 0.35, 2.0, 2.0) == pytest.approx(-0.36)
+    assert people_speed_reward(0.3, 1.175, 0.35, 2.0, 2.0) == pytest.approx(-0.09)
+    assert people_speed_reward(1.0, 0.2, 0.35, 2.0, 2.0) == pytest.approx(-2.0)  # f capped at 1
+    assert people_speed_reward(1.0, 2.0, 0.35, 2.0, 2.0) == 0.0  # at d_p and beyond: none
+    assert people_speed_reward(1.0, math.inf, 0.35, 2.0, 2.0) == 0.0  # no person
+    assert people_speed_reward(1.0, 0.5, 0.35, 2.0, 0.0) == 0.0  # k = 0: the paper
+    # in the vector reward it adds to r_s only, measured to people (comfort), not to l_min
+    social = RewardParams(comfort="people", d_w=0.6, people_speed_cost=2.0)
+    plain = RewardParams(comfort="people", d_w=0.6)
+    args = (3.5, 0.6, 0.0, 0.6, 0.0, 5.0, 4.94, 1.0)
+    r, r0 = vector_reward(*args, social, comfort=1.175), vector_reward(*args, plain, comfort=1.175)
+    assert r[0] == pytest.approx(r0[0] - 0.36)
+    np.testing.assert_allclose(r[1:], r0[1:])
+    with pytest.raises(ValueError, match="needs comfort: people"):
+        RewardParams(people_speed_cost=1.0)
+    with pytest.raises(ValueError, match="people_speed_cost must not be negative"):
+        RewardParams(comfort="people", people_speed_cost=-1.0)
+    with pytest.raises(ValueError, match="d_p > d_c"):
+        RewardParams(comfort="people", d_p=0.3)
 
 
 def test_vector_reward_by_hand() -> None:

@@ -101,7 +101,8 @@ def post_step(true_scans, obs_scans, prev_scans, pose, prev_pose, cmd, prev_cmd,
         d_r = d if math.isnan(progress_dist[w]) else progress_dist[w]
         r_s, r_e, r_m = vector_reward_scalar(
             l_min, c, cmd[w, 0], cmd[w, 1], prev_cmd[w, 0], prev_cmd[w, 1], dist[w], d_r,
-            speed_limit[w], rp[0], rp[1], rp[2], rp[3], rp[4], rp[5], rp[6], rp[8])
+            speed_limit[w], rp[0], rp[1], rp[2], rp[3], rp[4], rp[5], rp[6], rp[8],
+            rp[9], rp[10])
         r_out[w, 0] = r_s
         r_out[w, 1] = r_e
         r_out[w, 2] = r_m
