@@ -187,8 +187,8 @@ def crossing_people(rng: np.random.Generator, scn: Scenario, count: int,
 
 
 def paper_recipe_map(name: str, n_obstacles: int, n_people: int, oblivious: tuple[int, ...],
-              zones: tuple[SpeedZone, ...], description: str, seed: int | None = None,
-              mirrored: bool = False) -> Scenario:
+                     zones: tuple[SpeedZone, ...], description: str, seed: int | None = None,
+                     mirrored: bool = False) -> Scenario:
     """A 25 x 40 m map of the paper's test-map recipe: start at the edge, facing along the hall,
     goal in the far corner; ``seed`` defaults to the shipped map's, ``mirrored`` swaps the
     start and goal corners left for right."""
@@ -217,7 +217,8 @@ def generate_simple() -> Scenario:
     """The 25 x 40 m "simple" test map: 10 static obstacles, 5 walking people."""
     zone = SpeedZone("crossing", 0.5, ((8.0, 18.0), (17.0, 18.0), (17.0, 22.0), (8.0, 22.0)))
     return paper_recipe_map("simple", 10, 5, (), (zone,),
-                     "Test map (Sec. 5.2): 25 x 40 m, 10 static obstacles, 5 walking people.")
+                            "Test map (Sec. 5.2): 25 x 40 m, 10 static obstacles, 5 walking "
+                            "people.")
 
 
 def generate_difficult() -> Scenario:
@@ -226,8 +227,9 @@ def generate_difficult() -> Scenario:
              SpeedZone("assembly", 0.5, ((10.0, 26.0), (19.0, 26.0), (19.0, 30.0),
                                          (10.0, 30.0))))
     return paper_recipe_map("difficult", 20, 10, (4,), zones,
-                     "Test map (Sec. 5.2): 25 x 40 m, 20 static obstacles (twice 'simple'), "
-                     "10 walking people, one of them (mid-map) oblivious to the robot.")
+                            "Test map (Sec. 5.2): 25 x 40 m, 20 static obstacles (twice "
+                            "'simple'), 10 walking people, one of them (mid-map) oblivious to "
+                            "the robot.")
 
 
 def generate_paper_style(name: str, seed: int) -> Scenario:
@@ -240,9 +242,9 @@ def generate_paper_style(name: str, seed: int) -> Scenario:
     n_obstacles = int(rng.integers(10, 26))
     n_people = int(rng.integers(5, 13))
     return paper_recipe_map(name, n_obstacles, n_people, (n_people // 2,), (),
-                     f"Paper-style map: 25 x 40 m, {n_obstacles} static obstacles, {n_people} "
-                     f"walking people (seed {seed}).", seed=seed,
-                     mirrored=bool(rng.random() < 0.5))
+                            f"Paper-style map: 25 x 40 m, {n_obstacles} static obstacles, "
+                            f"{n_people} walking people (seed {seed}).", seed=seed,
+                            mirrored=bool(rng.random() < 0.5))
 
 
 def generate_training() -> Scenario:
