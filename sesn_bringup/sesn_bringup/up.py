@@ -199,34 +199,50 @@ class Stack:
             time.sleep(poll)
 
     def stop(self, timeout: float = 10.0) -> dict[str, int]:
-        """SIGINT every node (STOP_ORDER), escalate to SIGTERM/SIGKILL; name -> return code."""
+        """SIGINT the publishers together, then the recorder; escalate to SIGTERM/SIGKILL.
+
+        Returns name -> return code. The publishers share one deadline (not one each), so a
+        loaded machine where every node is slow to shut down still stops within about
+        2 x timeout + RECORDER_DRAIN_S + 6 s."""
+        for child in self.children:
+            child.stopping = True
+        publishers = [c for c in self.children if c.name != "recorder"]
+        recorders = [c for c in self.children if c.name == "recorder"]
+        self._interrupt(publishers, timeout)
+        if publishers and any(c.proc.poll() is None for c in recorders):
+            time.sleep(RECORDER_DRAIN_S)
+        self._interrupt(recorders, timeout)
         order = sorted(self.children, key=lambda c: STOP_ORDER.index(c.name)
                        if c.name in STOP_ORDER else -1)
-        codes: dict[str, int] = {}
-        for child in order:
-            child.stopping = True
-            if child.proc.poll() is None:
-                if child.name == "recorder" and len(order) > 1:
-                    time.sleep(RECORDER_DRAIN_S)
-                child.proc.send_signal(signal.SIGINT)
-                try:
-                    child.proc.wait(timeout)
-                except subprocess.TimeoutExpired:
-                    self._say(f"{child.name} did not stop after SIGINT: SIGTERM")
-                    child.proc.terminate()
-                    try:
-                        child.proc.wait(3.0)
-                    except subprocess.TimeoutExpired:
-                        self._say(f"{child.name} did not stop after SIGTERM: SIGKILL")
-                        child.proc.kill()
-                        child.proc.wait()
-            codes[child.name] = child.proc.returncode
+        codes = {child.name: child.proc.returncode for child in order}
         for child in self.children:
             if child.thread is not None:
                 child.thread.join(2.0)
             if child.log is not None:
                 child.log.close()
         return codes
+
+    def _interrupt(self, children: Sequence[Child], timeout: float) -> None:
+        """SIGINT these children at once and wait for all of them until one deadline; those
+        still running then get SIGTERM, and 3 s later SIGKILL."""
+        running = [c for c in children if c.proc.poll() is None]
+        for child in running:
+            child.proc.send_signal(signal.SIGINT)
+        deadline = time.monotonic() + timeout
+        for child in running:
+            try:
+                child.proc.wait(max(0.0, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                self._say(f"{child.name} did not stop {timeout:g} s after SIGINT: SIGTERM")
+                child.proc.terminate()
+        for child in running:
+            if child.proc.poll() is None:
+                try:
+                    child.proc.wait(3.0)
+                except subprocess.TimeoutExpired:
+                    self._say(f"{child.name} did not stop after SIGTERM: SIGKILL")
+                    child.proc.kill()
+                    child.proc.wait()
 
     def _say(self, text: str) -> None:
         with self._print_lock:

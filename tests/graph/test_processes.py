@@ -135,7 +135,14 @@ def test_sesn_up_forwards_ctrl_c_and_leaves_no_orphans(tmp_path):
     assert driven, "no whole episode within 90 s:\n" + "".join(lines)
     assert len(children) == 3, "".join(lines)
     proc.send_signal(signal.SIGINT)
-    rest, _ = proc.communicate(timeout=30)
+    try:
+        # Stack.stop bounds the stop at ~27 s (one shared deadline per stage); the rest is
+        # reading the bag back
+        rest, _ = proc.communicate(timeout=45)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        rest, _ = proc.communicate()
+        pytest.fail("sesn up had not exited 45 s after SIGINT:\n" + "".join(lines) + rest)
     output = "".join(lines) + rest
     assert proc.returncode == 0, output
     assert "stopped: policy 0, sim 0, recorder 0" in output
