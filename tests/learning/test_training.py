@@ -342,6 +342,9 @@ def test_shipped_configs_load():
     wide = load_config("factory-wide")  # factory-range with 128 features per scan branch
     assert wide.td3.network.scan_features == 128 and ranged.td3.network.scan_features == 32
     assert wide.env == ranged.env and wide.run == ranged.run
+    updates = load_config("factory-range-updates")  # factory-range with 2x the updates
+    assert updates.run.updates_per_step == 2 * ranged.run.updates_per_step == 0.25
+    assert updates.env == ranged.env and updates.td3 == ranged.td3
 
 
 @pytest.mark.parametrize("value", [-1.0, 0.0, float("nan"), float("inf"), "10"])
