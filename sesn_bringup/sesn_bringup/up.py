@@ -384,6 +384,9 @@ def run(args: argparse.Namespace) -> int:
         raise KeyboardInterrupt
 
     previous = signal.signal(signal.SIGTERM, on_term)
+    # SIGINT explicitly too: a shell without job control starts background commands with
+    # SIGINT ignored, Python keeps an inherited SIG_IGN, and Ctrl-C would then stop nothing
+    previous_int = signal.signal(signal.SIGINT, on_term)
     dead: Sequence[Child] = []
     operator = None
     try:
@@ -417,6 +420,7 @@ def run(args: argparse.Namespace) -> int:
         interrupted.set()
     finally:
         signal.signal(signal.SIGTERM, previous)
+        signal.signal(signal.SIGINT, previous_int)
         if operator is not None:
             operator.close()
         codes = stack.stop()

@@ -113,14 +113,22 @@ class SimSessionMetrics:
         self.avg_curvature = msg.average_curvature
 
 
-def test_sesn_up_forwards_ctrl_c_and_leaves_no_orphans(tmp_path):
+def _ignore_sigint() -> None:  # runs in the child before exec, as `cmd &` in a script does
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@pytest.mark.parametrize("inherited", ["default", "ignored"])
+def test_sesn_up_forwards_ctrl_c_and_leaves_no_orphans(tmp_path, inherited):
+    """Also when started with SIGINT ignored (a background command of a shell without job
+    control): the stack must still stop on SIGINT."""
     checkpoint = policy_checkpoint(tmp_path)
     bag = tmp_path / "upbag"
     env = dict(os.environ)
     proc = subprocess.Popen(
         [sys.executable, "-m", "sesn.cli", "up", "--scenario", "empty", "--no-curriculum",
          "--checkpoint", str(checkpoint), "--real-time-factor", "5", "--record", str(bag)],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+        preexec_fn=_ignore_sigint if inherited == "ignored" else None)
     lines: list[str] = []
     deadline = time.monotonic() + 90
     assert proc.stdout is not None
