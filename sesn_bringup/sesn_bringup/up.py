@@ -380,13 +380,13 @@ def run(args: argparse.Namespace) -> int:
     stack = Stack()
     interrupted = threading.Event()
 
-    def on_term(signum: int, frame: Any) -> None:
+    def on_stop_signal(signum: int, frame: Any) -> None:
         raise KeyboardInterrupt
 
-    previous = signal.signal(signal.SIGTERM, on_term)
+    previous = signal.signal(signal.SIGTERM, on_stop_signal)
     # SIGINT explicitly too: a shell without job control starts background commands with
     # SIGINT ignored, Python keeps an inherited SIG_IGN, and Ctrl-C would then stop nothing
-    previous_int = signal.signal(signal.SIGINT, on_term)
+    previous_int = signal.signal(signal.SIGINT, on_stop_signal)
     dead: Sequence[Child] = []
     operator = None
     try:

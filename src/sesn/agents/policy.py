@@ -82,12 +82,17 @@ def load_policy(path: str | Path, expect_method: str | None = None) -> Policy:
     if expect_method is not None and data["method"] != expect_method:
         raise CheckpointError(f"{path}: method '{data['method']}', expected '{expect_method}'")
     actor = Actor(cfg)
-    state = data["agent"].get("actor") if isinstance(data["agent"], dict) else None
-    if state is None:
-        raise CheckpointError(f"{path}: checkpoint holds no actor weights")
-    load_module_state(path, actor, state, "actor weights")
+    load_module_state(path, actor, actor_state(path, data), "actor weights")
     meta = {k: data.get(k) for k in ("sesn_version", "git_commit", "method", "trainer_summary")}
     return Policy(actor, str(data["method"]), meta, lidar_range_from(path, data))
+
+
+def actor_state(path: Path, data: dict[str, Any]) -> dict[str, Any]:
+    """The actor's state_dict in a loaded checkpoint; CheckpointError naming ``path`` if none."""
+    state = data["agent"].get("actor") if isinstance(data["agent"], dict) else None
+    if not isinstance(state, dict) or not state:
+        raise CheckpointError(f"{path}: checkpoint holds no actor weights")
+    return state
 
 
 def lidar_range_from(path: Path, data: dict[str, Any]) -> float:

@@ -26,15 +26,14 @@ from typing import Any
 import torch
 
 from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
+from sesn.agents.policy import actor_state
 
 MATCHING_KEYS = ("method", "obs_dim", "agent_config", "normalisation")
 """Header fields that must be equal in every averaged file."""
 
 
 def _actor(path: Path, data: dict[str, Any]) -> dict[str, torch.Tensor]:
-    state = data["agent"].get("actor") if isinstance(data["agent"], dict) else None
-    if not isinstance(state, dict) or not state:
-        raise CheckpointError(f"{path}: checkpoint holds no actor weights")
+    state = actor_state(path, data)
     for name, tensor in state.items():
         if not (isinstance(tensor, torch.Tensor) and tensor.is_floating_point()):
             raise CheckpointError(f"{path}: actor entry {name!r} is not a float tensor")
