@@ -182,12 +182,23 @@ class _NavBatch:
         pose = self.world.pose
         if not self._geodesic:
             self.dist[ia] = np.hypot(self.goal[ia, 0] - pose[ia, 0], self.goal[ia, 1] - pose[ia, 1])
+            for w in ia:
+                self._goal_fields[w] = None  # built on demand by goal_field
             return
         reach = reachability_of(self.scenario)
         for w in ia:
             field = reach.goal_distance(tuple(self.goal[w]))
             self._goal_fields[w] = field
             self.dist[w] = field(pose[w, 0], pose[w, 1])
+
+    def goal_field(self, row: int) -> GoalDistance:
+        """The field of shortest path lengths to world row's goal (built on first use when
+        r_g measures straight lines)."""
+        field = self._goal_fields[row]
+        if field is None:
+            field = reachability_of(self.scenario).goal_distance(tuple(self.goal[row]))
+            self._goal_fields[row] = field
+        return field
 
     def _limit_steps(self, idx: np.ndarray) -> None:
         """Step limits of new episodes: the scenario's, or with ``time_limit`` > 0 that many
@@ -633,6 +644,19 @@ class VectorFactoryNav:
                 obs[ended] = self._first_observation(ended)
         info = {"final_obs": final_obs, "episodes": episodes, "outcomes": outcomes}
         return obs, r, term, trunc, info
+
+    def teacher_actions(self, teacher: Any) -> np.ndarray:
+        """Actions (N, 2) of a privileged teacher (``sesn.world.expert.GeodesicTeacher``) for
+        every world's current state: it reads each world's map, goal field, pose, raw LiDAR
+        ranges and speed limit, which no policy observation holds."""
+        cores = [(self._cores[c], row) for c, row in self._where]
+        return teacher.act(
+            [reachability_of(core.scenario) for core, _ in cores],
+            [core.goal_field(row) for core, row in cores],
+            np.stack([core.goal[row] for core, row in cores]),
+            np.stack([core.world.pose[row] for core, row in cores]),
+            np.stack([core.obs_scan[row] for core, row in cores]),
+            np.array([core.world.speed_limit[row] for core, row in cores]))
 
     def close(self) -> None:
         """Nothing to release (kept for the Gymnasium-like interface)."""

@@ -21,8 +21,8 @@ def _fill(buf: ReplayBuffer, n: int, rng: np.random.Generator) -> None:
 
 
 def test_bytes_per_transition_and_table1_total():
-    assert bytes_per_transition() == 3005
-    assert 1_500_000 * bytes_per_transition() / 1e9 == pytest.approx(4.5075, abs=1e-3)
+    assert bytes_per_transition() == 3013
+    assert 1_500_000 * bytes_per_transition() / 1e9 == pytest.approx(4.5195, abs=1e-3)
 
 
 def test_ring_buffer_wraps_and_scalarises_with_stored_w():

@@ -345,6 +345,11 @@ def test_shipped_configs_load():
     updates = load_config("factory-range-updates")  # factory-range with 2x the updates
     assert updates.run.updates_per_step == 2 * ranged.run.updates_per_step == 0.25
     assert updates.env == ranged.env and updates.td3 == ranged.td3
+    teacher = load_config("factory-teacher")  # factory-range plus the fading teacher
+    assert (teacher.run.teacher_weight, teacher.run.teacher_share) == (1.0, 0.3)
+    assert teacher.run.teacher_steps == teacher.run.total_env_steps == 1_000_000
+    assert ranged.run.teacher_weight == ranged.run.teacher_share == 0.0
+    assert teacher.env == ranged.env and teacher.td3 == ranged.td3
 
 
 @pytest.mark.parametrize("value", [-1.0, 0.0, float("nan"), float("inf"), "10"])

@@ -10,6 +10,10 @@ target policy smoothing, actor and targets stepped after every critic step.
 critic Q(s, a, w) in R^3, one value per objective, trained on the vector reward r; the target
 takes, per sample, the twin whose scalarised value w . Q' is the smaller, and the actor
 maximises w . Q. ``scalar`` (the paper) trains Q on w . r.
+
+``teacher_weight`` > 0 (our addition, set by the trainer from ``run.teacher_*``) adds to the
+actor loss an imitation term of the teacher's stored actions, scaled by the batch's mean |Q| so
+that the weight means the same whatever the reward scale (as TD3+BC, Fujimoto & Gu 2021).
 """
 
 from __future__ import annotations
@@ -97,6 +101,8 @@ class TD3:
         self.actor_opt = torch.optim.Adam(self.actor.parameters(), lr=cfg.lr_actor)
         self.critic_opt = torch.optim.Adam(self.critic.parameters(), lr=cfg.lr_critic)
         self.updates = 0
+        self.teacher_weight = 0.0
+        """Weight of the imitation term of the actor loss (set by the trainer's schedule)."""
 
     @torch.no_grad()
     def act(self, obs: torch.Tensor) -> torch.Tensor:
@@ -121,8 +127,15 @@ class TD3:
 
         if self.updates % cfg.actor_update_every == 0:
             self.critic.requires_grad_(False)
-            q_pi = self.critic(batch.obs, self.actor(batch.obs))[:1]
-            actor_loss = -self._scalar(q_pi, batch).mean()
+            pi = self.actor(batch.obs)
+            q_pi = self._scalar(self.critic(batch.obs, pi)[:1], batch)
+            actor_loss = -q_pi.mean()
+            if self.teacher_weight > 0.0 and batch.teacher is not None:
+                gap = self._teacher_gap(pi, batch.teacher)
+                if gap is not None:
+                    actor_loss = actor_loss + (self.teacher_weight * q_pi.abs().mean().detach()
+                                               * gap)
+                    metrics["teacher_gap"] = gap.item()
             self.critic.requires_grad_(True)
             self.actor_opt.zero_grad(set_to_none=True)
             actor_loss.backward()
@@ -135,6 +148,15 @@ class TD3:
         if self.updates % cfg.critic_target_every == 0:
             polyak_update(self.critic, self.critic_target, cfg.tau)
         return metrics
+
+    @staticmethod
+    def _teacher_gap(pi: torch.Tensor, teacher: torch.Tensor) -> torch.Tensor | None:
+        """Mean squared distance between the actor's and the teacher's actions over the
+        samples that have a teacher action (None when none has)."""
+        known = torch.isfinite(teacher).all(dim=-1)
+        if not bool(known.any()):
+            return None
+        return ((pi[known] - teacher[known]) ** 2).sum(dim=-1).mean()
 
     def _scalar(self, q: torch.Tensor, batch: Batch) -> torch.Tensor:
         """(n, B) scalarised values: q itself, or w . q for a vector critic."""

@@ -8,8 +8,9 @@ fresh draw w' and scalarises with w' instead. This is sound because the world's 
 vector reward do not depend on w. SESN's fast config uses it (see docs/learning.md); paper.yaml
 sets relabel_fraction 0, i.e. no relabelling.
 
-Memory: float32 s and s' (2 x 373 x 4 B), action (2 x 4 B), vector reward (3 x 4 B) and a bool
-flag (1 B): 3005 bytes per transition, 4.51 GB (4.20 GiB) for Table 1's 1.5M transitions.
+Memory: float32 s and s' (2 x 373 x 4 B), action and the teacher's action (2 x 2 x 4 B), vector
+reward (3 x 4 B) and a bool flag (1 B): 3013 bytes per transition, 4.52 GB (4.21 GiB) for Table
+1's 1.5M transitions.
 numpy allocates lazily, so an unfilled buffer costs only what it holds.
 """
 
@@ -43,6 +44,8 @@ class Batch(NamedTuple):
     done: torch.Tensor
     vector_reward: torch.Tensor | None = None
     pref: torch.Tensor | None = None
+    teacher: torch.Tensor | None = None
+    """The teacher's action in each state (B, 2); NaN rows where none was stored."""
 
     def to(self, device: torch.device | str) -> Batch:
         """The same batch with every tensor on ``device``."""
@@ -50,12 +53,12 @@ class Batch(NamedTuple):
             return None if t is None else t.to(device, non_blocking=True)
         return Batch(self.obs.to(device), self.action.to(device), self.reward.to(device),
                      self.next_obs.to(device), self.done.to(device), move(self.vector_reward),
-                     move(self.pref))
+                     move(self.pref), move(self.teacher))
 
 
 def bytes_per_transition(obs_dim: int = OBS_DIM) -> int:
     """Bytes that one stored transition takes."""
-    return 2 * obs_dim * 4 + ACTION_DIM * 4 + 3 * 4 + 1
+    return 2 * obs_dim * 4 + 2 * ACTION_DIM * 4 + 3 * 4 + 1
 
 
 class ReplayBuffer:
@@ -68,6 +71,7 @@ class ReplayBuffer:
         self.obs = np.zeros((capacity, obs_dim), np.float32)
         self.next_obs = np.zeros((capacity, obs_dim), np.float32)
         self.action = np.zeros((capacity, ACTION_DIM), np.float32)
+        self.teacher = np.full((capacity, ACTION_DIM), np.nan, np.float32)
         self.reward = np.zeros((capacity, 3), np.float32)
         self.terminated = np.zeros(capacity, np.bool_)
         self.pos = 0
@@ -83,8 +87,10 @@ class ReplayBuffer:
         vector_reward: np.ndarray,
         next_obs: np.ndarray,
         terminated: np.ndarray,
+        teacher: np.ndarray | None = None,
     ) -> None:
-        """Append a batch of transitions, each argument with a leading axis of length n."""
+        """Append a batch of transitions, each argument with a leading axis of length n
+        (``teacher``: the teacher's actions in obs, NaN or None where there is none)."""
         n = len(obs)
         idx = (self.pos + np.arange(n)) % self.capacity
         self.obs[idx] = obs
@@ -92,6 +98,7 @@ class ReplayBuffer:
         self.reward[idx] = vector_reward
         self.next_obs[idx] = next_obs
         self.terminated[idx] = terminated
+        self.teacher[idx] = np.nan if teacher is None else teacher
         self.pos = int((self.pos + n) % self.capacity)
         self.size = min(self.size + n, self.capacity)
 
@@ -125,6 +132,7 @@ class ReplayBuffer:
             torch.from_numpy(self.terminated[idx].astype(np.float32)),
             torch.from_numpy(vector),
             torch.from_numpy(np.ascontiguousarray(w)),
+            torch.from_numpy(self.teacher[idx]),
         )
 
     def save(self, path: Path) -> None:
@@ -139,6 +147,7 @@ class ReplayBuffer:
                 action=self.action[:n],
                 reward=self.reward[:n],
                 terminated=self.terminated[:n],
+                teacher=self.teacher[:n],
                 pos=np.array(self.pos),
                 capacity=np.array(self.capacity),
             )
@@ -151,6 +160,8 @@ class ReplayBuffer:
             with np.load(path, allow_pickle=False) as data:
                 arrays = {k: data[k] for k in
                           ("obs", "next_obs", "action", "reward", "terminated", "pos", "capacity")}
+                if "teacher" in data:  # buffers written before the teacher existed have none
+                    arrays["teacher"] = data["teacher"]
         except (OSError, KeyError, EOFError, ValueError, zipfile.BadZipFile) as exc:
             raise ValueError(f"{path}: not a readable replay buffer file ({exc})") from exc
         saved_capacity = int(arrays["capacity"])
@@ -164,8 +175,9 @@ class ReplayBuffer:
         if arrays["obs"].ndim != 2 or n > cap:
             raise ValueError(f"{path}: replay buffer arrays have shape {arrays['obs'].shape}")
         buf = cls(cap, arrays["obs"].shape[1])
-        for name in ("obs", "next_obs", "action", "reward", "terminated"):
-            getattr(buf, name)[:n] = arrays[name]
+        for name in ("obs", "next_obs", "action", "reward", "terminated", "teacher"):
+            if name in arrays:
+                getattr(buf, name)[:n] = arrays[name]
         buf.size = n
         buf.pos = int(arrays["pos"])
         return buf

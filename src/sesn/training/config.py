@@ -93,11 +93,22 @@ class RunConfig:
     save_buffer: bool = True
     """Include the replay buffer in checkpoints so --resume continues with it."""
     log_every_steps: int = 5000
+    """Write CSV / TensorBoard scalars every this many environment steps."""
     snapshot_every_steps: int = 0
     """Also keep the actor as snapshots/policy_<steps>.pt every this many steps (0 = never)."""
-    """Write CSV / TensorBoard scalars every this many environment steps."""
     torch_threads: int = 1
     """torch.set_num_threads for the learner (the machine has 2 cores)."""
+    teacher_weight: float = 0.0
+    """Imitation of the map-aware ``GeodesicTeacher`` (0 = none, the paper): the actor loss
+    adds this times the batch's mean |Q| times the mean squared gap between the actor's and
+    the teacher's action in each stored state (the scaling of TD3+BC)."""
+    teacher_share: float = 0.0
+    """Probability that a training episode is driven by the teacher (plus exploration noise);
+    its transitions are learned from like any other, but it is not counted in the
+    curriculum's or the training success rate."""
+    teacher_steps: int = 0
+    """teacher_weight and teacher_share fall linearly to 0 over this many env steps (0: they
+    stay constant)."""
 
 
 @dataclass
@@ -145,6 +156,14 @@ class TrainConfig:
         if not math.isfinite(t) or t < 0.0 or 0.0 < t < 1.0:
             raise ConfigError(f"env.time_limit must be 0 (the scenario's step limit) or a "
                               f"number >= 1 (times the full-speed steps of the task), got {t!r}")
+        run = self.run
+        if not (math.isfinite(run.teacher_weight) and run.teacher_weight >= 0.0):
+            raise ConfigError(f"run.teacher_weight must be a number >= 0, got "
+                              f"{run.teacher_weight!r}")
+        if not 0.0 <= run.teacher_share <= 1.0:
+            raise ConfigError(f"run.teacher_share must be in [0, 1], got {run.teacher_share!r}")
+        if run.teacher_steps < 0:
+            raise ConfigError(f"run.teacher_steps must be >= 0, got {run.teacher_steps!r}")
         if not 0.0 <= self.run.relabel_fraction <= 1.0:
             raise ConfigError(
                 f"run.relabel_fraction must be in [0, 1], got {self.run.relabel_fraction}"

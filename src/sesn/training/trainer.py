@@ -47,6 +47,7 @@ from sesn.reward import RewardParams
 from sesn.training.buffer import ReplayBuffer
 from sesn.training.config import TrainConfig, config_from_dict, config_to_dict
 from sesn.training.logger import RunLogger
+from sesn.world.expert import GeodesicTeacher
 
 CHECKPOINT = "checkpoint.pt"
 BUFFER = "replay.npz"
@@ -213,6 +214,9 @@ class Trainer:
         self.sample_w = preference_sampler(method, cfg.env.preference_sampling,
                                            cfg.env.baseline_preference)
         self.relabel = cfg.run.relabel_fraction if uses_preference(method) else 0.0
+        self.teacher: GeodesicTeacher | None = None
+        if cfg.run.teacher_weight > 0.0 or cfg.run.teacher_share > 0.0:
+            self.teacher = GeodesicTeacher()
         self.outcomes: deque[str] = deque(maxlen=100)
         self.last_metrics: dict[str, float] = {}
         if saved is not None:
@@ -225,6 +229,9 @@ class Trainer:
                 self.reach.load_state_dict(saved["trainer"]["curriculum"])
         self.venv = self._make_env(seed + 1_000_003 * self.counters.resumes)
         self.scenario = self.venv.scenario
+        if self.teacher is not None and not hasattr(self.venv, "teacher_actions"):
+            raise ValueError("run.teacher_weight / teacher_share: the teacher reads the map of "
+                             "in-process worlds; these worlds do not offer it")
         if method == "sesn" and not cfg.env.layouts:
             self.curriculum = Curriculum.from_scenario(self.scenario, cfg.curriculum, seed)
             if saved is not None and saved["trainer"].get("curriculum"):
@@ -436,6 +443,10 @@ class Trainer:
             self._next_task(i)
         torch.set_num_threads(max(1, self.cfg.run.torch_threads))
         self._relabel_sampler = batch_sampler(self.sample_w)
+        self._taught = np.zeros(n, dtype=bool)
+        self._teacher_action: np.ndarray | None = None
+        for i in range(n):
+            self._draw_taught(i)
         return obs
 
     def _open_episodes_csv(self) -> tuple[Any, Any]:
@@ -443,18 +454,37 @@ class Trainer:
         writer = csv.writer(f)
         if f.tell() == 0:
             writer.writerow(["episode", "env_steps", "outcome", "steps", "goal_x", "goal_y",
-                             "stage", "w_s", "w_e", "w_m", "ret_s", "ret_e", "ret_m", "world"])
+                             "stage", "w_s", "w_e", "w_m", "ret_s", "ret_e", "ret_m", "world",
+                             "driver"])
         return f, writer
 
+    def teacher_scale(self) -> float:
+        """How much of ``teacher_weight`` and ``teacher_share`` is in force now: 1, falling
+        linearly to 0 at ``teacher_steps`` env steps (1 throughout when that is 0)."""
+        steps = self.cfg.run.teacher_steps
+        if steps <= 0:
+            return 1.0
+        return max(0.0, 1.0 - self.counters.env_steps / steps)
+
+    def _draw_taught(self, i: int) -> None:
+        """Whether world i's next episode is driven by the teacher (``teacher_share``)."""
+        share = self.cfg.run.teacher_share * self.teacher_scale()
+        self._taught[i] = share > 0.0 and bool(self.rng.random() < share)
+
     def _act(self, obs: np.ndarray) -> np.ndarray:
-        """Uniform random actions for the first ``random_steps``, then the actor plus
-        Gaussian exploration noise, clipped to the action box."""
+        """Uniform random actions for the first ``random_steps``, then the actor (or, in the
+        episodes the teacher drives, the teacher) plus Gaussian exploration noise, clipped to
+        the action box. The teacher's actions in these states are kept for ``_store``."""
         run = self.cfg.run
         shape = (self.venv.num_envs, 2)
+        self._teacher_action = (self.venv.teacher_actions(self.teacher)
+                                if self.teacher is not None else None)
         if self.counters.env_steps < run.random_steps:
             return self.rng.uniform(-1.0, 1.0, size=shape).astype(np.float32)
         with torch.no_grad():
             action = self.agent.actor(torch.from_numpy(obs).to(self.device)).cpu().numpy()
+        if self._teacher_action is not None and self._taught.any():
+            action[self._taught] = self._teacher_action[self._taught]
         action = action + self.rng.normal(0.0, run.exploration_noise, size=action.shape)
         return np.clip(action, -1.0, 1.0).astype(np.float32)
 
@@ -474,9 +504,10 @@ class Trainer:
             if ep is None:
                 continue
             rvec[i] += terminal_bonus(ep.outcome, self.learner_reward)
-            self._episode_end(ep, self._episodes_csv)
+            self._episode_end(ep, self._episodes_csv, taught=bool(self._taught[i]))
             self._next_task(i)
-        self.buffer.add(obs, action, rvec, real_next, terminated)
+            self._draw_taught(i)
+        self.buffer.add(obs, action, rvec, real_next, terminated, self._teacher_action)
         self.counters.env_steps += self.venv.num_envs
         return next_obs
 
@@ -487,6 +518,7 @@ class Trainer:
         if c.env_steps < run.learning_starts or len(self.buffer) < run.batch_size:
             return
         cadence.credit += self.venv.num_envs * run.updates_per_step
+        self.agent.teacher_weight = run.teacher_weight * self.teacher_scale()
         while cadence.credit >= 1.0:
             cadence.credit -= 1.0
             batch = self.buffer.sample(run.batch_size, self.rng, self.cfg.env.reward_scale,
@@ -542,18 +574,22 @@ class Trainer:
             self.save()
             cadence.last_checkpoint = time.perf_counter()
 
-    def _episode_end(self, ep: Any, writer: Any) -> None:
+    def _episode_end(self, ep: Any, writer: Any, taught: bool = False) -> None:
+        """Count a finished episode and write its row; one the teacher drove (``taught``)
+        moves neither the success rate nor the curriculum, which measure the learner."""
         c = self.counters
         c.episodes += 1
-        self.outcomes.append(ep.outcome)
-        if self.curriculum is not None:  # episodes begun before a goal change are ignored
-            self.curriculum.observe(ep.outcome, ep.goal)
-        if self.reach is not None and self.reach.observe(ep.outcome):
-            self.logger.write(f"curriculum stage {self.reach.stage}: reach "
-                              f"{self.reach.max_distance:.0f} m at {c.env_steps} steps, "
-                              f"{c.episodes} episodes")
+        if not taught:
+            self.outcomes.append(ep.outcome)
+            if self.curriculum is not None:  # episodes begun before a goal change are ignored
+                self.curriculum.observe(ep.outcome, ep.goal)
+            if self.reach is not None and self.reach.observe(ep.outcome):
+                self.logger.write(f"curriculum stage {self.reach.stage}: reach "
+                                  f"{self.reach.max_distance:.0f} m at {c.env_steps} steps, "
+                                  f"{c.episodes} episodes")
         w, r = ep.preference, ep.vector_return
         writer.writerow([c.episodes, c.env_steps, ep.outcome, ep.steps,
                          f"{ep.goal[0]:.2f}", f"{ep.goal[1]:.2f}",
                          self.stage,
-                         *(f"{x:.3f}" for x in w), *(f"{x:.2f}" for x in r), ep.scenario])
+                         *(f"{x:.3f}" for x in w), *(f"{x:.2f}" for x in r), ep.scenario,
+                         "teacher" if taught else "learner"])

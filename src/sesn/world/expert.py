@@ -11,6 +11,10 @@ so following pointers from the robot's cell gives the planned path. Controller: 
 point ``lookahead`` cells ahead on that path, turn rate 2 x heading error, speed reduced with
 the heading error, by the local speed limit and by the nearest LiDAR return in a +-40 degree
 front sector (stop below ``stop_distance``).
+
+``GeodesicTeacher`` uses the same controller on the geodesic goal field: the training teacher
+whose actions the learner may imitate (``run.teacher_weight``) and that may drive a share of the
+training episodes (``run.teacher_share``).
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ import numpy as np
 from sesn.env import command_to_action
 from sesn.metrics import EpisodeMetrics
 from sesn.observation import LIDAR_RANGE, N_BEAMS, SCAN
+from sesn.world.geodesic import GoalDistance, Reachability
 from sesn.world.robot import CIRCUMRADIUS, PHI_MAX, V_MAX
 from sesn.world.scenario import Scenario
 
@@ -88,6 +93,25 @@ class GridPlanner:
         return np.column_stack([self.xs[flat % len(self.xs)], self.ys[flat // len(self.xs)]])
 
 
+FRONT_BEAMS = np.flatnonzero(np.abs(np.arange(N_BEAMS) - N_BEAMS // 2) <= 20)
+"""Beams of the +-40 degree front sector that the pursuit brakes on."""
+
+
+def pursue(pose: np.ndarray, target: np.ndarray, ranges: np.ndarray, speed_limit: np.ndarray,
+           stop_distance: float = 0.55, slow_distance: float = 1.5) -> np.ndarray:
+    """Actions (N, 2) in [-1, 1] that steer N robots (poses (N, 3)) at target points (N, 2):
+    turn rate 2 x heading error, speed reduced with the heading error, by the local speed
+    limit (N,) and by the nearest LiDAR return in metres (ranges (N, N_BEAMS)) ahead."""
+    err = np.arctan2(target[:, 1] - pose[:, 1], target[:, 0] - pose[:, 0]) - pose[:, 2]
+    err = (err + math.pi) % (2 * math.pi) - math.pi
+    phi = np.clip(2.0 * err, -PHI_MAX, PHI_MAX)
+    front = ranges[:, FRONT_BEAMS].min(axis=1)
+    brake = np.clip((front - stop_distance) / (slow_distance - stop_distance), 0.0, 1.0)
+    v = V_MAX * np.clip(1.0 - np.abs(err) / 1.2, 0.0, 1.0) * brake
+    v = np.minimum(v, 0.95 * speed_limit)
+    return command_to_action(v, phi)
+
+
 class ExpertDriver:
     """Actions for N robots from their poses, observations and local speed limits."""
 
@@ -98,22 +122,53 @@ class ExpertDriver:
         self.lookahead = lookahead
         self.stop = stop_distance
         self.slow = slow_distance
-        ahead = np.abs(np.arange(N_BEAMS) - N_BEAMS // 2) <= 20  # +-40 degrees
-        self.front = np.flatnonzero(ahead)
 
     def act(self, pose: np.ndarray, obs: np.ndarray, speed_limit: np.ndarray) -> np.ndarray:
         """Actions (N, 2) in [-1, 1] for poses (N, 3), observations (N, D), limits (N,)."""
         target = self.planner.lookahead(pose[:, 0], pose[:, 1], self.lookahead)
         near = np.hypot(*(self.goal - pose[:, :2]).T) < self.lookahead * self.planner.res
         target[near] = self.goal
-        err = np.arctan2(target[:, 1] - pose[:, 1], target[:, 0] - pose[:, 0]) - pose[:, 2]
-        err = (err + math.pi) % (2 * math.pi) - math.pi
-        phi = np.clip(2.0 * err, -PHI_MAX, PHI_MAX)
-        front = obs[:, SCAN][:, self.front].min(axis=1) * LIDAR_RANGE
-        brake = np.clip((front - self.stop) / (self.slow - self.stop), 0.0, 1.0)
-        v = V_MAX * np.clip(1.0 - np.abs(err) / 1.2, 0.0, 1.0) * brake
-        v = np.minimum(v, 0.95 * speed_limit)
-        return command_to_action(v, phi)
+        return pursue(pose, target, obs[:, SCAN] * LIDAR_RANGE, speed_limit, self.stop,
+                      self.slow)
+
+
+class GeodesicTeacher:
+    """The training teacher (``run.teacher_*``): privileged, map-aware actions for any world.
+
+    It reads the field of shortest path lengths to the world's goal
+    (``sesn.world.geodesic.GoalDistance``, the one geodesic progress already uses) and picks,
+    among ``angles`` points ``radius`` metres around the robot, the one with the lowest path
+    length plus ``clear_cost`` per metre of static clearance short of ``keep_clear`` (so it
+    steers through the middle of a door, not along its post); then ``pursue`` drives at it.
+    People are seen only through the LiDAR braking, like the ExpertDriver. The learned policy
+    never sees the map: the teacher only labels the states the learner visits."""
+
+    def __init__(self, radius: float = 1.0, angles: int = 24, keep_clear: float = 0.7,
+                 clear_cost: float = 3.0) -> None:
+        self.radius = radius
+        theta = np.linspace(-math.pi, math.pi, angles, endpoint=False)
+        self.offsets = radius * np.stack([np.cos(theta), np.sin(theta)], axis=1)
+        self.keep_clear = keep_clear
+        self.clear_cost = clear_cost
+
+    def target(self, reach: Reachability, field: GoalDistance, x: float, y: float,
+               goal: np.ndarray) -> np.ndarray:
+        """The point (2,) to steer at from (x, y): the goal itself once within ``radius``."""
+        if math.hypot(goal[0] - x, goal[1] - y) < self.radius:
+            return np.asarray(goal, dtype=np.float64)
+        px, py = x + self.offsets[:, 0], y + self.offsets[:, 1]
+        short = np.maximum(self.keep_clear - reach.clearance_at(px, py), 0.0)
+        score = field.at(px, py) + self.clear_cost * short
+        k = int(np.argmin(score))
+        return np.array([px[k], py[k]])
+
+    def act(self, reach: list[Reachability], fields: list[GoalDistance], goals: np.ndarray,
+            pose: np.ndarray, ranges: np.ndarray, speed_limit: np.ndarray) -> np.ndarray:
+        """Actions (N, 2) for N worlds: their Reachability and goal field, goals (N, 2), poses
+        (N, 3), LiDAR ranges in metres (N, N_BEAMS) and local speed limits (N,)."""
+        target = np.stack([self.target(r, f, pose[i, 0], pose[i, 1], goals[i])
+                           for i, (r, f) in enumerate(zip(reach, fields, strict=True))])
+        return pursue(pose, target, ranges, speed_limit)
 
 
 def expert_rollouts(scenario: Scenario | str, episodes: int, num_envs: int = 16,

@@ -56,6 +56,19 @@ class GoalDistance:
         bottom = v[i + 1, j] * (1.0 - tx) + v[i + 1, j + 1] * tx
         return float(top * (1.0 - ty) + bottom * ty)
 
+    def at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """The field at many points (arrays of one shape), bilinear like ``__call__``."""
+        ny, nx = self.values.shape
+        fx = np.clip((np.asarray(x, np.float64) - self.x0) / self.resolution, 0.0, nx - 1.0)
+        fy = np.clip((np.asarray(y, np.float64) - self.y0) / self.resolution, 0.0, ny - 1.0)
+        j = np.minimum(fx.astype(np.int64), nx - 2)
+        i = np.minimum(fy.astype(np.int64), ny - 2)
+        tx, ty = fx - j, fy - i
+        v = self.values
+        top = v[i, j] * (1.0 - tx) + v[i, j + 1] * tx
+        bottom = v[i + 1, j] * (1.0 - tx) + v[i + 1, j + 1] * tx
+        return top * (1.0 - ty) + bottom * ty
+
 
 class Reachability:
     """Free grid and connected regions of one scenario (footprint-inflated, 0.1 m cells)."""
@@ -77,6 +90,14 @@ class Reachability:
         i = int(np.clip(round((y - self.ys[0]) / self.resolution), 0, len(self.ys) - 1))
         j = int(np.clip(round((x - self.xs[0]) / self.resolution), 0, len(self.xs) - 1))
         return i, j
+
+    def clearance_at(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Static clearance (m) of the cells containing many points (arrays of one shape)."""
+        i = np.clip(np.rint((np.asarray(y) - self.ys[0]) / self.resolution).astype(np.int64),
+                    0, len(self.ys) - 1)
+        j = np.clip(np.rint((np.asarray(x) - self.xs[0]) / self.resolution).astype(np.int64),
+                    0, len(self.xs) - 1)
+        return self.clearance[i, j]
 
     def region(self, x: float, y: float) -> int:
         """Label of the free region containing (x, y); 0 when the point is not free."""
