@@ -57,11 +57,14 @@ def run_tasks(
     seed: int = 0,
     venv: Any | None = None,
     world_options: Any = None,
+    privileged: bool = False,
 ) -> list[EpisodeMetrics]:
     """One episode per task; returns their metrics in the order of ``tasks``.
 
     ``world_options`` (``sesn.world.sim.WorldOptions``) are the new env's: pass a policy's
-    ``Policy.world_options`` so that it sees the LiDAR it was trained with."""
+    ``Policy.world_options`` so that it sees the LiDAR it was trained with. ``privileged``:
+    ``act`` is called as act(obs, venv), for drivers that read the worlds themselves (the
+    training teacher)."""
     if not tasks:
         return []
     if venv is None:
@@ -81,7 +84,7 @@ def run_tasks(
             _apply(venv, i, tasks[queues[i][0]])
     remaining = len(tasks)
     while remaining:
-        obs, _, _, _, info = venv.step(act(obs))
+        obs, _, _, _, info = venv.step(act(obs, venv) if privileged else act(obs))
         for i, ep in enumerate(info["episodes"]):
             if ep is None or running[i] is None:
                 continue
@@ -161,6 +164,7 @@ def suite_rows(
     seed: int = 0,
     on_map: Callable[[dict[str, Any]], None] | None = None,
     world_options: Any = None,
+    privileged: bool = False,
 ) -> dict[str, Any]:
     """Evaluate ``episodes`` episodes on every map of a suite (``sesn.world.suites``).
 
@@ -168,7 +172,7 @@ def suite_rows(
     episodes of its maps, "mean": the mean of the group rows}. A row has ROW_KEYS, n and
     ``path_ratio``: the mean over successful episodes of path length / (the certified shortest
     path of its task (``sesn.world.geodesic``) less the goal radius, since an episode ends on
-    arriving within it). Map i runs with seed + i.
+    arriving within it). Map i runs with seed + i. ``privileged``: as for ``run_tasks``.
     """
     from sesn.world.geodesic import Reachability
 
@@ -184,7 +188,8 @@ def suite_rows(
                       start=tuple(pairs[k % len(pairs)][0]),
                       preference=w)  # type: ignore[arg-type]
                  for k in range(episodes)]
-        eps = run_tasks(act, tasks, scn, num_envs, seed + i, world_options=world_options)
+        eps = run_tasks(act, tasks, scn, num_envs, seed + i, world_options=world_options,
+                        privileged=privileged)
         scored = [(e, shortest[k % len(pairs)]) for k, e in enumerate(eps)]
         row = _suite_row(scored)
         row.update({"group": sm.group, "map": scn.name, "scenario_file": scn.source})

@@ -47,19 +47,17 @@ def test_goal_field_at_many_points_matches_one_point_reads() -> None:
 
 
 def _teacher_rollouts(kind: str, seed: int, episodes: int) -> dict:
-    from sesn.env import VectorFactoryNav
+    from sesn.evaluation import Task, run_tasks
     from sesn.world.expert import GeodesicTeacher
     from sesn.world.layouts import generate_layout
 
     scn = generate_layout(kind, seed)
-    venv = VectorFactoryNav(min(episodes, 8), scn, seed=seed, record_trajectory=False)
     teacher = GeodesicTeacher()
-    venv.reset()
-    done = []
-    while len(done) < episodes:
-        _, _, _, _, info = venv.step(venv.teacher_actions(teacher))
-        done.extend(e for e in info["episodes"] if e is not None)
-    return aggregate(done[:episodes])
+    eps = run_tasks(lambda obs, venv: venv.teacher_actions(teacher),
+                    [Task() for _ in range(episodes)], scn, num_envs=8, seed=seed,
+                    privileged=True)
+    assert len(eps) == episodes
+    return aggregate(eps)
 
 
 @pytest.mark.parametrize("kind", ["shelving", "doorways", "pocket"])

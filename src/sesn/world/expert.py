@@ -19,6 +19,7 @@ training episodes (``run.teacher_share``).
 
 from __future__ import annotations
 
+import argparse
 import heapq
 import math
 
@@ -186,3 +187,39 @@ def expert_rollouts(scenario: Scenario | str, episodes: int, num_envs: int = 16,
         obs, _, _, _, info = venv.step(acts)
         done.extend(e for e in info["episodes"] if e is not None)
     return done[:episodes]
+
+
+def teacher_suite(suite: str, episodes: int, lidar_range: float = 10.0,
+                  teacher: GeodesicTeacher | None = None) -> dict:
+    """``sesn.evaluation.suite_rows`` of the GeodesicTeacher on a suite (default w)."""
+    from sesn.evaluation import suite_rows
+    from sesn.preferences import DEFAULT_PREFERENCE
+    from sesn.world.sim import WorldOptions
+    from sesn.world.suites import load_suite
+
+    driver = teacher or GeodesicTeacher()
+    return suite_rows(lambda obs, venv: venv.teacher_actions(driver), load_suite(suite),
+                      episodes, DEFAULT_PREFERENCE, seed=2024,
+                      world_options=WorldOptions(lidar_range=lidar_range), privileged=True)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        description="Score the training teacher (GeodesicTeacher, it reads the map) on a suite.")
+    parser.add_argument("--suite", default="validation")
+    parser.add_argument("--episodes", type=int, default=10, help="episodes per map")
+    parser.add_argument("--lidar-range", type=float, default=10.0,
+                        help="metres; the LiDAR it brakes on (factory-range: 10)")
+    args = parser.parse_args(argv)
+    res = teacher_suite(args.suite, args.episodes, args.lidar_range)
+    print(f"GeodesicTeacher on suite {args.suite!r}, {args.episodes} episodes per map")
+    print("| group | SR | CR | AT (s) | path ratio |")
+    print("|---|---|---|---|---|")
+    for row in [*res["groups"], res["mean"]]:
+        print(f"| {row['group']} | {row['sr']:.0%} | {row['cr']:.0%} | {row['at']:.1f} | "
+              f"{row['path_ratio']:.2f} |")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
