@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -23,6 +23,8 @@ ROW_KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std",
 """The figures of one evaluation row (sesn.metrics.aggregate): the paper's and the style's."""
 
 ActFn = Callable[[np.ndarray], np.ndarray]
+PrivilegedActFn = Callable[[np.ndarray, Any], np.ndarray]
+"""act(obs, venv): a driver that reads the worlds themselves (``privileged=True``)."""
 """(N, OBS_DIM) observations -> (N, 2) actions in [-1, 1]."""
 
 
@@ -50,7 +52,7 @@ def _apply(venv: Any, i: int, task: Task) -> None:
 
 
 def run_tasks(
-    act: ActFn,
+    act: ActFn | PrivilegedActFn,
     tasks: Sequence[Task],
     scenario: Any = "difficult",
     num_envs: int = 8,
@@ -84,7 +86,9 @@ def run_tasks(
             _apply(venv, i, tasks[queues[i][0]])
     remaining = len(tasks)
     while remaining:
-        obs, _, _, _, info = venv.step(act(obs, venv) if privileged else act(obs))
+        actions = (cast(PrivilegedActFn, act)(obs, venv) if privileged
+                   else cast(ActFn, act)(obs))
+        obs, _, _, _, info = venv.step(actions)
         for i, ep in enumerate(info["episodes"]):
             if ep is None or running[i] is None:
                 continue
@@ -156,7 +160,7 @@ SUITE_KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "path_ratio")
 
 
 def suite_rows(
-    act: ActFn,
+    act: ActFn | PrivilegedActFn,
     maps: Sequence[Any],
     episodes: int,
     preference: Sequence[float],

@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import heapq
 import math
+from typing import Any
 
 import numpy as np
 
@@ -190,7 +191,7 @@ def expert_rollouts(scenario: Scenario | str, episodes: int, num_envs: int = 16,
 
 
 def teacher_suite(suite: str, episodes: int, lidar_range: float = 10.0,
-                  teacher: GeodesicTeacher | None = None) -> dict:
+                  teacher: GeodesicTeacher | None = None) -> dict[str, Any]:
     """``sesn.evaluation.suite_rows`` of the GeodesicTeacher on a suite (default w)."""
     from sesn.evaluation import suite_rows
     from sesn.preferences import DEFAULT_PREFERENCE
@@ -198,7 +199,11 @@ def teacher_suite(suite: str, episodes: int, lidar_range: float = 10.0,
     from sesn.world.suites import load_suite
 
     driver = teacher or GeodesicTeacher()
-    return suite_rows(lambda obs, venv: venv.teacher_actions(driver), load_suite(suite),
+
+    def act(obs: np.ndarray, venv: Any) -> np.ndarray:
+        return venv.teacher_actions(driver)
+
+    return suite_rows(act, load_suite(suite),
                       episodes, DEFAULT_PREFERENCE, seed=2024,
                       world_options=WorldOptions(lidar_range=lidar_range), privileged=True)
 
