@@ -119,6 +119,38 @@ def test_the_teacher_fades_out_over_teacher_steps(tmp_path):
             assert int(r["env_steps"]) - int(r["steps"]) * 4 < 300 + 4 * 8
 
 
+def test_a_teacher_floor_keeps_a_fraction_of_the_teacher_after_teacher_steps(tmp_path):
+    trainer = Trainer(_family_config(teacher_share=0.5, teacher_weight=2.0, teacher_steps=200,
+                                     teacher_floor=0.25), "sesn", 1, tmp_path, progress=False)
+    assert trainer.teacher_scale() == 1.0
+    trainer.counters.env_steps = 100  # halfway: halfway between 1 and the floor
+    assert trainer.teacher_scale() == pytest.approx(0.625)
+    trainer.counters.env_steps = 0
+    trainer.train()
+    assert trainer.counters.env_steps > 200
+    assert trainer.teacher_scale() == 0.25
+    assert trainer.agent.teacher_weight == pytest.approx(0.5)
+
+
+def test_resuming_a_run_from_before_the_teacher_gives_its_old_rows_a_driver(tmp_path):
+    Trainer(_family_config(), "sesn", 1, tmp_path, progress=False).train()  # 600 steps
+    path = tmp_path / "episodes.csv"
+    with open(path, newline="") as f:  # as such a run wrote it: no driver column
+        old = [row[:-1] for row in csv.reader(f)]
+    assert old[0][-1] == "world" and len(old) > 1
+    with open(path, "w", newline="") as f:
+        csv.writer(f).writerows(old)
+    resumed = Trainer(_family_config(), "sesn", 1, tmp_path, resume=True, progress=False,
+                      run_overrides={"total_env_steps": 1000})
+    resumed.train()
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert all(r["driver"] == "learner" for r in rows)
+    assert [r["episode"] for r in rows[:len(old) - 1]] == [row[0] for row in old[1:]]
+    assert len(rows) > len(old) - 1 and int(rows[-1]["env_steps"]) > 600
+    assert not (tmp_path / "episodes.csv.tmp").exists()
+
+
 def test_no_teacher_settings_store_no_labels(tmp_path):
     trainer = Trainer(tiny_config(total_env_steps=200), "sesn", 0, tmp_path, progress=False)
     trainer.train()
@@ -127,7 +159,8 @@ def test_no_teacher_settings_store_no_labels(tmp_path):
 
 @pytest.mark.parametrize(("key", "value"), [("teacher_weight", -1.0),
                                             ("teacher_weight", float("nan")),
-                                            ("teacher_share", 1.5), ("teacher_steps", -5)])
+                                            ("teacher_share", 1.5), ("teacher_steps", -5),
+                                            ("teacher_floor", -0.1), ("teacher_floor", 2.0)])
 def test_bad_teacher_settings_fail_at_config_time(key, value):
     with pytest.raises(ConfigError, match=f"run.{key}"):
         config_from_dict({"run": {key: value}})

@@ -350,6 +350,10 @@ def test_shipped_configs_load():
     assert teacher.run.teacher_steps == teacher.run.total_env_steps == 1_000_000
     assert ranged.run.teacher_weight == ranged.run.teacher_share == 0.0
     assert teacher.env == ranged.env and teacher.td3 == ranged.td3
+    floor = load_config("factory-teacher-floor")  # the teacher held at a tenth from 600k
+    assert (floor.run.teacher_steps, floor.run.teacher_floor) == (600_000, 0.1)
+    assert teacher.run.teacher_floor == 0.0
+    assert floor.env == teacher.env and floor.td3 == teacher.td3
 
 
 @pytest.mark.parametrize("value", [-1.0, 0.0, float("nan"), float("inf"), "10"])

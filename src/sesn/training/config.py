@@ -107,8 +107,11 @@ class RunConfig:
     its transitions are learned from like any other, but it is not counted in the
     curriculum's or the training success rate."""
     teacher_steps: int = 0
-    """teacher_weight and teacher_share fall linearly to 0 over this many env steps (0: they
-    stay constant)."""
+    """teacher_weight and teacher_share fall linearly to ``teacher_floor`` of their value over
+    this many env steps (0: they stay constant)."""
+    teacher_floor: float = 0.0
+    """The fraction of teacher_weight and teacher_share that stays after ``teacher_steps``
+    (0: the teacher is gone by then)."""
 
 
 @dataclass
@@ -164,6 +167,8 @@ class TrainConfig:
             raise ConfigError(f"run.teacher_share must be in [0, 1], got {run.teacher_share!r}")
         if run.teacher_steps < 0:
             raise ConfigError(f"run.teacher_steps must be >= 0, got {run.teacher_steps!r}")
+        if not 0.0 <= run.teacher_floor <= 1.0:
+            raise ConfigError(f"run.teacher_floor must be in [0, 1], got {run.teacher_floor!r}")
         if not 0.0 <= self.run.relabel_fraction <= 1.0:
             raise ConfigError(
                 f"run.relabel_fraction must be in [0, 1], got {self.run.relabel_fraction}"

@@ -51,6 +51,26 @@ from sesn.world.expert import GeodesicTeacher
 
 CHECKPOINT = "checkpoint.pt"
 BUFFER = "replay.npz"
+EPISODE_COLUMNS = ("episode", "env_steps", "outcome", "steps", "goal_x", "goal_y", "stage",
+                   "w_s", "w_e", "w_m", "ret_s", "ret_e", "ret_m", "world", "driver")
+
+
+def _add_driver_column(path: Path) -> None:
+    """A run begun before the teacher existed wrote episodes.csv without ``driver``; a resume
+    appends rows that have it, so the old rows get it first (all were the learner's).
+    Rewritten through a temporary file, so a kill midway leaves the old file whole."""
+    if not path.exists() or path.stat().st_size == 0:
+        return
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if rows[0] != list(EPISODE_COLUMNS[:-1]):
+        return
+    tmp = path.with_suffix(".csv.tmp")
+    with open(tmp, "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(EPISODE_COLUMNS)
+        writer.writerows(row + ["learner"] for row in rows[1:])
+    tmp.replace(path)
 
 
 def preference_sampler(method: str, mode: str,
@@ -450,21 +470,22 @@ class Trainer:
         return obs
 
     def _open_episodes_csv(self) -> tuple[Any, Any]:
-        f = open(self.out / "episodes.csv", "a", newline="")  # noqa: SIM115
+        path = self.out / "episodes.csv"
+        _add_driver_column(path)
+        f = open(path, "a", newline="")  # noqa: SIM115
         writer = csv.writer(f)
         if f.tell() == 0:
-            writer.writerow(["episode", "env_steps", "outcome", "steps", "goal_x", "goal_y",
-                             "stage", "w_s", "w_e", "w_m", "ret_s", "ret_e", "ret_m", "world",
-                             "driver"])
+            writer.writerow(EPISODE_COLUMNS)
         return f, writer
 
     def teacher_scale(self) -> float:
         """How much of ``teacher_weight`` and ``teacher_share`` is in force now: 1, falling
-        linearly to 0 at ``teacher_steps`` env steps (1 throughout when that is 0)."""
-        steps = self.cfg.run.teacher_steps
+        linearly to ``teacher_floor`` at ``teacher_steps`` env steps (1 throughout when that
+        is 0)."""
+        steps, floor = self.cfg.run.teacher_steps, self.cfg.run.teacher_floor
         if steps <= 0:
             return 1.0
-        return max(0.0, 1.0 - self.counters.env_steps / steps)
+        return max(floor, 1.0 - (1.0 - floor) * self.counters.env_steps / steps)
 
     def _draw_taught(self, i: int) -> None:
         """Whether world i's next episode is driven by the teacher (``teacher_share``)."""
