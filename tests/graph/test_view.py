@@ -336,7 +336,9 @@ def test_bad_messages_are_skipped_with_few_lines_and_the_view_goes_on(ros_graph,
         assert math.isfinite(p.x) and math.isfinite(p.y)
     assert [e.id for e in client.last("/people").entities] == ["people/0"]
     assert client.count("/scan") == 0 and client.count("/goal") == 0
-    assert [p["safety"] for p in client.decoded("/preference")] == [0.5]  # still in force
+    # still in force: none of the bad ones went out. The first may arrive twice (the view's
+    # resend to a new subscriber can race the live message; a state is idempotent)
+    assert {p["safety"] for p in client.decoded("/preference")} == {0.5}
 
 
 def free_port() -> int:
