@@ -648,15 +648,22 @@ class VectorFactoryNav:
     def teacher_actions(self, teacher: Any) -> np.ndarray:
         """Actions (N, 2) of a privileged teacher (``sesn.world.expert.GeodesicTeacher``) for
         every world's current state: it reads each world's map, goal field, pose, raw LiDAR
-        ranges and speed limit, which no policy observation holds."""
+        ranges and speed limit, which no policy observation holds; a styled teacher also reads
+        the people's positions, the preference and the current command."""
         cores = [(self._cores[c], row) for c, row in self._where]
+        styled: dict[str, Any] = {}
+        if getattr(teacher, "style", None) is not None:
+            styled = {"people": [np.hstack([core.world.people_pos[row],
+                                            core.world.people_vel[row]]) for core, row in cores],
+                      "pref": np.stack([core.pref[row] for core, row in cores]),
+                      "command": np.stack([core.world.cmd[row] for core, row in cores])}
         return teacher.act(
             [reachability_of(core.scenario) for core, _ in cores],
             [core.goal_field(row) for core, row in cores],
             np.stack([core.goal[row] for core, row in cores]),
             np.stack([core.world.pose[row] for core, row in cores]),
             np.stack([core.obs_scan[row] for core, row in cores]),
-            np.array([core.world.speed_limit[row] for core, row in cores]))
+            np.array([core.world.speed_limit[row] for core, row in cores]), **styled)
 
     def close(self) -> None:
         """Nothing to release (kept for the Gymnasium-like interface)."""

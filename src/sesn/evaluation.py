@@ -101,18 +101,21 @@ def run_tasks(
 
 
 def evaluate(
-    act: ActFn,
+    act: ActFn | PrivilegedActFn,
     scenario: Any,
     episodes: int,
     preference: Sequence[float],
     num_envs: int = 8,
     seed: int = 0,
     world_options: Any = None,
+    privileged: bool = False,
 ) -> tuple[dict[str, float], list[EpisodeMetrics]]:
-    """The paper's table row (sesn.metrics.aggregate) over ``episodes`` runs of ``scenario``."""
+    """The paper's table row (sesn.metrics.aggregate) over ``episodes`` runs of ``scenario``
+    (``privileged``: as for ``run_tasks``)."""
     w = tuple(float(x) for x in preference)
     tasks = [Task(preference=w) for _ in range(episodes)]  # type: ignore[arg-type]
-    eps = run_tasks(act, tasks, scenario, num_envs, seed, world_options=world_options)
+    eps = run_tasks(act, tasks, scenario, num_envs, seed, world_options=world_options,
+                    privileged=privileged)
     return aggregate(eps), eps
 
 

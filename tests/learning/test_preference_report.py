@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 
@@ -73,3 +74,13 @@ def test_one_small_real_report(tmp_path) -> None:
     saved = json.loads((out / "shipped.json").read_text())
     # keyed by the file's bytes and the seed too: a retrained policy at the same path re-runs
     assert saved["sha256"] == file_digest(DEFAULT_WEIGHTS) and saved["seed"] == 4242
+
+
+def test_the_styled_teacher_can_stand_in_for_a_policy() -> None:
+    from sesn.world.scenario import load_scenario
+
+    driver = pr._driver(Path(pr.TEACHER))
+    assert driver.privileged
+    row = pr._row(driver, [load_scenario("simple")], pr.SAFE, 4, 0)
+    assert row["n"] == 4 and row["sr"] >= 0.75
+    assert pr._digest(Path(pr.TEACHER)) != pr._digest(DEFAULT_WEIGHTS)

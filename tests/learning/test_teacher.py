@@ -40,6 +40,34 @@ def test_buffer_keeps_teacher_actions_and_reads_files_without_them(tmp_path):
     assert batch.teacher is not None and torch.isnan(batch.teacher).all()
 
 
+def test_relabelled_samples_drop_the_teacher_action_of_a_styled_teacher():
+    rng = np.random.default_rng(3)
+    buf = ReplayBuffer(50)
+    obs = rng.random((50, OBS_DIM), dtype=np.float32)
+    act = rng.uniform(-1, 1, (50, 2)).astype(np.float32)
+    buf.add(obs, act, np.zeros((50, 3), np.float32), obs, np.zeros(50, bool), act)
+    fixed = lambda r, n: np.tile(np.float32([0.2, 0.3, 0.5]), (n, 1))  # noqa: E731
+    kept = buf.sample(40, np.random.default_rng(0), relabel_fraction=0.5, sampler=fixed)
+    dropped = buf.sample(40, np.random.default_rng(0), relabel_fraction=0.5, sampler=fixed,
+                         relabel_keeps_teacher=False)
+    assert kept.teacher is not None and dropped.teacher is not None
+    assert torch.isfinite(kept.teacher).all()  # an unstyled teacher's action holds for any w
+    assert torch.isnan(dropped.teacher[:20]).all()  # the styled one's was for the stored w
+    torch.testing.assert_close(dropped.teacher[20:], kept.teacher[20:])
+    assert np.isfinite(buf.teacher[:50]).all()  # the buffer itself is untouched
+
+
+def test_a_styled_teacher_run_trains_and_stores_labels(tmp_path):
+    trainer = Trainer(_family_config(teacher_share=0.5, teacher_weight=1.0, teacher_style=True),
+                      "sesn", 2, tmp_path, progress=False)
+    assert trainer.teacher is not None and trainer.teacher.style is not None
+    summary = trainer.train()
+    assert summary["env_steps"] >= 600
+    assert np.isfinite(trainer.buffer.teacher[:len(trainer.buffer)]).all()
+    with open(tmp_path / "episodes.csv") as f:
+        assert "teacher" in {r["driver"] for r in csv.DictReader(f)}
+
+
 def _batch(n: int, teacher: torch.Tensor) -> Batch:
     g = torch.Generator().manual_seed(1)
     obs = torch.rand(n, OBS_DIM, generator=g)

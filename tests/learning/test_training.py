@@ -354,6 +354,10 @@ def test_shipped_configs_load():
     assert (floor.run.teacher_steps, floor.run.teacher_floor) == (600_000, 0.1)
     assert teacher.run.teacher_floor == 0.0
     assert floor.env == teacher.env and floor.td3 == teacher.td3
+    style = load_config("factory-teacher-style")  # the floor plus a teacher styled by w
+    assert style.run.teacher_style and not floor.run.teacher_style
+    assert (style.run.teacher_steps, style.run.teacher_floor) == (600_000, 0.1)
+    assert style.env == teacher.env and style.td3 == teacher.td3
 
 
 @pytest.mark.parametrize("value", [-1.0, 0.0, float("nan"), float("inf"), "10"])

@@ -109,8 +109,11 @@ class ReplayBuffer:
         reward_scale: float = 1.0,
         relabel_fraction: float = 0.0,
         sampler: PreferenceSampler | None = None,
+        relabel_keeps_teacher: bool = True,
     ) -> Batch:
-        """Uniform mini-batch, reward = reward_scale * w . r with w from s (or relabelled)."""
+        """Uniform mini-batch, reward = reward_scale * w . r with w from s (or relabelled).
+        ``relabel_keeps_teacher`` False: relabelled samples lose their teacher action (NaN),
+        for a teacher whose action depends on w."""
         idx = rng.integers(0, self.size, size=batch_size)
         obs = self.obs[idx]
         next_obs = self.next_obs[idx]
@@ -121,6 +124,9 @@ class ReplayBuffer:
             new_w = sampler(rng, n_relabel).astype(np.float32)
             obs[:n_relabel, PREF] = new_w
             next_obs[:n_relabel, PREF] = new_w
+        teacher = self.teacher[idx]
+        if n_relabel > 0 and not relabel_keeps_teacher:
+            teacher[:n_relabel] = np.nan
         w = obs[:, PREF]
         vector = (reward_scale * self.reward[idx]).astype(np.float32)
         reward = np.einsum("ij,ij->i", w, vector)
@@ -132,7 +138,7 @@ class ReplayBuffer:
             torch.from_numpy(self.terminated[idx].astype(np.float32)),
             torch.from_numpy(vector),
             torch.from_numpy(np.ascontiguousarray(w)),
-            torch.from_numpy(self.teacher[idx]),
+            torch.from_numpy(teacher),
         )
 
     def save(self, path: Path) -> None:

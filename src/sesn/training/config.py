@@ -112,6 +112,10 @@ class RunConfig:
     teacher_floor: float = 0.0
     """The fraction of teacher_weight and teacher_share that stays after ``teacher_steps``
     (0: the teacher is gone by then)."""
+    teacher_style: bool = False
+    """The teacher drives in the style of each episode's w (``sesn.world.expert.TeacherStyle``:
+    distance from people, speed, turn and speed changes); a relabelled sample then has no
+    teacher action (the stored one was for another w)."""
 
 
 @dataclass

@@ -4,7 +4,9 @@
         [--labels A,B] [--episodes 100] [--edge-episodes 100] [--grid-episodes 100]
         [--grid-step 0.1]
 
-For every policy file (a shipped weights file or a run's snapshot):
+For every policy file (a shipped weights file or a run's snapshot; ``teacher`` in place of a
+file: the styled training teacher, ``GeodesicTeacher(style=TeacherStyle())``, which reads the
+map and the people, so what imitating it could give at best):
 
 * **Styles**: the safety-heavy, efficiency-heavy and smoothness-heavy preferences (and the
   default one) on the difficult map and on the crowded layouts of the ``test`` suite,
@@ -26,6 +28,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -106,7 +109,40 @@ def edge_checks(edge: str, rows: list[dict[str, Any]]) -> dict[str, bool]:
 
 
 # -- evaluation -------------------------------------------------------------------------------
-def _row(policy: Any, scenarios: list[Any], w: tuple[float, ...], episodes: int,
+TEACHER = "teacher"
+"""The policy argument that names the styled training teacher instead of a file."""
+
+
+@dataclass
+class _Driver:
+    act: Any
+    world_options: Any
+    privileged: bool = False
+
+
+def _driver(path: Path) -> _Driver:
+    if str(path) == TEACHER:
+        from sesn.world.expert import GeodesicTeacher, TeacherStyle
+        from sesn.world.sim import WorldOptions
+
+        teacher = GeodesicTeacher(style=TeacherStyle())
+        return _Driver(lambda obs, venv: venv.teacher_actions(teacher),
+                       WorldOptions(lidar_range=10.0), privileged=True)
+    from sesn.agents import load_policy
+
+    policy = load_policy(path)
+    return _Driver(policy.act, policy.world_options)
+
+
+def _digest(path: Path) -> str:
+    if str(path) == TEACHER:  # the teacher's code is its identity
+        from sesn.world import expert
+
+        return file_digest(Path(expert.__file__))
+    return file_digest(path)
+
+
+def _row(policy: _Driver, scenarios: list[Any], w: tuple[float, ...], episodes: int,
          seed: int) -> dict[str, Any]:
     from sesn.evaluation import evaluate
     from sesn.metrics import aggregate
@@ -114,7 +150,8 @@ def _row(policy: Any, scenarios: list[Any], w: tuple[float, ...], episodes: int,
     eps: list[Any] = []
     for k, scn in enumerate(scenarios):
         eps.extend(evaluate(policy.act, scn, episodes, w, num_envs=min(50, episodes),
-                            seed=seed + 7919 * k, world_options=policy.world_options)[1])
+                            seed=seed + 7919 * k, world_options=policy.world_options,
+                            privileged=policy.privileged)[1])
     m = aggregate(eps)
     row = {"preference": [float(x) for x in w], "n": int(m["n"]),
            **{k: float(m[k]) for k in STYLE_METRICS},
@@ -125,12 +162,11 @@ def _row(policy: Any, scenarios: list[Any], w: tuple[float, ...], episodes: int,
 def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes: int,
                     grid_step: float, seed: int, log: Any = print) -> dict[str, Any]:
     """Styles, edges and grid of one policy (see the module docstring)."""
-    from sesn.agents import load_policy
     from sesn.mo_metrics import front_quality, simplex_grid
     from sesn.world.scenario import load_scenario
     from sesn.world.suites import load_suite
 
-    policy = load_policy(path)
+    policy = _driver(path)
     difficult = [load_scenario("difficult")]
     crowd = [m.scenario for m in load_suite("test") if m.group == "crowd"]
     out: dict[str, Any] = {"policy": str(path), "episodes": episodes,
@@ -272,7 +308,8 @@ def main(argv: list[str] | None = None) -> int:
     from sesn.jsonio import strict_json
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("policies", nargs="+", type=Path)
+    ap.add_argument("policies", nargs="+", type=Path,
+                    help=f"policy files; {TEACHER!r}: the styled training teacher")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--labels", default=None, help="comma-separated names, one per policy")
     ap.add_argument("--episodes", type=int, default=100)
@@ -289,14 +326,14 @@ def main(argv: list[str] | None = None) -> int:
               file=sys.stderr)
         return 2
     for p in args.policies:
-        if not p.is_file():
+        if str(p) != TEACHER and not p.is_file():
             print(f"preference_report: {p}: no such policy file", file=sys.stderr)
             return 2
     args.out.mkdir(parents=True, exist_ok=True)
     results = {}
     for label, path in zip(labels, args.policies, strict=True):
         cache = args.out / f"{_slug(label)}.json"
-        key = {"policy": str(path), "sha256": file_digest(path), "seed": args.seed,
+        key = {"policy": str(path), "sha256": _digest(path), "seed": args.seed,
                "episodes": args.episodes, "edge_episodes": args.edge_episodes,
                "grid_episodes": args.grid_episodes, "grid_step": args.grid_step}
         res = json.loads(cache.read_text()) if cache.exists() else None

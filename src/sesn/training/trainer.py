@@ -47,7 +47,7 @@ from sesn.reward import RewardParams
 from sesn.training.buffer import ReplayBuffer
 from sesn.training.config import TrainConfig, config_from_dict, config_to_dict
 from sesn.training.logger import RunLogger
-from sesn.world.expert import GeodesicTeacher
+from sesn.world.expert import GeodesicTeacher, TeacherStyle
 
 CHECKPOINT = "checkpoint.pt"
 BUFFER = "replay.npz"
@@ -236,7 +236,8 @@ class Trainer:
         self.relabel = cfg.run.relabel_fraction if uses_preference(method) else 0.0
         self.teacher: GeodesicTeacher | None = None
         if cfg.run.teacher_weight > 0.0 or cfg.run.teacher_share > 0.0:
-            self.teacher = GeodesicTeacher()
+            self.teacher = GeodesicTeacher(
+                style=TeacherStyle() if cfg.run.teacher_style else None)
         self.outcomes: deque[str] = deque(maxlen=100)
         self.last_metrics: dict[str, float] = {}
         if saved is not None:
@@ -543,7 +544,8 @@ class Trainer:
         while cadence.credit >= 1.0:
             cadence.credit -= 1.0
             batch = self.buffer.sample(run.batch_size, self.rng, self.cfg.env.reward_scale,
-                                       self.relabel, self._relabel_sampler)
+                                       self.relabel, self._relabel_sampler,
+                                       relabel_keeps_teacher=not run.teacher_style)
             if self.device.type != "cpu":
                 batch = batch.to(self.device)
             for k, v in self.agent.update(batch).items():
