@@ -319,9 +319,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--episodes", type=int, default=10, help="episodes per map")
     parser.add_argument("--lidar-range", type=float, default=10.0,
                         help="metres; the LiDAR it brakes on (factory-range: 10)")
+    parser.add_argument("--style", action="store_true",
+                        help="the styled teacher (TeacherStyle, run.teacher_style)")
     args = parser.parse_args(argv)
-    res = teacher_suite(args.suite, args.episodes, args.lidar_range)
-    print(f"GeodesicTeacher on suite {args.suite!r}, {args.episodes} episodes per map")
+    teacher = GeodesicTeacher(style=TeacherStyle() if args.style else None)
+    res = teacher_suite(args.suite, args.episodes, args.lidar_range, teacher)
+    print(f"GeodesicTeacher{' (styled)' if args.style else ''} on suite {args.suite!r}, "
+          f"{args.episodes} episodes per map, default w")
     print("| group | SR | CR | AT (s) | path ratio |")
     print("|---|---|---|---|---|")
     for row in [*res["groups"], res["mean"]]:
