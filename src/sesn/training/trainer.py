@@ -61,15 +61,15 @@ def _add_driver_column(path: Path) -> None:
     Rewritten through a temporary file, so a kill midway leaves the old file whole."""
     if not path.exists() or path.stat().st_size == 0:
         return
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if rows[0] != list(EPISODE_COLUMNS[:-1]):
-        return
-    tmp = path.with_suffix(".csv.tmp")
-    with open(tmp, "w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(EPISODE_COLUMNS)
-        writer.writerows(row + ["learner"] for row in rows[1:])
+    with open(path, newline="") as src:
+        rows = csv.reader(src)
+        if next(rows) != list(EPISODE_COLUMNS[:-1]):
+            return  # the usual case: only the header is read
+        tmp = path.with_suffix(".csv.tmp")
+        with open(tmp, "w", newline="") as dst:
+            writer = csv.writer(dst)
+            writer.writerow(EPISODE_COLUMNS)
+            writer.writerows(row + ["learner"] for row in rows)
     tmp.replace(path)
 
 
