@@ -22,3 +22,14 @@ def test_bench_learner_prints_a_row_per_batch_and_precision(capsys) -> None:
     assert "sgemm peak" in out
     rows = [line for line in out.splitlines() if line.strip().startswith(("32 ", "64 "))]
     assert len(rows) == 4, out
+
+
+def test_bench_eval_prints_one_row_per_thread_count_and_process_count(capsys) -> None:
+    import os
+
+    assert main(["bench", "eval", "--episodes", "1", "--scenario", "empty"]) == 0
+    out = capsys.readouterr().out
+    rows = [line.split() for line in out.splitlines()[2:]]
+    assert {(r[0], r[1]) for r in rows} == {(str(t), str(p)) for t in {1, os.cpu_count() or 1}
+                                           for p in (1, 2)}
+    assert float(rows[0][3]) == 1.0  # the baseline row is the ratios' reference

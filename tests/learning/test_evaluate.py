@@ -145,3 +145,20 @@ def test_suite_cli_bad_input(policy_file, capsys):
     assert main(["evaluate", str(policy_file), "--suite", "test", "--preference", "0.5,0.5,0",
                  "--preference", "0.2,0.7,0.1"]) == 2
     assert "one --preference" in capsys.readouterr().err
+
+
+def test_torch_threads_option_sets_the_process_threads(policy_file, capsys):
+    old = torch.get_num_threads()
+    try:
+        for n in (2, 1):  # from another count each time, so a no-op cannot pass
+            torch.set_num_threads(3 - n)
+            assert main(["evaluate", str(policy_file), "--map", "empty", "--episodes", "1",
+                         "--num-envs", "1", "--torch-threads", str(n)]) == 0
+            assert torch.get_num_threads() == n
+        for bad in ("0", "two"):
+            with pytest.raises(SystemExit) as exc:
+                main(["evaluate", str(policy_file), "--torch-threads", bad])
+            assert exc.value.code == 2
+            assert "--torch-threads must be" in capsys.readouterr().err
+    finally:
+        torch.set_num_threads(old)

@@ -358,6 +358,10 @@ def test_shipped_configs_load():
     assert style.run.teacher_style and not floor.run.teacher_style
     assert (style.run.teacher_steps, style.run.teacher_floor) == (600_000, 0.1)
     assert style.env == teacher.env and style.td3 == teacher.td3
+    strong = load_config("factory-teacher-strong")  # the styled teacher held at 0.4
+    assert strong.run.teacher_style and strong.run.teacher_floor == 0.4
+    assert strong.run.teacher_steps == 600_000
+    assert strong.env == teacher.env and strong.td3 == teacher.td3
 
 
 @pytest.mark.parametrize("value", [-1.0, 0.0, float("nan"), float("inf"), "10"])

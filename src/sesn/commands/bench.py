@@ -1,5 +1,7 @@
 """``sesn bench sim``: simulator throughput on a scenario (default: the difficult map);
-``sesn bench learner``: the learner's updates per second and its share of the sgemm peak.
+``sesn bench learner``: the learner's updates per second and its share of the sgemm peak;
+``sesn bench eval``: evaluation episodes per second with 1 and with all torch threads, one
+process alone and two side by side (why the evaluation commands default to --torch-threads 1).
 
 Prints env-steps per second for 1, 16 and 64 worlds (people moving, FCL checks on, the
 observation and vector reward computed, auto-reset), LiDAR scans per second (compiled kernel,
@@ -238,7 +240,7 @@ def _memory_of_worlds(scenario: str, n: int) -> tuple[float, float]:
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("target", choices=["sim", "learner"], help="what to benchmark")
+    parser.add_argument("target", choices=["sim", "learner", "eval"], help="what to benchmark")
     parser.add_argument("--config", default="factory",
                         help="learner: the training config whose networks are measured")
     parser.add_argument("--batches", type=int, nargs="+", default=[256, 1024],
@@ -254,6 +256,10 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="runs per env-steps measurement (the median is printed)")
     parser.add_argument("--lidar-seconds", type=float, default=1.0,
                         help="seconds per LiDAR measurement")
+    parser.add_argument("--episodes", type=int, default=20,
+                        help="eval: episodes (on --scenario) per process and measurement")
+    parser.add_argument("--policy", default=None,
+                        help="eval: policy file (default: the shipped weights)")
     parser.add_argument("--expert-episodes", type=int, default=100,
                         help="episodes of the scripted reference driver per test map (0: skip)")
 
@@ -285,9 +291,30 @@ def run_learner(args: argparse.Namespace) -> int:
     return 0
 
 
+def run_eval(args: argparse.Namespace) -> int:
+    import os
+
+    from sesn.agents import DEFAULT_WEIGHTS
+    from sesn.training.benchmark import eval_threads_report
+
+    policy = args.policy or str(DEFAULT_WEIGHTS)
+    print(f"sesn bench eval: {args.episodes} episodes on {args.scenario} per process, policy "
+          f"{policy}, {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
+    rows = eval_threads_report(args.episodes, policy, args.scenario)
+    base = rows[0]["episodes_per_s"]
+    print(f"{'torch threads':>13} {'processes':>9} {'episodes/s each':>16} "
+          f"{'vs 1 thread alone':>18}")
+    for r in rows:
+        print(f"{r['threads']:>13} {r['processes']:>9} {r['episodes_per_s']:>16.2f} "
+              f"{r['episodes_per_s'] / base:>18.2f}")
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
     if args.target == "learner":
         return run_learner(args)
+    if args.target == "eval":
+        return run_eval(args)
     import numba
 
     print(f"sesn bench sim: scenario {args.scenario}, {args.steps} batch steps per size, "

@@ -30,6 +30,8 @@ from typing import Any
 
 import numpy as np
 
+from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
+
 
 def configure(parser: argparse.ArgumentParser) -> None:
     from sesn.agents import DEFAULT_WEIGHTS
@@ -51,6 +53,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--suite", default=None, metavar="NAME",
                         help="evaluate every map of a suite (validation, test, paper) and print "
                              "one row per layout kind plus the mean")
+    add_torch_threads_argument(parser)
     parser.add_argument("--bag", default=None, metavar="BAG",
                         help="the metrics table of a recorded rosbag2 bag instead of rollouts")
 
@@ -143,6 +146,7 @@ def run(args: argparse.Namespace) -> int:
     from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_preference
     from sesn.world.scenario import ScenarioError, load_scenario
 
+    set_torch_threads(args.torch_threads)
     try:
         policy = load_policy(args.checkpoint)
         if args.suite is not None and (args.sweep is not None or args.map != "difficult"):

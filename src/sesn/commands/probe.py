@@ -7,6 +7,7 @@ import json
 import sys
 
 from sesn.commands.evaluate import parse_vector
+from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
@@ -23,6 +24,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--preference", default="0.55,0.35,0.1",
                         help="w = safety,efficiency,smoothness (default %(default)s)")
     parser.add_argument("--seed", type=int, default=0)
+    add_torch_threads_argument(parser)
     parser.add_argument("--json", action="store_true", help="print the rows as JSON")
 
 
@@ -42,6 +44,7 @@ def run(args: argparse.Namespace) -> int:
         widths = check_widths(_floats(args.widths, "widths"))
         offsets = check_offsets(_floats(args.offsets, "offsets"))
         w = validate_preference(parse_vector(args.preference, "preference"))
+        set_torch_threads(args.torch_threads)
         policy = load_policy(args.checkpoint)
     except (CheckpointError, PreferenceError, ValueError) as exc:
         print(f"sesn probe: {exc}", file=sys.stderr)

@@ -160,6 +160,40 @@ def bench_act(cfg: TrainConfig) -> float:
     return (time.perf_counter() - t0) / n * 1e3
 
 
+def eval_rate(threads: int, episodes: int, policy_path: str, scenario: str = "difficult") -> float:
+    """Episodes per second of ``run_tasks`` (the evaluations' loop) with the policy at
+    ``policy_path`` on ``threads`` torch threads. Module-level so a spawned process can run it."""
+    from sesn.agents import load_policy
+    from sesn.evaluation import Task, run_tasks
+
+    torch.set_num_threads(threads)
+    policy = load_policy(policy_path)
+    tasks = [Task() for _ in range(episodes)]
+    run_tasks(policy.act, tasks[:2], scenario, num_envs=2, world_options=policy.world_options)
+    t0 = time.perf_counter()
+    run_tasks(policy.act, tasks, scenario, num_envs=10, world_options=policy.world_options)
+    return episodes / (time.perf_counter() - t0)
+
+
+def eval_threads_report(episodes: int, policy_path: str,
+                        scenario: str = "difficult") -> list[dict[str, Any]]:
+    """``eval_rate`` per process with 1 thread and with one thread per core, each run alone
+    and as two processes side by side (what running two evaluation commands at once does)."""
+    import multiprocessing as mp
+
+    cores = os.cpu_count() or 1
+    rows: list[dict[str, Any]] = []
+    ctx = mp.get_context("spawn")
+    for threads in sorted({1, cores}):
+        for procs in (1, 2):
+            with ctx.Pool(procs) as pool:
+                rates = pool.starmap(eval_rate,
+                                     [(threads, episodes, policy_path, scenario)] * procs)
+            rows.append({"threads": threads, "processes": procs,
+                         "episodes_per_s": float(np.mean(rates))})
+    return rows
+
+
 def bench_trainer(cfg: TrainConfig, steps: int) -> dict[str, float]:
     from sesn.training.trainer import Trainer
 

@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from sesn.preferences import DEFAULT_PREFERENCE
+from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 from sesn.training.result_cache import cached, file_digest
 
 RULE = "max validation-suite mean SR, then min mean CR, then the later snapshot"
@@ -259,7 +260,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--snapshots", type=int, default=5, help="last snapshots considered")
     ap.add_argument("--pictures", type=Path, default=None, metavar="WEIGHTS")
     ap.add_argument("--baseline", type=Path, default=None, metavar="WEIGHTS")
+    add_torch_threads_argument(ap)
     args = ap.parse_args(argv)
+    set_torch_threads(args.torch_threads)
     results = [evaluate_run(r, args.episodes, args.validation_episodes, args.snapshots)
                for r in args.runs]
     baseline = (evaluate_weights(args.baseline, args.episodes, args.out / "baseline.json")

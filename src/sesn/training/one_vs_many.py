@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 from sesn.training.result_cache import cached, file_digest
 
 
@@ -206,7 +207,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--map", default="difficult")
     ap.add_argument("--episodes", type=int, default=20)
     ap.add_argument("--grid-step", type=float, default=0.1)
+    add_torch_threads_argument(ap)
     args = ap.parse_args(argv)
+    set_torch_threads(args.torch_threads)
     for p in (args.sesn, *args.fixed):
         if not p.is_file():
             print(f"one_vs_many: {p}: no such policy file", file=sys.stderr)

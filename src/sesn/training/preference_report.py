@@ -35,6 +35,7 @@ from typing import Any
 import numpy as np
 
 from sesn.preferences import DEFAULT_PREFERENCE
+from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 from sesn.training.result_cache import file_digest
 
 SAFE, FAST, SMOOTH = (0.8, 0.1, 0.1), (0.1, 0.8, 0.1), (0.1, 0.1, 0.8)
@@ -317,7 +318,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--grid-episodes", type=int, default=100)
     ap.add_argument("--grid-step", type=float, default=0.1)
     ap.add_argument("--seed", type=int, default=4242)
+    add_torch_threads_argument(ap)
     args = ap.parse_args(argv)
+    set_torch_threads(args.torch_threads)
     labels = (args.labels.split(",") if args.labels
               else [p.parent.parent.name + "/" + p.stem if p.parent.name == "snapshots"
                     else p.stem for p in args.policies])

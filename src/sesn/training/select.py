@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from sesn.preferences import DEFAULT_PREFERENCE
+from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 
 VALIDATION_SEEDS = (1001, 1002, 1003, 1004)
 
@@ -81,7 +82,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("run_dirs", nargs="+", type=Path)
     ap.add_argument("--episodes", type=int, default=20, help="episodes per validation map")
     ap.add_argument("--maps", type=int, default=2, help="number of validation maps")
+    add_torch_threads_argument(ap)
     args = ap.parse_args(argv)
+    set_torch_threads(args.torch_threads)
     maps = [validation_map(s) for s in VALIDATION_SEEDS[: args.maps]]
 
     def show(row: dict[str, Any]) -> None:
