@@ -10,6 +10,8 @@ find_package(action_msgs REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Preference.msg"
   "msg/EpisodeOutcome.msg"
+  "msg/Person.msg"
+  "msg/People.msg"
   "srv/ResetEpisode.srv"
   "srv/NextGoal.srv"
   "srv/SetGoal.srv"

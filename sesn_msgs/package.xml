@@ -3,7 +3,7 @@
 <package format="3">
   <name>sesn_msgs</name>
   <version>0.1.0</version>
-  <description>Messages, services and actions of the SESN navigation stack: preferences, episode outcomes, episode reset, curriculum goals and the NavigateToGoal action.</description>
+  <description>Messages, services and actions of the SESN navigation stack: preferences, episode outcomes, tracked people, episode reset, curriculum goals and the NavigateToGoal action.</description>
   <maintainer email="dev@sesn.invalid">SESN developers</maintainer>
   <license>Apache-2.0</license>
 

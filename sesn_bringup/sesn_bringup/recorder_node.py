@@ -25,6 +25,7 @@ from sesn_bringup.qos import LATCHED, RECORDING
 DEFAULT_TYPES = {
     "/scan": "sensor_msgs/msg/LaserScan",
     "/odom": "nav_msgs/msg/Odometry",
+    "/people": "sesn_msgs/msg/People",
     "/cmd_vel": "geometry_msgs/msg/Twist",
     "/goal_pose": "geometry_msgs/msg/PoseStamped",
     "/preference": "sesn_msgs/msg/Preference",
@@ -35,8 +36,8 @@ DEFAULT_TYPES = {
 }
 # an episode's outcome is what `sesn evaluate --bag` counts: on disk as soon as it is recorded
 FLUSH_AFTER = ("/episode",)
-DEFAULT_TOPICS = ["/scan", "/odom", "/cmd_vel", "/goal_pose", "/preference", "/episode",
-                  "/clock", "/world_markers/static"]
+DEFAULT_TOPICS = ["/scan", "/odom", "/people", "/cmd_vel", "/goal_pose", "/preference",
+                  "/episode", "/clock", "/world_markers/static"]
 
 
 def message_class(msgtype: str):

@@ -1,10 +1,11 @@
 """The policy node's logic without ROS: inputs in SI units in, a (v, phi) command out.
 
 ``Controller`` assembles the observation of ``sesn.env`` (``sesn.observation``: scan, scan
-difference, goal in the robot frame, last applied command, preference, pose history) from what
-arrives on /scan, /odom, /goal_pose and /preference, and asks a ``sesn.agents.Policy`` for the
-action. Every setter validates its input first and raises ``ValueError`` (``PreferenceError`` for w,
-``GoalError`` for goals) without touching the state, so a rejected message never corrupts it.
+difference, goal in the robot frame, last applied command, preference, pose history, tracked
+people) from what arrives on /scan, /odom, /goal_pose, /preference and /people, and asks a
+``sesn.agents.Policy`` for the action. Every setter validates its input first and raises
+``ValueError`` (``PreferenceError`` for w, ``GoalError`` for goals) without touching the state,
+so a rejected message never corrupts it.
 Goals are checked by the one shared validator, ``sesn.goals.check_goal``, against the map when
 the controller has one.
 """
@@ -67,6 +68,21 @@ def check_pose(pose: Pose2D) -> Pose2D:
     return pose
 
 
+def check_people(people: Sequence[Sequence[float]] | np.ndarray) -> np.ndarray:
+    """Tracked people (P, 5): x, y, vx, vy (map frame, m and m/s) and radius (m), P >= 0;
+    else ValueError."""
+    p = np.asarray(people, dtype=np.float64)
+    if p.size == 0:
+        return np.zeros((0, 5))
+    if p.ndim != 2 or p.shape[1] != 5:
+        raise ValueError(f"people must be rows of (x, y, vx, vy, radius), got shape {p.shape}")
+    if not np.isfinite(p).all():
+        raise ValueError(f"people have {int((~np.isfinite(p)).sum())} non-finite values")
+    if (p[:, 4] < 0.0).any():
+        raise ValueError(f"a person has a negative radius ({float(p[:, 4].min()):.3g} m)")
+    return p
+
+
 def past_positions(positions: Sequence[tuple[float, float]]) -> np.ndarray | None:
     """(len(HISTORY_LAGS), 2) positions HISTORY_LAGS steps before the last of ``positions``
     (one per step of this episode, the start first); before a lag has passed, the start."""
@@ -79,13 +95,17 @@ def past_positions(positions: Sequence[tuple[float, float]]) -> np.ndarray | Non
 def build_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None, pose: Pose2D,
                       goal: tuple[float, float], w: np.ndarray,
                       positions: Sequence[tuple[float, float]] = (),
-                      max_range: float = LIDAR_RANGE) -> np.ndarray:
+                      max_range: float = LIDAR_RANGE,
+                      people: np.ndarray | None = None) -> np.ndarray:
     """The OBS_DIM float32 observation of sesn.env from SI inputs (``make_observation`` of
     ``sesn.observation``, which holds the layout); ``positions`` are the robot's positions at
     every step of this episode up to and including ``pose`` (empty: the first step);
-    ``max_range`` is the LiDAR range the policy was trained with."""
+    ``max_range`` is the LiDAR range the policy was trained with; ``people`` (P, 5) as
+    ``check_people`` returns them (None: no tracker, PEOPLE zero)."""
     return make_observation(ranges, prev_ranges, pose.x, pose.y, pose.yaw, pose.v, pose.phi,
-                            goal, w, max_range=max_range, past_xy=past_positions(positions))
+                            goal, w, max_range=max_range, past_xy=past_positions(positions),
+                            people=None if people is None else people[:, :4],
+                            people_radius=0.0 if people is None else people[:, 4])
 
 
 class Controller:
@@ -103,6 +123,19 @@ class Controller:
         self.last_pose: Pose2D | None = None
         self.positions: deque[tuple[float, float]] = deque(maxlen=max(HISTORY_LAGS) + 1)
         """The robot's position at each step of this episode (HISTORY), the latest last."""
+        self.people: np.ndarray | None = None
+        """The latest tracked people (P, 5) (``check_people``); None: none tracked."""
+
+    @property
+    def uses_people(self) -> bool:
+        """Whether the policy's networks read PEOPLE (False without a policy)."""
+        actor = getattr(self.policy, "actor", None)
+        return bool(getattr(getattr(getattr(actor, "trunk", None), "cfg", None), "use_people",
+                            False))
+
+    def set_people(self, people: Sequence[Sequence[float]] | np.ndarray | None) -> None:
+        """Validate and set the tracked people (None: forget them, PEOPLE zero)."""
+        self.people = None if people is None else check_people(people)
 
     def set_preference(self, w: Sequence[float]) -> bool:
         """Validate and set w; True when it differs from the one in force."""
@@ -149,7 +182,7 @@ class Controller:
         if self.goal is None or self.policy is None:
             return 0.0, 0.0
         obs = build_observation(r, prev, pose, self.goal, self.preference, self.positions,
-                                self.max_range)
+                                self.max_range, self.people)
         action = np.asarray(self.policy.act(obs), dtype=np.float64).reshape(-1)
         v, phi = sesn_env.action_to_command(np.clip(action, -1.0, 1.0))
         return float(v), float(phi)

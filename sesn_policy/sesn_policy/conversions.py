@@ -8,7 +8,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 
 from sesn.goals import yaw_from_quaternion
-from sesn_msgs.msg import Preference
+from sesn_msgs.msg import People, Preference
 from sesn_policy.controller import Pose2D
 
 
@@ -32,6 +32,13 @@ def odom_pose(msg: Odometry) -> Pose2D:
         v=msg.twist.twist.linear.x,
         phi=msg.twist.twist.angular.z,
     )
+
+
+def people_rows(msg: People) -> np.ndarray:
+    """Rows (P, 5) of x, y, vx, vy, radius in the message's frame (validation is the
+    controller's job)."""
+    return np.array([[p.position.x, p.position.y, p.velocity.x, p.velocity.y, p.radius]
+                     for p in msg.people], dtype=np.float64).reshape(-1, 5)
 
 
 def goal_point(msg: PoseStamped) -> tuple[float, float]:

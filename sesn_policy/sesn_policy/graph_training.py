@@ -35,10 +35,10 @@ from sesn.ros_bag import outcome_metrics
 from sesn.training.trainer import Trainer
 from sesn.world.robot import V_MAX
 from sesn.world.scenario import load_scenario
-from sesn_msgs.msg import EpisodeOutcome, Preference
+from sesn_msgs.msg import EpisodeOutcome, People, Preference
 from sesn_msgs.srv import NextGoal, ResetEpisode
 from sesn_policy import conversions as conv
-from sesn_policy.controller import Pose2D, build_observation, check_ranges
+from sesn_policy.controller import Pose2D, build_observation, check_people, check_ranges
 
 
 class GraphError(RuntimeError):
@@ -61,17 +61,20 @@ class GraphVectorEnv:
         self.rng = np.random.default_rng(seed)
         self.params = reward_params or RewardParams()
         if self.params.comfort != "nearest":
-            raise ValueError(f"reward comfort {self.params.comfort!r} needs the people's "
-                             "positions, which the graph does not publish; training over the "
-                             "graph supports comfort 'nearest' only")
+            raise ValueError(f"reward comfort {self.params.comfort!r} needs the footprint's "
+                             "distance to each person, which the graph trainer does not "
+                             "recompute from /people; training over the graph supports "
+                             "comfort 'nearest' only")
         self.timeout = timeout
         self.cmd_pub = node.create_publisher(Twist, "/cmd_vel", STREAM)
         self.pref_pub = node.create_publisher(Preference, "/preference", LATCHED)
         self.scans: dict[int, np.ndarray] = {}
         self.odoms: dict[int, Pose2D] = {}
+        self.people: dict[int, np.ndarray] = {}
         self.outcomes: list[EpisodeOutcome] = []
         node.create_subscription(LaserScan, "/scan", self._on_scan, STREAM)
         node.create_subscription(Odometry, "/odom", self._on_odom, STREAM)
+        node.create_subscription(People, "/people", self._on_people, STREAM)
         node.create_subscription(EpisodeOutcome, "/episode", self.outcomes.append, EPISODES)
         self.reset_client = node.create_client(ResetEpisode, "/reset_episode")
         self.goal_client = node.create_client(NextGoal, "/next_goal")
@@ -115,16 +118,19 @@ class GraphVectorEnv:
             end = conv.stamp_ns(msg.header.stamp)
             self.pose = self.odoms.get(end, self.pose)  # the final pose (its scan is not sent)
             ranges = self.ranges
+            people = self.people.get(end, self.people.get(self.stamp))
         else:
             self.stamp = self._pair_after(self.stamp)  # type: ignore[assignment]
             ranges, self.pose = self.scans[self.stamp], self.odoms[self.stamp]
+            people = self.people.get(self.stamp)
         r = vector_reward(proximity_range(ranges, self.params), self.pose.v, self.pose.phi,
                           prev_pose.v, prev_pose.phi, prev_dist, self._dist(self.pose),
                           self.scenario.speed_limit_at(self.pose.x, self.pose.y, V_MAX),
                           self.params).astype(np.float32)[None]
         self.positions.append((self.pose.x, self.pose.y))
         obs = build_observation(ranges, self.ranges if not ended else self.prev_ranges,
-                                self.pose, self.goal, self.w, self.positions, self.max_range)
+                                self.pose, self.goal, self.w, self.positions, self.max_range,
+                                people)
         info: dict[str, Any] = {"final_obs": np.zeros((1, obs.size), np.float32),
                                 "episodes": [None], "outcomes": ["running"]}
         term = np.zeros(1, dtype=bool)
@@ -155,6 +161,12 @@ class GraphVectorEnv:
 
     def _on_odom(self, msg: Odometry) -> None:
         self.odoms[conv.stamp_ns(msg.header.stamp)] = conv.odom_pose(msg)
+
+    def _on_people(self, msg: People) -> None:
+        try:
+            self.people[conv.stamp_ns(msg.header.stamp)] = check_people(conv.people_rows(msg))
+        except ValueError as exc:
+            self.node.get_logger().error(f"rejected /people: {exc}")
 
     def _pair_after(self, stamp: int) -> int | None:
         later = [s for s in self.scans if s > stamp and s in self.odoms]
@@ -188,6 +200,7 @@ class GraphVectorEnv:
         reset.goal.x, reset.goal.y = self.goal
         self.scans.clear()
         self.odoms.clear()
+        self.people.clear()
         if not self._call(self.reset_client, reset, "/reset_episode").success:
             raise GraphError(f"the sim rejected the goal {self.goal}")
         self._wait(lambda: self._pair_after(self.stamp) is not None, self.timeout,
@@ -198,7 +211,7 @@ class GraphVectorEnv:
         self.positions.clear()
         self.positions.append((self.pose.x, self.pose.y))
         return build_observation(self.ranges, None, self.pose, self.goal, self.w, self.positions,
-                                 self.max_range)
+                                 self.max_range, self.people.get(self.stamp))
 
 
 class GraphTrainer(Trainer):

@@ -1,13 +1,15 @@
 """policy_node: the TD3 actor on the ROS graph (DESIGN.md section 4).
 
-Subscribes /scan, /odom, /goal_pose, /preference (transient-local) and /episode; publishes
-/cmd_vel once per (scan, odom) pair of the same stamp. Bad messages are logged (throttled: one
-line per second per cause, with a count) and dropped; goals go through the shared validator
-``sesn.goals.check_goal`` (against the ``scenario`` map when one is set) and ``goal_in_map``
-(base_link goals placed by the latest odometry). Scan or odom that have not arrived for
-``stale_timeout`` seconds of the steady clock, whatever ``use_sim_time`` says (a dead sim stops
-/clock too), make it publish zero velocity until they return. Logic lives in
-``sesn_policy.controller``.
+Subscribes /scan, /odom, /goal_pose, /preference (transient-local), /episode and /people;
+publishes /cmd_vel once per (scan, odom) pair of the same stamp. The tracked people of /people
+go into the observation when their stamp is within ``people_max_age`` seconds of the scan's
+(else the policy sees nobody tracked, and one that reads people gets a throttled warning).
+Bad messages are logged (throttled: one line per second per cause, with a count) and dropped;
+goals go through the shared validator ``sesn.goals.check_goal`` (against the ``scenario`` map
+when one is set) and ``goal_in_map`` (base_link goals placed by the latest odometry). Scan or
+odom that have not arrived for ``stale_timeout`` seconds of the steady clock, whatever
+``use_sim_time`` says (a dead sim stops /clock too), make it publish zero velocity until they
+return. Logic lives in ``sesn_policy.controller``.
 """
 
 from __future__ import annotations
@@ -32,7 +34,7 @@ from sesn_bringup.qos import LATCHED, STREAM
 from sesn_bringup.throttle import ThrottledLog, rejection_cause
 
 from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_preference
-from sesn_msgs.msg import EpisodeOutcome, Preference
+from sesn_msgs.msg import EpisodeOutcome, People, Preference
 from sesn_policy import conversions as conv
 from sesn_policy.controller import Controller, Pose2D, check_pose
 from sesn_policy.navigate_server import NavigateServer
@@ -77,8 +79,9 @@ class PolicyNode(Node):
         self.declare_parameter("preference", list(DEFAULT_PREFERENCE))
         self.declare_parameter("scenario", "")
         self.declare_parameter("torch_threads", 1)
+        self.declare_parameter("people_max_age", 0.5)
         names = ("checkpoint", "stale_timeout", "watchdog_period", "preference", "scenario",
-                 "torch_threads")
+                 "torch_threads", "people_max_age")
         reason = self._check([self.get_parameter(n) for n in names])
         if reason is not None:
             raise ValueError(f"policy_node: bad parameter: {reason}")
@@ -106,6 +109,8 @@ class PolicyNode(Node):
 
         self.scan: tuple[int, object, float] | None = None   # (stamp ns, ranges, arrival)
         self.odom: tuple[int, Pose2D] | None = None
+        self.people_stamp: int | None = None
+        """Stamp (ns) of the people the controller holds; None: none received."""
         self.pose: Pose2D | None = None
         """The latest finite odometry pose: where base_link goals are placed from."""
         # Input ages are measured on the steady clock, never on sim time: when the sim dies,
@@ -130,6 +135,7 @@ class PolicyNode(Node):
         self.create_subscription(EpisodeOutcome, "/episode", self._on_episode, STREAM)
         self.create_subscription(Odometry, "/odom", self._on_odom, STREAM)
         self.create_subscription(LaserScan, "/scan", self._on_scan, STREAM)
+        self.create_subscription(People, "/people", self._on_people, STREAM)
         self.create_timer(self.get_parameter("watchdog_period").value, self._watchdog,
                           clock=self.steady)
         self.navigate_server = NavigateServer(self)  # /navigate_to_goal, next to /goal_pose
@@ -139,6 +145,8 @@ class PolicyNode(Node):
         for p in params:
             if p.name == "stale_timeout" and not (p.value >= 0.0):
                 return "stale_timeout must be >= 0 (0 disables the watchdog)"
+            if p.name == "people_max_age" and not (p.value >= 0.0):
+                return "people_max_age must be >= 0 seconds"
             if p.name == "watchdog_period" and not (p.value > 0.0):
                 return "watchdog_period must be > 0"
             if p.name == "torch_threads" and not (isinstance(p.value, int) and p.value >= 1):
@@ -214,6 +222,30 @@ class PolicyNode(Node):
     def _on_episode(self, msg: EpisodeOutcome) -> None:
         self.controller.new_episode()
 
+    def _on_people(self, msg: People) -> None:
+        frame = msg.header.frame_id.lstrip("/")
+        if frame not in ("odom", "map", ""):
+            self._reject("/people", f"frame '{msg.header.frame_id}' is not the odometry's "
+                         "(odom; map and '' read as the same)", "; keeping the previous people")
+            return
+        try:
+            self.controller.set_people(conv.people_rows(msg))
+        except ValueError as exc:
+            self._reject("/people", str(exc), "; keeping the previous people")
+            return
+        self.people_stamp = conv.stamp_ns(msg.header.stamp)
+
+    def _fresh_people(self, stamp: int) -> None:
+        """Keep the controller's people only when they are no older than people_max_age
+        against the scan's ``stamp``; a policy that reads them is told when they are not."""
+        age = None if self.people_stamp is None else abs(stamp - self.people_stamp) / 1e9
+        if age is not None and age <= self.get_parameter("people_max_age").value:
+            return
+        self.controller.set_people(None)
+        if self.controller.uses_people:
+            self.rejections("people-missing", "no /people within people_max_age of the scan: "
+                            "the policy reads tracked people and now sees nobody")
+
     def _steady_ns(self) -> int:
         return self.steady.now().nanoseconds
 
@@ -241,8 +273,9 @@ class PolicyNode(Node):
         """Act once per (scan, odom) pair that carries the same stamp."""
         if self.scan is None or self.odom is None or self.scan[0] != self.odom[0]:
             return
-        (_, ranges, arrival), (_, pose) = self.scan, self.odom
+        (stamp, ranges, arrival), (_, pose) = self.scan, self.odom
         self.scan = self.odom = None
+        self._fresh_people(stamp)
         try:
             v, phi = self.controller.command(ranges, pose)
         except ValueError as exc:

@@ -19,7 +19,7 @@ from sesn.outcome import Outcome
 from sesn.world.lidar import BEAM_STEP, LIDAR_RANGE, N_BEAMS
 from sesn.world.robot import DT
 from sesn.world.scenario import Scenario
-from sesn_msgs.msg import EpisodeOutcome, Preference
+from sesn_msgs.msg import EpisodeOutcome, People, Person, Preference
 
 MAP_FRAME = "map"
 ODOM_FRAME = "odom"
@@ -61,6 +61,21 @@ def scan_msg(ranges: np.ndarray, stamp: Time, range_max: float = LIDAR_RANGE) ->
     msg.range_min = 0.0
     msg.range_max = float(range_max)
     msg.ranges = np.asarray(ranges, dtype=np.float32).tolist()
+    return msg
+
+
+def people_msg(people: np.ndarray, stamp: Time) -> People:
+    """Every person's true state, rows (P, 5) of x, y, vx, vy, radius, in the odometry's frame
+    (the sim's odom frame is its map frame)."""
+    msg = People()
+    msg.header.stamp = stamp
+    msg.header.frame_id = ODOM_FRAME
+    for x, y, vx, vy, radius in np.asarray(people, dtype=np.float64).reshape(-1, 5):
+        person = Person()
+        person.position.x, person.position.y = float(x), float(y)
+        person.velocity.x, person.velocity.y = float(vx), float(vy)
+        person.radius = float(radius)
+        msg.people.append(person)
     return msg
 
 

@@ -158,6 +158,12 @@ class SimSession:
         return self.obs[SCAN].astype(np.float64) * self.lidar_range
 
     @property
+    def people_state(self) -> np.ndarray:
+        """(P, 5): x, y, vx, vy, radius of every walking person (what /people carries)."""
+        w = self.env.world
+        return np.column_stack([w.people_pos[0], w.people_vel[0], w.crowd.radius])
+
+    @property
     def people(self) -> list[tuple[float, float, float]]:
         """(x, y, radius) of every walking person."""
         pos = self.env.world.people_pos[0]

@@ -1,7 +1,8 @@
 """sim_node: the factory world on the ROS graph (DESIGN.md section 4).
 
-Publishes /scan, /odom, /clock, /episode and /world_markers (+ /world_markers/static, latched);
-subscribes /cmd_vel, /goal_pose and /preference; serves /reset_episode and /set_goal.
+Publishes /scan, /odom, /people (every person's true state: the tracker a policy with people
+reads), /clock, /episode and /world_markers (+ /world_markers/static, latched); subscribes
+/cmd_vel, /goal_pose and /preference; serves /reset_episode and /set_goal.
 Every goal it accepts (from /goal_pose, /set_goal, /reset_episode, or an episode that starts on
 the previous goal) goes out again on the latched /goal_pose in the map frame, so a policy that
 starts late or restarts gets the goal in force in either mode. A /goal_pose in base_link is
@@ -40,7 +41,7 @@ from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_prefe
 from sesn.world.lidar import LIDAR_RANGE
 from sesn.world.robot import DT
 from sesn.world.scenario import load_scenario
-from sesn_msgs.msg import EpisodeOutcome, Preference
+from sesn_msgs.msg import EpisodeOutcome, People, Preference
 from sesn_msgs.srv import ResetEpisode, SetGoal
 from sesn_sim import conversions as conv
 from sesn_sim.session import SimSession
@@ -86,6 +87,7 @@ class SimNode(Node):
 
         self.scan_pub = self.create_publisher(LaserScan, "/scan", SENSORS)
         self.odom_pub = self.create_publisher(Odometry, "/odom", SENSORS)
+        self.people_pub = self.create_publisher(People, "/people", SENSORS)
         self.clock_pub = self.create_publisher(ClockMsg, "/clock", SENSORS)
         self.episode_pub = self.create_publisher(EpisodeOutcome, "/episode", EPISODES)
         # latched, so a policy node that starts late still learns the goal in force
@@ -185,6 +187,8 @@ class SimNode(Node):
     def _publish_observation(self, scan: bool = True) -> None:
         s = self.session
         stamp = self.stamp
+        # /people before /odom and /scan: a policy node acting on the pair has this step's
+        self.people_pub.publish(conv.people_msg(s.people_state, stamp))
         self.odom_pub.publish(conv.odom_msg(s.pose, s.command, stamp))
         if scan:
             self.scan_pub.publish(conv.scan_msg(s.ranges, stamp, s.lidar_range))

@@ -6,7 +6,7 @@ observations, the vector reward, outcomes and per-episode metrics.
 The action, reward and episode-end spec is the docstring of ``FactoryNavEnv``; the observation
 is ``sesn.observation``'s (layout, normalisation, bounds), whose names this module re-exports
 (``OBS_DIM``, ``SCAN``, ``SCAN_DIFF``, ``GOAL``, ``VEL``, ``GOAL_VEL``, ``PREF``, ``HISTORY``,
-``GOAL_DIST_SCALE``, ``observation_space``).
+``PEOPLE``, ``GOAL_DIST_SCALE``, ``observation_space``).
 """
 
 from __future__ import annotations
@@ -27,12 +27,14 @@ from sesn.observation import (  # noqa: F401  (the layout is re-exported from se
     HISTORY,
     HISTORY_LAGS,
     OBS_DIM,
+    PEOPLE,
     PREF,
     SCAN,
     SCAN_DIFF,
     VEL,
     history_features,
     observation_space,
+    people_features,
 )
 from sesn.preferences import sample_paper_preference, validate_preference
 from sesn.reward import RewardParams, params_array, scalarise
@@ -230,7 +232,16 @@ class _NavBatch:
             observe_row(self._obs_buf, int(w), self.obs_scan, self.obs_scan, self.world.pose,
                         self.goal, self.world.cmd, self.pref, self.max_range, GOAL_DIST_SCALE,
                         V_MAX, PHI_MAX)
+        self._obs_buf[idx, PEOPLE] = self.people_block(idx)
         return self._obs_buf[idx].copy()
+
+    def people_block(self, idx: np.ndarray) -> np.ndarray:
+        """PEOPLE of worlds ``idx`` (``people_features`` on the observed scans)."""
+        w = self.world
+        pose = w.pose[idx]
+        people = np.concatenate([w.people_pos[idx], w.people_vel[idx]], axis=-1)
+        return people_features(people, w.crowd.radius, pose[:, 0], pose[:, 1], pose[:, 2],
+                               self.obs_scan[idx], self.max_range)
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
                                                  np.ndarray, list[str]]:
@@ -262,6 +273,7 @@ class _NavBatch:
                   self.step_limit, self.max_range, GOAL_DIST_SCALE, V_MAX, PHI_MAX,
                   obs, r, status, self._comfort, self._progress_distances())
         obs[:, HISTORY] = self._history()
+        obs[:, PEOPLE] = self.people_block(self._all)
         self._measure_style(prev_cmd)
         terminated = (status == SUCCESS) | (status == COLLISION)
         truncated = status == TIMEOUT
@@ -321,9 +333,9 @@ class FactoryNavEnv(gym.Env[np.ndarray, np.ndarray]):
     ``reset(seed=, options=)`` options: "scenario" (switches the map, kept for later resets),
     "goal" (x, y), "start" (x, y, yaw), "preference" w (these three: that episode only).
 
-    Observation (float32, OBS_DIM = 373): the layout, normalisation and bounds are the module
-    docstring of ``sesn.observation`` (SCAN, SCAN_DIFF, GOAL, VEL, PREF, HISTORY); scans are
-    normalised by ``WorldOptions.lidar_range``.
+    Observation (float32, OBS_DIM = 388): the layout, normalisation and bounds are the module
+    docstring of ``sesn.observation`` (SCAN, SCAN_DIFF, GOAL, VEL, PREF, HISTORY, PEOPLE);
+    scans are normalised by ``WorldOptions.lidar_range``.
 
     Action: float32 in [-1, 1]^2 -> v = (a0 + 1) / 2 V_MAX, phi = a1 PHI_MAX
     (``action_to_command``).

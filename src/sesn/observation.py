@@ -6,7 +6,7 @@ networks (``sesn.agents.networks``), the replay buffer's preference relabelling,
 expert, and the ROS policy node and graph trainer (``sesn_policy.controller.build_observation``,
 which calls ``make_observation``). ROS-free and torch-free.
 
-Observation (float32, ``OBS_DIM`` = 2 N_BEAMS + 13 = 373):
+Observation (float32, ``OBS_DIM`` = 2 N_BEAMS + 28 = 388):
 
 =========  =========  ==================================================================
 slice      range      meaning
@@ -21,12 +21,25 @@ PREF       [0, 1]     w = [safety, efficiency, smoothness]
 HISTORY    [-1, 1]    where the robot was HISTORY_LAGS = (20, 60, 180) steps (2, 6, 18 s)
                       ago, in the robot frame: (forward, left) / (lag DT V_MAX) per lag
                       (zeros at the start; before a lag has passed, the episode's start)
+PEOPLE     [-1, 1]    the PEOPLE_SLOTS = 3 nearest people the LiDAR sees, nearest first,
+                      PEOPLE_FEATURES = 5 each: [seen (0/1), forward / max_range,
+                      left / max_range, v_forward / PEOPLE_SPEED_SCALE, v_left / ...],
+                      robot frame, ground velocity; zeros for an empty slot
 =========  =========  ==================================================================
 
 HISTORY is the robot's only memory (odometry the node has anyway): it tells a dead end or a
 loop it has just driven from a new corridor. It was appended after PREF so that every older
 offset kept its place: networks built without ``use_history`` read observations of
 ``LEGACY_OBS_DIM`` = 367 (policies trained before it existed) and ignore the block.
+
+PEOPLE is what a people tracker gives (the simulator publishes it on /people, from the true
+positions): the scan alone does not tell a person from a shelf end, so a policy cannot keep
+the distance from people that its teacher keeps. A person counts as seen when its centre is
+within ``max_range`` and the scan's beam towards it reaches to within
+PEOPLE_OCCLUSION_TOLERANCE of its near side (so one behind a shelf is not seen); the env and
+the policy node both call ``people_features`` on the scan of the observation. Appended after
+HISTORY for the same reason: networks without ``use_people`` read ``PRE_PEOPLE_OBS_DIM`` =
+373 entries (every policy trained before it) and ignore it.
 
 ``GOAL_VEL`` is GOAL and VEL together (the networks read them as one block). The offsets are
 plain ints (``SCAN_DIFF_START``, ``GOAL_DIST_INDEX``, ...) so that compiled code can use them:
@@ -37,6 +50,8 @@ when it meets arrays whose sizes differ from the layout it was compiled with.
 """
 
 from __future__ import annotations
+
+import math
 
 import gymnasium as gym
 import numpy as np
@@ -55,6 +70,12 @@ __all__ = [
     "HISTORY_LAGS",
     "HISTORY_START",
     "LEGACY_OBS_DIM",
+    "PEOPLE",
+    "PEOPLE_FEATURES",
+    "PEOPLE_OCCLUSION_TOLERANCE",
+    "PEOPLE_SLOTS",
+    "PEOPLE_SPEED_SCALE",
+    "PEOPLE_START",
     "LIDAR_RANGE",
     "N_BEAMS",
     "OBS_DIM",
@@ -62,6 +83,7 @@ __all__ = [
     "PHI_MAX",
     "PREF",
     "PREF_START",
+    "PRE_PEOPLE_OBS_DIM",
     "SCAN",
     "SCAN_DIFF",
     "SCAN_DIFF_START",
@@ -72,6 +94,7 @@ __all__ = [
     "V_MAX",
     "history_features",
     "make_observation",
+    "people_features",
     "observation_space",
 ]
 
@@ -102,8 +125,21 @@ HISTORY_START = PREF_START + 3
 """First index of HISTORY."""
 LEGACY_OBS_DIM = HISTORY_START
 """Observation length before HISTORY existed (367): what older policy files read."""
-OBS_DIM = HISTORY_START + 2 * len(HISTORY_LAGS)
-"""Length of the observation vector (373)."""
+PEOPLE_START = HISTORY_START + 2 * len(HISTORY_LAGS)
+"""First index of PEOPLE."""
+PRE_PEOPLE_OBS_DIM = PEOPLE_START
+"""Observation length before PEOPLE existed (373): what policies without it read."""
+PEOPLE_SLOTS = 3
+"""People in PEOPLE (the nearest seen ones)."""
+PEOPLE_FEATURES = 5
+"""Entries per person: seen, forward, left, v_forward, v_left."""
+PEOPLE_SPEED_SCALE = 2.0
+"""People's velocities are divided by this (m/s) and clipped to [-1, 1]."""
+PEOPLE_OCCLUSION_TOLERANCE = 0.25
+"""A person is seen when the beam towards its centre reaches at least its near side less this
+(m): the scan is discretised and noisy."""
+OBS_DIM = PEOPLE_START + PEOPLE_SLOTS * PEOPLE_FEATURES
+"""Length of the observation vector (388)."""
 
 SCAN = slice(SCAN_START, SCAN_DIFF_START)
 SCAN_DIFF = slice(SCAN_DIFF_START, GOAL_START)
@@ -111,7 +147,8 @@ GOAL = slice(GOAL_START, VEL_START)
 VEL = slice(VEL_START, PREF_START)
 GOAL_VEL = slice(GOAL_START, PREF_START)
 PREF = slice(PREF_START, HISTORY_START)
-HISTORY = slice(HISTORY_START, OBS_DIM)
+HISTORY = slice(HISTORY_START, PEOPLE_START)
+PEOPLE = slice(PEOPLE_START, OBS_DIM)
 
 
 def observation_space() -> gym.spaces.Box:
@@ -122,7 +159,55 @@ def observation_space() -> gym.spaces.Box:
     low[GOAL_ANGLE_INDEX] = -1.0
     low[PHI_INDEX] = -1.0
     low[HISTORY] = -1.0
+    low[PEOPLE] = -1.0
+    low[PEOPLE_START::PEOPLE_FEATURES] = 0.0  # the seen flags
     return gym.spaces.Box(low, high, dtype=np.float32)
+
+
+def people_features(people: np.ndarray, radius: np.ndarray | float, x: np.ndarray | float,
+                    y: np.ndarray | float, yaw: np.ndarray | float, ranges: np.ndarray,
+                    max_range: float = LIDAR_RANGE) -> np.ndarray:
+    """PEOPLE (..., PEOPLE_SLOTS PEOPLE_FEATURES) of a robot at (x, y, yaw) (map frame) among
+    people (..., P, 4): x, y, vx, vy in the map frame, with radii ``radius`` (..., P) or one
+    for all (m), given its scan ``ranges`` (..., N_BEAMS) in metres (beam i at -pi + i 2pi /
+    N_BEAMS). Rules in the module docstring; P may be 0."""
+    p = np.asarray(people, dtype=np.float64)
+    if p.ndim < 2 or p.shape[-1] != 4:
+        raise ValueError(f"people must have shape (..., P, 4) (x, y, vx, vy), got {p.shape}")
+    r = np.asarray(ranges, dtype=np.float64)
+    if r.ndim == 0 or r.shape[-1] != N_BEAMS:
+        raise ValueError(f"ranges must have shape (..., {N_BEAMS}), got {r.shape}")
+    x, y, yaw = (np.asarray(a, dtype=np.float64) for a in (x, y, yaw))
+    batch = np.broadcast_shapes(p.shape[:-2], r.shape[:-1], x.shape, y.shape, yaw.shape)
+    out = np.zeros((*batch, PEOPLE_SLOTS, PEOPLE_FEATURES), dtype=np.float64)
+    n_people = p.shape[-2]
+    if n_people:
+        p = np.broadcast_to(p, (*batch, n_people, 4))
+        rad = np.broadcast_to(np.asarray(radius, dtype=np.float64), (*batch, n_people))
+        c, s = np.cos(yaw)[..., None], np.sin(yaw)[..., None]
+        dx, dy = p[..., 0] - x[..., None], p[..., 1] - y[..., None]
+        fwd, left = c * dx + s * dy, c * dy - s * dx
+        dist = np.hypot(fwd, left)
+        beam = np.rint((np.arctan2(left, fwd) + math.pi) * N_BEAMS / (2 * math.pi))
+        beam = beam.astype(np.int64) % N_BEAMS
+        reach = np.take_along_axis(np.broadcast_to(r, (*batch, N_BEAMS)), beam, axis=-1)
+        seen = (dist <= max_range) & (reach >= dist - rad - PEOPLE_OCCLUSION_TOLERANCE)
+        seen &= np.isfinite(p).all(axis=-1)
+        order = np.argsort(np.where(seen, dist, np.inf), axis=-1, kind="stable")
+        order = order[..., :PEOPLE_SLOTS]
+        k = order.shape[-1]
+
+        def pick(a: np.ndarray) -> np.ndarray:
+            return np.take_along_axis(a, order, axis=-1)
+
+        vf = c * p[..., 2] + s * p[..., 3]
+        vl = c * p[..., 3] - s * p[..., 2]
+        feats = np.stack([np.ones_like(dist), fwd / max_range, left / max_range,
+                          np.clip(vf / PEOPLE_SPEED_SCALE, -1.0, 1.0),
+                          np.clip(vl / PEOPLE_SPEED_SCALE, -1.0, 1.0)], axis=-1)
+        chosen = np.stack([pick(feats[..., j]) for j in range(PEOPLE_FEATURES)], axis=-1)
+        out[..., :k, :] = np.where(pick(seen)[..., None], chosen, 0.0)
+    return out.reshape(*batch, PEOPLE_SLOTS * PEOPLE_FEATURES)
 
 
 def history_features(past_xy: np.ndarray, x: np.ndarray | float, y: np.ndarray | float,
@@ -147,7 +232,8 @@ def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
                      v: np.ndarray | float, phi: np.ndarray | float,
                      goal: np.ndarray | tuple[float, float], w: np.ndarray,
                      max_range: float = LIDAR_RANGE,
-                     past_xy: np.ndarray | None = None) -> np.ndarray:
+                     past_xy: np.ndarray | None = None, people: np.ndarray | None = None,
+                     people_radius: np.ndarray | float = 0.0) -> np.ndarray:
     """Observation(s) from SI inputs; the numpy twin of ``stepper.observe_row``.
 
     Args: ``ranges`` (..., N_BEAMS) metres (already capped at ``max_range``; callers validate
@@ -156,7 +242,9 @@ def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
     ``phi`` (rad/s), ``goal`` (..., 2) in the map frame, the preference ``w`` (..., 3), and
     ``max_range`` the LiDAR range the scan is normalised by (the env's
     ``WorldOptions.lidar_range``), and ``past_xy`` (..., len(HISTORY_LAGS), 2) the positions
-    HISTORY_LAGS steps ago (None: the first step, HISTORY zero).
+    HISTORY_LAGS steps ago (None: the first step, HISTORY zero), and ``people`` (..., P, 4)
+    the tracked people (x, y, vx, vy, map frame) with radii ``people_radius`` (None: nobody
+    tracked, PEOPLE zero; see ``people_features``).
 
     Vectorised: the leading dimensions of every input broadcast together, so one row
     (ranges (N_BEAMS,), scalars) gives (OBS_DIM,) and a batch of B gives (B, OBS_DIM).
@@ -178,7 +266,8 @@ def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
     batch = np.broadcast_shapes(r.shape[:-1], g.shape[:-1], pw.shape[:-1], x.shape, y.shape,
                                 yaw.shape, v.shape, phi.shape,
                                 () if prev is None else prev.shape[:-1],
-                                () if past_xy is None else np.shape(past_xy)[:-2])
+                                () if past_xy is None else np.shape(past_xy)[:-2],
+                                () if people is None else np.shape(people)[:-2])
     obs = np.zeros((*batch, OBS_DIM), dtype=np.float32)
     inv = 1.0 / max_range
     obs[..., SCAN] = r * inv
@@ -194,4 +283,6 @@ def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
     obs[..., PREF] = pw
     if past_xy is not None:
         obs[..., HISTORY] = history_features(past_xy, x, y, yaw)
+    if people is not None:
+        obs[..., PEOPLE] = people_features(people, people_radius, x, y, yaw, r, max_range)
     return obs

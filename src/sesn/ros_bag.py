@@ -37,7 +37,8 @@ import numpy as np
 from sesn.metrics import STYLE_KEYS, EpisodeMetrics, aggregate
 from sesn.outcome import Outcome
 
-CUSTOM_TYPES = ("sesn_msgs/msg/Preference", "sesn_msgs/msg/EpisodeOutcome")
+CUSTOM_TYPES = ("sesn_msgs/msg/Preference", "sesn_msgs/msg/EpisodeOutcome", "sesn_msgs/msg/Person",
+                "sesn_msgs/msg/People")
 FLUSH_INTERVAL_S = 0.5  # a killed recorder loses at most this much (plus one write)
 FLUSH_CHUNK_BYTES = 256 * 1024
 """A burst writes its chunk out at this size (rosbags' own limit is 1 MiB): the chunk, its copy

@@ -25,16 +25,17 @@ def policy_checkpoint(tmp_dir: Path) -> Path:
     return untrained_checkpoint(tmp_dir / "untrained.pt")
 
 
-def untrained_checkpoint(path: Path) -> Path:
+def untrained_checkpoint(path: Path, **network) -> Path:
+    """An untrained actor in the real format; ``network``: NetworkConfig fields to change."""
     import torch
 
-    from sesn.agents import TD3, TD3Config, save_checkpoint
+    from sesn.agents import TD3, NetworkConfig, TD3Config, save_checkpoint
     from sesn.observation import OBS_DIM
 
     if path.is_file():
         return path
     torch.manual_seed(0)
-    cfg = TD3Config()
+    cfg = TD3Config(network=NetworkConfig(**network))
     agent = TD3(cfg)
     save_checkpoint(path, {
         "method": "sesn", "obs_dim": OBS_DIM, "agent_config": asdict(cfg),

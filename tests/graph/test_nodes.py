@@ -13,7 +13,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import LaserScan
 
-from sesn_msgs.msg import EpisodeOutcome, Preference
+from sesn_msgs.msg import EpisodeOutcome, People, Person, Preference
 from sesn_msgs.srv import ResetEpisode, SetGoal
 
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
@@ -231,6 +231,62 @@ def test_policy_rejects_bad_messages_and_keeps_its_state(ros_graph, checkpoint, 
     scan_pub.publish(scan(np.full(180, 2.0), 20))
     odom_pub.publish(odom(2.0, 2.0, 20))
     assert ros_graph.spin_until(lambda: len(probe.cmds) == 2)
+
+
+def people(rows, stamp_sec: int = 1, frame: str = "odom") -> People:
+    msg = People()
+    msg.header.stamp.sec = stamp_sec
+    msg.header.frame_id = frame
+    for x, y, vx, vy, radius in rows:
+        p = Person(radius=float(radius))
+        p.position.x, p.position.y, p.velocity.x, p.velocity.y = x, y, vx, vy
+        msg.people.append(p)
+    return msg
+
+
+def test_policy_drives_on_the_people_it_is_given_and_rejects_bad_ones(ros_graph, tmp_path,
+                                                                      capfd):
+    """A policy that reads PEOPLE gets /people of the scan's stamp; the same scan and pose
+    without fresh people give another command; bad /people are logged and dropped."""
+    ckpt = untrained_checkpoint(tmp_path / "people.pt", use_people=True)
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=ckpt, scenario="empty",
+                                       use_sim_time=False, stale_timeout=0.0))
+    probe = Probe(ros_graph)
+    scan_pub = probe.node.create_publisher(LaserScan, "/scan", 10)
+    odom_pub = probe.node.create_publisher(Odometry, "/odom", 10)
+    people_pub = probe.node.create_publisher(People, "/people", 10)
+    assert ros_graph.spin_until(lambda: people_pub.get_subscription_count() == 1
+                                and scan_pub.get_subscription_count() == 1)
+    probe.send_goal(5.0, 5.0)
+    ctrl = policy.controller
+    assert ctrl.uses_people
+    ahead = [[3.0, 2.0, -0.5, 0.0, 0.3]]  # 1 m ahead of the robot at (2, 2), walking at it
+
+    def step(stamp: int, rows=None) -> None:
+        if rows is not None:
+            people_pub.publish(people(rows, stamp))
+            assert ros_graph.spin_until(lambda: policy.people_stamp == stamp * 10**9)
+        n = len(probe.cmds)
+        scan_pub.publish(scan(np.full(180, 4.0), stamp))
+        odom_pub.publish(odom(2.0, 2.0, stamp))
+        assert ros_graph.spin_until(lambda: len(probe.cmds) == n + 1)
+
+    step(1, ahead)
+    np.testing.assert_array_equal(ctrl.people, ahead)
+    for bad in (people([[math.nan, 2.0, 0.0, 0.0, 0.3]], 2),
+                people([[3.0, 2.0, 0.0, 0.0, -1.0]], 2), people(ahead, 2, frame="base_link")):
+        people_pub.publish(bad)
+        ros_graph.spin_until(lambda: False, timeout=0.3)
+    np.testing.assert_array_equal(ctrl.people, ahead)  # kept
+    step(5)  # the people of stamp 1 are 4 s older than this scan: nobody tracked
+    assert ctrl.people is None
+    step(6, ahead)
+    first, stale, fresh = ((c.linear.x, c.angular.z) for c in probe.cmds)
+    assert fresh == first and stale != first  # the command follows PEOPLE alone
+    err = capfd.readouterr().err
+    assert err.count("rejected /people") == 3
+    assert "non-finite" in err and "negative radius" in err and "frame 'base_link'" in err
+    assert "no /people within people_max_age" in err
 
 
 def test_policy_rejects_missing_or_corrupt_checkpoint_and_bad_parameters(

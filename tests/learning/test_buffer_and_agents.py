@@ -21,8 +21,8 @@ def _fill(buf: ReplayBuffer, n: int, rng: np.random.Generator) -> None:
 
 
 def test_bytes_per_transition_and_table1_total():
-    assert bytes_per_transition() == 3013
-    assert 1_500_000 * bytes_per_transition() / 1e9 == pytest.approx(4.5195, abs=1e-3)
+    assert bytes_per_transition() == 3133
+    assert 1_500_000 * bytes_per_transition() / 1e9 == pytest.approx(4.6995, abs=1e-3)
 
 
 def test_ring_buffer_wraps_and_scalarises_with_stored_w():
@@ -66,6 +66,30 @@ def test_buffer_file_round_trip_and_bad_file(tmp_path):
     (tmp_path / "bad.npz").write_bytes(b"not a zip")
     with pytest.raises(ValueError, match="bad.npz"):
         ReplayBuffer.load(tmp_path / "bad.npz")
+
+
+def test_a_buffer_file_from_before_people_resumes_with_people_zero(tmp_path):
+    """Runs started before PEOPLE existed stored 373-wide observations; they resume (their
+    networks never read PEOPLE), other widths are refused naming the file."""
+    from sesn.observation import PRE_PEOPLE_OBS_DIM
+
+    rng = np.random.default_rng(3)
+    buf = ReplayBuffer(20)
+    _fill(buf, 12, rng)
+    old = ReplayBuffer(20, PRE_PEOPLE_OBS_DIM)
+    old.add(buf.obs[:12, :PRE_PEOPLE_OBS_DIM], buf.action[:12], buf.reward[:12],
+            buf.next_obs[:12, :PRE_PEOPLE_OBS_DIM], buf.terminated[:12])
+    old.save(tmp_path / "old.npz")
+    back = ReplayBuffer.load(tmp_path / "old.npz")
+    assert back.obs.shape == (20, OBS_DIM) and len(back) == 12
+    np.testing.assert_array_equal(back.obs[:12, :PRE_PEOPLE_OBS_DIM],
+                                  buf.obs[:12, :PRE_PEOPLE_OBS_DIM])
+    np.testing.assert_array_equal(back.next_obs[:12, PRE_PEOPLE_OBS_DIM:], 0.0)
+    _fill(back, 3, rng)  # and it takes today's observations
+    assert len(back) == 15
+    ReplayBuffer(20, 100).save(tmp_path / "odd.npz")
+    with pytest.raises(ValueError, match="odd.npz.*100 entries"):
+        ReplayBuffer.load(tmp_path / "odd.npz")
 
 
 def test_networks_shapes_and_preference_input():

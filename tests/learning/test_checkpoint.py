@@ -216,3 +216,27 @@ def test_open_sectors_show_an_opening_that_min_pooling_hides():
         with torch.no_grad():
             a, b = actor(torch.from_numpy(obs)), actor(torch.from_numpy(door))
         assert torch.equal(a, b) != scan_open
+
+
+def test_policies_from_before_people_keep_loading_and_a_people_network_needs_them(tmp_path):
+    """Files of obs_dim 373 (before PEOPLE) load for networks without use_people; a network
+    that reads PEOPLE refuses a file that says it was trained without it."""
+    from sesn.observation import PEOPLE, PRE_PEOPLE_OBS_DIM
+
+    torch.manual_seed(2)
+    mem = TD3(TD3Config(network=NetworkConfig(hidden=(32, 32), scan_features=8, scan_pool=4,
+                                              use_history=True)))
+    _save(tmp_path / "before.pt", mem, obs_dim=PRE_PEOPLE_OBS_DIM)
+    before = load_policy(tmp_path / "before.pt")
+    obs = np.random.default_rng(1).random((4, OBS_DIM), dtype=np.float32)
+    moved = obs.copy()
+    moved[:, PEOPLE] = -obs[:, PEOPLE]
+    np.testing.assert_array_equal(before.act(obs), before.act(moved))
+    people = TD3(TD3Config(network=NetworkConfig(hidden=(32, 32), scan_features=8, scan_pool=4,
+                                                 use_history=True, use_people=True)))
+    _save(tmp_path / "people.pt", people)
+    assert not np.array_equal(load_policy(tmp_path / "people.pt").act(obs),
+                              load_policy(tmp_path / "people.pt").act(moved))
+    _save(tmp_path / "people_old.pt", people, obs_dim=PRE_PEOPLE_OBS_DIM)
+    with pytest.raises(CheckpointError, match="people_old.pt.*length 373"):
+        load_policy(tmp_path / "people_old.pt")

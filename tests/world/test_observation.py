@@ -6,7 +6,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
-from sesn_policy.controller import Controller, Pose2D, build_observation, check_ranges
+from sesn_policy.controller import (
+    Controller,
+    Pose2D,
+    build_observation,
+    check_people,
+    check_ranges,
+)
 
 from sesn import env as sesn_env
 from sesn import observation as ob
@@ -26,8 +32,10 @@ def _node_observation(env: FactoryNavEnv, prev_ranges: np.ndarray | None,
     x, y, yaw = (float(c) for c in world.pose[0])
     v, phi = (float(c) for c in world.cmd[0])
     positions.append((x, y))
+    people = np.column_stack([world.people_pos[0], world.people_vel[0], world.crowd.radius])
     obs = build_observation(ranges, prev_ranges, Pose2D(x=x, y=y, yaw=yaw, v=v, phi=phi),
-                            (float(goal[0]), float(goal[1])), w, positions)
+                            (float(goal[0]), float(goal[1])), w, positions,
+                            people=check_people(people))
     return obs, ranges
 
 
@@ -48,6 +56,7 @@ def test_policy_node_observation_equals_the_env_observation() -> None:
         positions: list[tuple[float, float]] = []
         node, prev = _node_observation(env, None, goal, w, positions)
         np.testing.assert_allclose(node, obs, rtol=0, atol=1e-6)
+        seen = 0
         assert space.contains(obs) and space.contains(node)
         for _ in range(200):  # past the longest HISTORY lag (180 steps)
             obs, _, term, trunc, _ = env.step(env.action_space.sample())
@@ -57,9 +66,11 @@ def test_policy_node_observation_equals_the_env_observation() -> None:
             assert space.contains(obs), "an env observation is outside observation_space()"
             steps += 1
             moved = np.abs(obs[ob.HISTORY]).max() > 0.0
+            seen += int(obs[ob.PEOPLE_START] > 0.0)
             if term or trunc:
                 break
     assert steps >= 200 and moved
+    assert seen > 0, "nobody was ever seen: PEOPLE was not compared"
 
 
 def test_make_observation_batches_like_rows_and_validates_shapes() -> None:
@@ -116,12 +127,14 @@ def test_vector_env_rows_and_another_lidar_range_follow_the_contract() -> None:
 
 def test_env_and_networks_take_the_layout_from_the_contract() -> None:
     for name in ("OBS_DIM", "SCAN", "SCAN_DIFF", "GOAL", "VEL", "GOAL_VEL", "PREF", "HISTORY",
-                 "GOAL_DIST_SCALE", "observation_space"):
+                 "PEOPLE", "GOAL_DIST_SCALE", "observation_space"):
         assert getattr(sesn_env, name) is getattr(ob, name), name
-    for name in ("OBS_DIM", "N_BEAMS", "SCAN", "SCAN_DIFF", "GOAL_VEL", "PREF", "HISTORY"):
+    for name in ("OBS_DIM", "N_BEAMS", "SCAN", "SCAN_DIFF", "GOAL_VEL", "PREF", "HISTORY",
+                 "PEOPLE"):
         assert getattr(networks, name) is getattr(ob, name), name
-    assert ob.OBS_DIM == 373 and ob.LEGACY_OBS_DIM == 367 and ob.N_BEAMS == 180
-    parts = [ob.SCAN, ob.SCAN_DIFF, ob.GOAL, ob.VEL, ob.PREF, ob.HISTORY]  # contiguous, in order
+    assert (ob.OBS_DIM, ob.PRE_PEOPLE_OBS_DIM, ob.LEGACY_OBS_DIM, ob.N_BEAMS) == (388, 373, 367,
+                                                                                 180)
+    parts = [ob.SCAN, ob.SCAN_DIFF, ob.GOAL, ob.VEL, ob.PREF, ob.HISTORY, ob.PEOPLE]  # in order
     assert parts[0].start == 0 and parts[-1].stop == ob.OBS_DIM
     assert all(a.stop == b.start for a, b in zip(parts, parts[1:], strict=False))
     assert slice(ob.GOAL.start, ob.VEL.stop) == ob.GOAL_VEL
@@ -204,8 +217,8 @@ def test_a_longer_lidar_policy_sees_through_the_node_what_the_env_gives_it() -> 
     for a 10 m policy, is the env's observation; beams without a return (published at
     range_max) read as the policy's range."""
     from builtin_interfaces.msg import Time
-    from sesn_policy.conversions import scan_ranges
-    from sesn_sim.conversions import scan_msg
+    from sesn_policy.conversions import people_rows, scan_ranges
+    from sesn_sim.conversions import people_msg, scan_msg
 
     opts = WorldOptions(lidar_range=10.0)
     env = FactoryNavEnv("difficult", world_options=opts)
@@ -222,6 +235,8 @@ def test_a_longer_lidar_policy_sees_through_the_node_what_the_env_gives_it() -> 
         assert msg.range_max == 10.0
         x, y, yaw = (float(c) for c in world.pose[0])
         v, phi = (float(c) for c in world.cmd[0])
+        state = np.column_stack([world.people_pos[0], world.people_vel[0], world.crowd.radius])
+        ctl.set_people(people_rows(people_msg(state, Time())))
         ctl.command(scan_ranges(msg), Pose2D(x=x, y=y, yaw=yaw, v=v, phi=phi))
         np.testing.assert_allclose(rec.seen[-1], obs, rtol=0, atol=1e-6)
         far += int((world.scans[0] > ob.LIDAR_RANGE).sum())
@@ -243,3 +258,49 @@ def test_readings_at_or_beyond_range_max_are_no_return() -> None:
     np.testing.assert_array_equal(check_ranges(r)[:4], [1.0, 3.5, 3.5, 3.5])
     msg.range_max = 0.0  # a sensor that does not say: the readings as they are
     assert scan_ranges(msg)[2] == 7.0
+
+
+def test_people_features_see_the_nearest_unhidden_people_in_the_robot_frame() -> None:
+    open_scan = np.full(ob.N_BEAMS, 10.0)
+    # robot at the origin heading +y; people ahead (2 m), right (3 m, walking -x), behind-left
+    people = np.array([[3.0, 0.0, -1.0, 0.0], [0.0, 2.0, 0.0, 0.0], [20.0, 0.0, 0.0, 0.0],
+                       [-1.0, -1.0, 0.5, 0.5]])
+    f = ob.people_features(people, 0.3, 0.0, 0.0, np.pi / 2, open_scan, 10.0).reshape(3, 5)
+    # nearest first: behind-left (1.41 m), ahead, right; the one 20 m away is out of range
+    np.testing.assert_allclose(f[0], [1.0, -0.1, 0.1, 0.25, -0.25], atol=1e-12)
+    np.testing.assert_allclose(f[1], [1.0, 0.2, 0.0, 0.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(f[2], [1.0, 0.0, -0.3, 0.0, 0.5], atol=1e-12)
+    # heading +x, the beam towards (3, 0) (beam 90, straight ahead) stops at 1 m: hidden
+    hidden = open_scan.copy()
+    hidden[90] = 1.0
+    f = ob.people_features(people, 0.3, 0.0, 0.0, 0.0, hidden, 10.0).reshape(3, 5)
+    assert f[:, 0].tolist() == [1.0, 1.0, 0.0] and not f[2].any()
+    np.testing.assert_allclose(f[1], [1.0, 0.0, 0.2, 0.0, 0.0], atol=1e-12)
+    # the scan's return on the person itself (its near side) still counts as seen
+    hidden[90] = 3.0 - 0.3
+    assert ob.people_features(people, 0.3, 0.0, 0.0, 0.0, hidden, 10.0)[10] == 1.0
+    # nobody, a batch, and the bad shapes
+    assert not ob.people_features(np.zeros((0, 4)), 0.3, 0.0, 0.0, 0.0, open_scan).any()
+    batch = ob.people_features(np.stack([people, people]), 0.3, np.zeros(2), np.zeros(2),
+                               np.array([np.pi / 2, 0.0]), np.stack([open_scan, hidden]), 10.0)
+    assert batch.shape == (2, ob.PEOPLE_SLOTS * ob.PEOPLE_FEATURES)
+    np.testing.assert_array_equal(
+        batch[0], ob.people_features(people, 0.3, 0.0, 0.0, np.pi / 2, open_scan, 10.0))
+    with pytest.raises(ValueError, match="people"):
+        ob.people_features(np.zeros((2, 3)), 0.3, 0.0, 0.0, 0.0, open_scan)
+    row = ob.make_observation(open_scan, None, 0.0, 0.0, np.pi / 2, 0.0, 0.0, (5.0, 5.0),
+                              np.array([0.5, 0.4, 0.1]), 10.0, people=people,
+                              people_radius=0.3)
+    assert ob.observation_space().contains(row) and row[ob.PEOPLE_START] == 1.0
+
+
+def test_only_networks_built_with_people_read_the_people() -> None:
+    torch.manual_seed(0)
+    obs = torch.zeros(2, ob.OBS_DIM)
+    other = obs.clone()
+    other[:, ob.PEOPLE] = torch.linspace(-1.0, 1.0, ob.PEOPLE.stop - ob.PEOPLE.start)
+    with torch.no_grad():
+        plain = networks.Actor(networks.NetworkConfig())
+        assert torch.equal(plain(obs), plain(other))
+        reading = networks.Actor(networks.NetworkConfig(use_people=True))
+        assert not torch.equal(reading(obs), reading(other))

@@ -6,7 +6,8 @@ A checkpoint is a ``torch.save`` of a dict of tensors and plain values, read bac
     format          "sesn-checkpoint"          format_version   FORMAT_VERSION
     sesn_version    package version            git_commit       commit of the code, or ""
     method          sesn | sesn-no-acl | td3 | ddpg
-    obs_dim         observation length the networks read (373; 367 before HISTORY)
+    obs_dim         observation length the networks read (388; 373 before PEOPLE, 367
+                    before HISTORY)
     agent_config    the TD3Config / DDPGConfig as a dict (network sizes included)
     normalisation   {"diff_scale": z_t scale, "reward_scale": reward multiplier,
                      "lidar_range": the scans' range in metres (absent: 3.5)}

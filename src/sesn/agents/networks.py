@@ -1,16 +1,18 @@
 """Actor and critic networks for SESN and the baselines.
 
-Both read the flat observation of ``sesn.env`` (OBS_DIM = 373, layout, slices and bounds in
+Both read the flat observation of ``sesn.env`` (OBS_DIM = 388, layout, slices and bounds in
 ``sesn.observation``):
 
     scan o_t (180) --min-pool [and max-pool]--> static branch (Linear + ReLU) --+
     scan diff z_t (180) -------> dynamic branch (Linear + ReLU) --+--> MLP --> head
-    goal (2), velocity (2), [preference w (3)], [history (6)], [action (2), critic only] --+
+    goal (2), velocity (2), [preference w (3)], [history (6)], [people (15)],
+    [action (2), critic only] --------------------------------------------------------+
 
 The dynamic branch sees the difference of the *pooled* scans, min_pool(o_t) - min_pool(o_{t-1}),
 so pooling keeps z_t's meaning. Networks built with ``use_preference=False`` (the DDPG and TD3
 baselines) drop w from their input; without ``use_history`` (the paper's networks and every
-policy trained before HISTORY existed) they ignore the pose history. Every layer is an
+policy trained before HISTORY existed) they ignore the pose history, and without
+``use_people`` the tracked people (PEOPLE). Every layer is an
 ``EnsembleLinear`` so the twin critics run as one batched matrix product; the actor is an
 ensemble of one.
 """
@@ -29,6 +31,7 @@ from sesn.observation import (  # noqa: F401  (OBS_DIM: re-exported for the agen
     HISTORY,
     N_BEAMS,
     OBS_DIM,
+    PEOPLE,
     PREF,
     SCAN,
     SCAN_DIFF,
@@ -58,6 +61,9 @@ class NetworkConfig:
     use_history: bool = False
     """Feed HISTORY (where the robot was 2, 6 and 18 s ago) to the networks (not in the
     paper: a memory for dead ends and loops)."""
+    use_people: bool = False
+    """Feed PEOPLE (the nearest people a tracker sees, /people on the graph) to the networks
+    (not in the paper: the scan alone does not tell a person from a shelf)."""
 
 
 class EnsembleLinear(nn.Module):
@@ -87,7 +93,8 @@ class Trunk(nn.Module):
         self.static = EnsembleLinear(n, beams * (2 if cfg.scan_open else 1), cfg.scan_features)
         self.dynamic = EnsembleLinear(n, beams, cfg.scan_features)
         width = (2 * cfg.scan_features + 4 + (3 if cfg.use_preference else 0)
-                 + (HISTORY.stop - HISTORY.start if cfg.use_history else 0) + extra_inputs)
+                 + (HISTORY.stop - HISTORY.start if cfg.use_history else 0)
+                 + (PEOPLE.stop - PEOPLE.start if cfg.use_people else 0) + extra_inputs)
         layers = []
         for h in cfg.hidden:
             layers.append(EnsembleLinear(n, width, h))
@@ -118,6 +125,8 @@ class Trunk(nn.Module):
             parts.append(obs[:, PREF])
         if self.cfg.use_history:
             parts.append(obs[:, HISTORY])
+        if self.cfg.use_people:
+            parts.append(obs[:, PEOPLE])
         if extra is not None:
             parts.append(extra)
         flat = torch.cat(parts, dim=1).expand(n, -1, -1)

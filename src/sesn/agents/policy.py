@@ -2,7 +2,7 @@
 
     >>> from sesn.agents import DEFAULT_WEIGHTS, load_policy
     >>> policy = load_policy(DEFAULT_WEIGHTS)
-    >>> action = policy.act(obs)          # obs (373,) or (N, 373) float -> (2,) or (N, 2)
+    >>> action = policy.act(obs)          # obs (388,) or (N, 388) float -> (2,) or (N, 2)
 
 The action is in [-1, 1]^2; ``sesn.env.action_to_command`` maps it to (v, phi). ``act`` is
 deterministic (no exploration noise). Networks that were trained without w (the baselines)
@@ -25,7 +25,7 @@ from sesn.agents.checkpoint import (
     load_module_state,
 )
 from sesn.agents.networks import Actor, NetworkConfig
-from sesn.observation import LEGACY_OBS_DIM, LIDAR_RANGE, OBS_DIM
+from sesn.observation import LEGACY_OBS_DIM, LIDAR_RANGE, OBS_DIM, PRE_PEOPLE_OBS_DIM
 from sesn.training.dataclass_io import ConfigError, from_dict
 
 
@@ -73,9 +73,7 @@ def load_policy(path: str | Path, expect_method: str | None = None) -> Policy:
     path = Path(path)
     data = load_checkpoint(path)
     cfg = network_config_from(path, data)
-    # files written before HISTORY existed read the first LEGACY_OBS_DIM entries only
-    readable = (OBS_DIM,) if cfg.use_history else (OBS_DIM, LEGACY_OBS_DIM)
-    if int(data["obs_dim"]) not in readable:
+    if int(data["obs_dim"]) not in readable_obs_dims(cfg):
         raise CheckpointError(
             f"{path}: networks read observations of length {data['obs_dim']}, expected {OBS_DIM}"
         )
@@ -85,6 +83,18 @@ def load_policy(path: str | Path, expect_method: str | None = None) -> Policy:
     load_module_state(path, actor, actor_state(path, data), "actor weights")
     meta = {k: data.get(k) for k in ("sesn_version", "git_commit", "method", "trainer_summary")}
     return Policy(actor, str(data["method"]), meta, lidar_range_from(path, data))
+
+
+def readable_obs_dims(cfg: NetworkConfig) -> tuple[int, ...]:
+    """The observation lengths a file's ``obs_dim`` may give for networks of ``cfg``: the
+    blocks appended later (HISTORY, PEOPLE) are read only by networks built to use them, so
+    files written before each existed hold networks that read a prefix of today's
+    observation."""
+    if cfg.use_people:
+        return (OBS_DIM,)
+    if cfg.use_history:
+        return (OBS_DIM, PRE_PEOPLE_OBS_DIM)
+    return (OBS_DIM, PRE_PEOPLE_OBS_DIM, LEGACY_OBS_DIM)
 
 
 def actor_state(path: Path, data: dict[str, Any]) -> dict[str, Any]:

@@ -8,8 +8,8 @@ fresh draw w' and scalarises with w' instead. This is sound because the world's 
 vector reward do not depend on w. SESN's fast config uses it (see docs/learning.md); paper.yaml
 sets relabel_fraction 0, i.e. no relabelling.
 
-Memory: float32 s and s' (2 x 373 x 4 B), action and the teacher's action (2 x 2 x 4 B), vector
-reward (3 x 4 B) and a bool flag (1 B): 3013 bytes per transition, 4.52 GB (4.21 GiB) for Table
+Memory: float32 s and s' (2 x 388 x 4 B), action and the teacher's action (2 x 2 x 4 B), vector
+reward (3 x 4 B) and a bool flag (1 B): 3133 bytes per transition, 4.70 GB (4.38 GiB) for Table
 1's 1.5M transitions.
 numpy allocates lazily, so an unfilled buffer costs only what it holds.
 """
@@ -26,7 +26,7 @@ import torch
 
 from sesn.agents.networks import ACTION_DIM
 from sesn.atomic import atomic_write
-from sesn.observation import OBS_DIM, PREF
+from sesn.observation import OBS_DIM, PRE_PEOPLE_OBS_DIM, PREF
 
 PreferenceSampler = Callable[[np.random.Generator, int], np.ndarray]
 """(rng, n) -> (n, 3) preferences."""
@@ -180,8 +180,15 @@ class ReplayBuffer:
         n = len(arrays["obs"])
         if arrays["obs"].ndim != 2 or n > cap:
             raise ValueError(f"{path}: replay buffer arrays have shape {arrays['obs'].shape}")
-        buf = cls(cap, arrays["obs"].shape[1])
-        for name in ("obs", "next_obs", "action", "reward", "terminated", "teacher"):
+        width = arrays["obs"].shape[1]
+        if width not in (OBS_DIM, PRE_PEOPLE_OBS_DIM):
+            raise ValueError(f"{path}: replay buffer observations have {width} entries, "
+                             f"expected {OBS_DIM} (or {PRE_PEOPLE_OBS_DIM}, before PEOPLE)")
+        # files from before PEOPLE existed: their networks never read it, zeros fill it
+        buf = cls(cap)
+        buf.obs[:n, :width] = arrays["obs"]
+        buf.next_obs[:n, :width] = arrays["next_obs"]
+        for name in ("action", "reward", "terminated", "teacher"):
             if name in arrays:
                 getattr(buf, name)[:n] = arrays[name]
         buf.size = n

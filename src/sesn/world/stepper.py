@@ -68,7 +68,7 @@ def observe_row(out: np.ndarray, w: int, obs_scan: np.ndarray, prev_scan: np.nda
     out[w, PHI_INDEX] = cmd[w, 1] / phi_max
     for k in range(HISTORY_START - PREF_START):
         out[w, PREF_START + k] = pref[w, k]
-    for k in range(HISTORY_START, OBS_DIM):  # HISTORY: written by the env (zero at a reset)
+    for k in range(HISTORY_START, OBS_DIM):  # HISTORY and PEOPLE: written by the env
         out[w, k] = 0.0
 
 
