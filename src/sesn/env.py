@@ -34,7 +34,6 @@ from sesn.observation import (  # noqa: F401  (the layout is re-exported from se
     VEL,
     history_features,
     observation_space,
-    people_features,
 )
 from sesn.preferences import sample_paper_preference, validate_preference
 from sesn.reward import RewardParams, params_array, scalarise
@@ -49,6 +48,7 @@ from sesn.world.stepper import (
     SUCCESS,
     TIMEOUT,
     observe_row,
+    people_rows,
     post_step,
 )
 from sesn.world.style import footprint_gaps
@@ -236,12 +236,13 @@ class _NavBatch:
         return self._obs_buf[idx].copy()
 
     def people_block(self, idx: np.ndarray) -> np.ndarray:
-        """PEOPLE of worlds ``idx`` (``people_features`` on the observed scans)."""
+        """PEOPLE of worlds ``idx`` (``people_features``' rules, compiled, on the observed
+        scans)."""
         w = self.world
-        pose = w.pose[idx]
-        people = np.concatenate([w.people_pos[idx], w.people_vel[idx]], axis=-1)
-        return people_features(people, w.crowd.radius, pose[:, 0], pose[:, 1], pose[:, 2],
-                               self.obs_scan[idx], self.max_range)
+        out = np.empty((len(idx), PEOPLE.stop - PEOPLE.start))
+        people_rows(out, np.asarray(idx, dtype=np.int64), w.pose, w.people_pos, w.people_vel,
+                    np.asarray(w.crowd.radius, dtype=np.float64), self.obs_scan, self.max_range)
+        return out
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
                                                  np.ndarray, list[str]]:

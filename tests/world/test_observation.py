@@ -100,7 +100,8 @@ def test_make_observation_batches_like_rows_and_validates_shapes() -> None:
 
 
 def test_vector_env_rows_and_another_lidar_range_follow_the_contract() -> None:
-    """The batched compiled writer, with scans normalised by a non-default range."""
+    """The batched compiled writers (observe_row, people_rows), with scans normalised by a
+    non-default range."""
     opts = WorldOptions(lidar_range=5.0)
     venv = VectorFactoryNav(3, "difficult", seed=1, world_options=opts)
     goals = np.array([[5.0, 30.0], [20.0, 5.0], [12.0, 20.0]])
@@ -114,15 +115,37 @@ def test_vector_env_rows_and_another_lidar_range_follow_the_contract() -> None:
         world = venv.world
         track.append(world.pose[:, :2].copy())
         past = np.stack([track[max(len(track) - 1 - lag, 0)] for lag in ob.HISTORY_LAGS], 1)
+        people = np.concatenate([world.people_pos, world.people_vel], axis=-1)
         expect = ob.make_observation(world.scans, prev, world.pose[:, 0], world.pose[:, 1],
                                      world.pose[:, 2], world.cmd[:, 0], world.cmd[:, 1],
                                      goals, venv.preferences, max_range=opts.lidar_range,
-                                     past_xy=past)
+                                     past_xy=past, people=people,
+                                     people_radius=world.crowd.radius)
         np.testing.assert_allclose(obs, expect, rtol=0, atol=1e-6)
         assert all(ob.observation_space().contains(o) for o in obs)
         prev = world.scans.copy()
         obs, _, term, trunc, _ = venv.step(rng.uniform(-1, 1, (3, 2)))
         assert not (term.any() or trunc.any())
+
+
+def test_the_env_sees_the_people_of_a_crowd_as_people_features_does() -> None:
+    """The compiled PEOPLE writer against the numpy rules, among 22 walking people."""
+    from sesn.world.suites import load_suite
+
+    crowd = next(m.scenario for m in load_suite("validation") if m.group == "crowd")
+    venv = VectorFactoryNav(3, crowd, seed=2, world_options=WorldOptions(lidar_range=10.0))
+    obs, _ = venv.reset(seed=2)
+    seen = np.zeros(ob.PEOPLE_SLOTS, dtype=int)
+    for _ in range(60):  # turning on the spot: the people walk past, nobody is hit
+        world = venv.world
+        people = np.concatenate([world.people_pos, world.people_vel], axis=-1)
+        expect = ob.people_features(people, world.crowd.radius, world.pose[:, 0],
+                                    world.pose[:, 1], world.pose[:, 2], world.scans, 10.0)
+        np.testing.assert_allclose(obs[:, ob.PEOPLE], expect, rtol=0, atol=1e-6)
+        seen += (obs[:, ob.PEOPLE_START::ob.PEOPLE_FEATURES] > 0).sum(axis=0)
+        obs, _, term, trunc, _ = venv.step(np.tile([-1.0, 0.5], (3, 1)))
+        assert not (term.any() or trunc.any())
+    assert (seen > 0).all(), f"slots never filled: {seen}"
 
 
 def test_env_and_networks_take_the_layout_from_the_contract() -> None:

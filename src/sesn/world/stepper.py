@@ -21,6 +21,10 @@ from sesn.observation import (
     HISTORY_START,
     N_BEAMS,
     OBS_DIM,
+    PEOPLE_FEATURES,
+    PEOPLE_OCCLUSION_TOLERANCE,
+    PEOPLE_SLOTS,
+    PEOPLE_SPEED_SCALE,
     PHI_INDEX,
     PREF_START,
     SCAN_DIFF_START,
@@ -70,6 +74,55 @@ def observe_row(out: np.ndarray, w: int, obs_scan: np.ndarray, prev_scan: np.nda
         out[w, PREF_START + k] = pref[w, k]
     for k in range(HISTORY_START, OBS_DIM):  # HISTORY and PEOPLE: written by the env
         out[w, k] = 0.0
+
+
+@njit(cache=True, fastmath=False)
+def people_rows(out: np.ndarray, idx: np.ndarray, pose: np.ndarray, people_pos: np.ndarray,
+                people_vel: np.ndarray, radius: np.ndarray, scans: np.ndarray,
+                max_range: float) -> None:
+    """PEOPLE of worlds ``idx`` into out[k] (len(idx), PEOPLE_SLOTS PEOPLE_FEATURES): the
+    compiled twin of ``sesn.observation.people_features`` (same rules, same arithmetic, ties
+    to the lower index as its stable sort), which as numpy costs more than the world step."""
+    n_people = people_pos.shape[1]
+    width = PEOPLE_SLOTS * PEOPLE_FEATURES
+    if out.shape[1] != width or scans.shape[1] != N_BEAMS:
+        raise ValueError("people_rows: array sizes differ from the sesn.observation layout it "
+                         "was compiled with (a stale numba cache? delete src/**/*.nbi)")
+    dist = np.empty(n_people)
+    fwd = np.empty(n_people)
+    left = np.empty(n_people)
+    for k in range(len(idx)):
+        w = idx[k]
+        for j in range(width):
+            out[k, j] = 0.0
+        c, s = math.cos(pose[w, 2]), math.sin(pose[w, 2])
+        for i in range(n_people):
+            dx = people_pos[w, i, 0] - pose[w, 0]
+            dy = people_pos[w, i, 1] - pose[w, 1]
+            fwd[i] = c * dx + s * dy
+            left[i] = c * dy - s * dx
+            d = math.hypot(fwd[i], left[i])
+            dist[i] = math.inf
+            if d <= max_range:
+                beam = int(np.rint((math.atan2(left[i], fwd[i]) + math.pi) * N_BEAMS
+                                   / (2 * math.pi))) % N_BEAMS
+                if scans[w, beam] >= d - radius[i] - PEOPLE_OCCLUSION_TOLERANCE:
+                    dist[i] = d
+        for slot in range(PEOPLE_SLOTS):
+            best, nearest = -1, math.inf
+            for i in range(n_people):
+                if dist[i] < nearest:
+                    best, nearest = i, dist[i]
+            if best < 0:
+                break
+            dist[best] = math.inf
+            vx, vy = people_vel[w, best, 0], people_vel[w, best, 1]
+            o = slot * PEOPLE_FEATURES
+            out[k, o] = 1.0
+            out[k, o + 1] = fwd[best] / max_range
+            out[k, o + 2] = left[best] / max_range
+            out[k, o + 3] = min(max((c * vx + s * vy) / PEOPLE_SPEED_SCALE, -1.0), 1.0)
+            out[k, o + 4] = min(max((c * vy - s * vx) / PEOPLE_SPEED_SCALE, -1.0), 1.0)
 
 
 @njit(cache=True, fastmath=False)
