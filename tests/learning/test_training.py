@@ -362,9 +362,9 @@ def test_shipped_configs_load():
     assert strong.run.teacher_style and strong.run.teacher_floor == 0.4
     assert strong.run.teacher_steps == 600_000
     assert strong.env == teacher.env and strong.td3 == teacher.td3
-    people = load_config("factory-teacher-people")  # and the networks read PEOPLE
-    assert people.td3.network.use_people and not strong.td3.network.use_people
-    assert people.run == strong.run and people.env == strong.env
+    people = load_config("factory-teacher-people")  # item 22's config, networks read PEOPLE
+    assert people.td3.network.use_people and not style.td3.network.use_people
+    assert people.run == style.run and people.env == style.env
 
 
 @pytest.mark.parametrize("value", [-1.0, 0.0, float("nan"), float("inf"), "10"])
