@@ -129,9 +129,7 @@ class Controller:
     @property
     def uses_people(self) -> bool:
         """Whether the policy's networks read PEOPLE (False without a policy)."""
-        actor = getattr(self.policy, "actor", None)
-        return bool(getattr(getattr(getattr(actor, "trunk", None), "cfg", None), "use_people",
-                            False))
+        return bool(getattr(self.policy, "uses_people", False))
 
     def set_people(self, people: Sequence[Sequence[float]] | np.ndarray | None) -> None:
         """Validate and set the tracked people (None: forget them, PEOPLE zero)."""

@@ -184,19 +184,6 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
     return data
 
 
-def check_compatible(path: Path, data: dict[str, Any], obs_dim: int, method: str | None) -> None:
-    """Raise CheckpointError if the checkpoint's observation size or method differ."""
-    if int(data["obs_dim"]) != obs_dim:
-        raise CheckpointError(
-            f"{path}: networks read observations of length {data['obs_dim']}, "
-            f"this environment produces {obs_dim}"
-        )
-    if method is not None and data["method"] != method:
-        raise CheckpointError(
-            f"{path}: checkpoint was trained with method '{data['method']}', not '{method}'"
-        )
-
-
 def load_module_state(path: Path, module: torch.nn.Module, state: Any, what: str) -> None:
     """module.load_state_dict(state) with a CheckpointError naming the file on mismatch."""
     try:

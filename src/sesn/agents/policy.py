@@ -38,6 +38,8 @@ class Policy:
         self.method = method
         self.meta = meta or {}
         self.uses_preference = actor.trunk.cfg.use_preference
+        self.uses_people = actor.trunk.cfg.use_people
+        """Whether the networks read PEOPLE (the tracked people; /people on the graph)."""
         self.lidar_range = float(lidar_range)
         """The LiDAR range the policy was trained with, metres: its scans are normalised by it."""
 
