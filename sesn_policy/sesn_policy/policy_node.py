@@ -33,6 +33,7 @@ from sesn_bringup.node_main import run_node
 from sesn_bringup.qos import LATCHED, STREAM
 from sesn_bringup.throttle import ThrottledLog, rejection_cause
 
+from sesn.goals import MAP_FRAMES
 from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_preference
 from sesn_msgs.msg import EpisodeOutcome, People, Preference
 from sesn_policy import conversions as conv
@@ -215,7 +216,7 @@ class PolicyNode(Node):
             self._reject("/goal_pose", str(exc), f"; keeping {self.controller.goal}")
             return
         if changed:
-            given = "" if frame.lstrip("/") in ("map", "odom", "") else \
+            given = "" if frame.lstrip("/") in MAP_FRAMES else \
                 f" (given as {tuple(point)} in {frame})"
             self.get_logger().info(f"goal now {self.controller.goal}{given}")
 
@@ -224,7 +225,7 @@ class PolicyNode(Node):
 
     def _on_people(self, msg: People) -> None:
         frame = msg.header.frame_id.lstrip("/")
-        if frame not in ("odom", "map", ""):
+        if frame not in MAP_FRAMES:
             self._reject("/people", f"frame '{msg.header.frame_id}' is not the odometry's "
                          "(odom; map and '' read as the same)", "; keeping the previous people")
             return

@@ -36,8 +36,9 @@ PEOPLE is what a people tracker gives (the simulator publishes it on /people, fr
 positions): the scan alone does not tell a person from a shelf end, so a policy cannot keep
 the distance from people that its teacher keeps. A person counts as seen when its centre is
 within ``max_range`` and the scan's beam towards it reaches to within
-PEOPLE_OCCLUSION_TOLERANCE of its near side (so one behind a shelf is not seen); the env and
-the policy node both call ``people_features`` on the scan of the observation. Appended after
+PEOPLE_OCCLUSION_TOLERANCE of its near side (so one behind a shelf is not seen). The policy
+node calls ``people_features`` on the scan of the observation; the env writes the same block
+with its compiled twin, ``sesn.world.stepper.people_rows``. Appended after
 HISTORY for the same reason: networks without ``use_people`` read ``PRE_PEOPLE_OBS_DIM`` =
 373 entries (every policy trained before it) and ignore it.
 
