@@ -66,6 +66,9 @@ def wait_for(predicate, timeout: float, what: str) -> None:
         time.sleep(0.2)
 
 
+# four sweeps in a row, each bounded by its own subprocess timeout (300 + 300 + 120 + 120 s):
+# the global 300 s would cut the test short whenever a loaded machine slows the trainers
+@pytest.mark.timeout(900)
 def test_killed_sweep_resumes_a_failed_run_is_kept_apart_and_a_rerun_completes(
         tmp_path, tiny_config):
     out = tmp_path / "sweep"
