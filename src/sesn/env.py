@@ -241,7 +241,7 @@ class _NavBatch:
         w = self.world
         out = np.empty((len(idx), PEOPLE.stop - PEOPLE.start))
         people_rows(out, np.asarray(idx, dtype=np.int64), w.pose, w.people_pos, w.people_vel,
-                    np.asarray(w.crowd.radius, dtype=np.float64), self.obs_scan, self.max_range)
+                    w.crowd.radius, self.obs_scan, self.max_range)
         return out
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
