@@ -9,7 +9,9 @@ goals go through the shared validator ``sesn.goals.check_goal`` (against the ``s
 when one is set) and ``goal_in_map`` (base_link goals placed by the latest odometry). Scan or
 odom that have not arrived for ``stale_timeout`` seconds of the steady clock, whatever
 ``use_sim_time`` says (a dead sim stops /clock too), make it publish zero velocity until they
-return. Logic lives in ``sesn_policy.controller``.
+return. The ``shield`` parameter puts the safety filter (``sesn.agents.shield``) between the
+actor and /cmd_vel: ``auto`` (default) as the policy file was trained, ``on`` or ``off``.
+Logic lives in ``sesn_policy.controller``.
 """
 
 from __future__ import annotations
@@ -43,16 +45,21 @@ from sesn_policy.navigate_server import NavigateServer
 LATENCIES_KEPT = 20_000
 """/scan -> /cmd_vel latencies kept for the summary (the last 20k commands: about 0.7 MiB, so a
 node that runs for days stays flat; a 3.2 MiB buffer of 100k showed as growth in the soak)."""
+SHIELD_VALUES = ("auto", "on", "off")
+"""Values of the ``shield`` parameter (``sesn.agents.shield.SHIELD_CHOICES``)."""
 NO_MAP_WARNING = ("no `scenario` parameter: goals are checked for finiteness only; set "
                   "`scenario` to check them against the map")
 
 
-def load_checkpoint_policy(path: str):
-    """The policy at ``path`` ("" = the shipped default); raises on any problem."""
+def load_checkpoint_policy(path: str, shield: str = "auto"):
+    """The policy at ``path`` ("" = the shipped default) with the safety filter as ``shield``
+    says (auto: as the file was trained; on; off); raises on any problem."""
     from sesn.agents import DEFAULT_WEIGHTS, load_policy
+    from sesn.agents.shield import shield_choice
 
     target = Path(path) if path else DEFAULT_WEIGHTS
-    return load_policy(target), str(target)
+    policy = load_policy(target, shield=shield_choice(shield))
+    return policy, f"{target} (safety filter {'on' if policy.shield else 'off'})"
 
 
 def checkpoint_problem(path: str, exc: Exception) -> str:
@@ -81,8 +88,9 @@ class PolicyNode(Node):
         self.declare_parameter("scenario", "")
         self.declare_parameter("torch_threads", 1)
         self.declare_parameter("people_max_age", 0.5)
+        self.declare_parameter("shield", "auto")
         names = ("checkpoint", "stale_timeout", "watchdog_period", "preference", "scenario",
-                 "torch_threads", "people_max_age")
+                 "torch_threads", "people_max_age", "shield")
         reason = self._check([self.get_parameter(n) for n in names])
         if reason is not None:
             raise ValueError(f"policy_node: bad parameter: {reason}")
@@ -99,7 +107,7 @@ class PolicyNode(Node):
         path = self.get_parameter("checkpoint").value
         policy = None
         try:
-            policy, where = load_checkpoint_policy(path)
+            policy, where = load_checkpoint_policy(path, self.get_parameter("shield").value)
             self.get_logger().info(f"loaded policy {where}")
         except Exception as exc:  # any unreadable checkpoint: keep running, stand still
             self.get_logger().error(f"{checkpoint_problem(path, exc)}; standing still")
@@ -150,6 +158,8 @@ class PolicyNode(Node):
                 return "people_max_age must be >= 0 seconds"
             if p.name == "watchdog_period" and not (p.value > 0.0):
                 return "watchdog_period must be > 0"
+            if p.name == "shield" and p.value not in SHIELD_VALUES:
+                return f"shield must be one of {', '.join(SHIELD_VALUES)}, got {p.value!r}"
             if p.name == "torch_threads" and not (isinstance(p.value, int) and p.value >= 1):
                 return "torch_threads must be an integer >= 1"
             if p.name == "preference":
@@ -162,24 +172,27 @@ class PolicyNode(Node):
     def _on_set_parameters(self, params: list[Parameter]) -> SetParametersResult:
         reason = self._check(params)
         loaded: dict[str, Any] = {}  # everything is loaded before anything changes
+        given = {p.name: p.value for p in params}
         for p in params if reason is None else ():
             try:
-                if p.name == "checkpoint":
-                    loaded["checkpoint"] = load_checkpoint_policy(p.value)
+                if p.name in ("checkpoint", "shield") and "policy" not in loaded:
+                    path = given.get("checkpoint", self.get_parameter("checkpoint").value)
+                    shield = given.get("shield", self.get_parameter("shield").value)
+                    loaded["policy"] = load_checkpoint_policy(path, shield)
                 elif p.name == "scenario":
                     loaded["scenario"] = load_map(p.value)
             except Exception as exc:
-                reason = checkpoint_problem(p.value, exc) if p.name == "checkpoint" else \
-                    f"scenario: {exc}"
+                reason = (checkpoint_problem(path, exc) if p.name in ("checkpoint", "shield")
+                          else f"scenario: {exc}")
                 break
         if reason is not None:
             self._reject("parameters", reason)
             return SetParametersResult(successful=False, reason=reason)
+        if "policy" in loaded:
+            self.controller.policy, where = loaded["policy"]
+            self.get_logger().info(f"loaded policy {where}")
         for p in params:
-            if p.name == "checkpoint":
-                self.controller.policy, where = loaded["checkpoint"]
-                self.get_logger().info(f"loaded policy {where}")
-            elif p.name == "preference":
+            if p.name == "preference":
                 self.controller.set_preference(list(p.value))
                 self.get_logger().info(f"preference now {list(p.value)}")
             elif p.name == "scenario":

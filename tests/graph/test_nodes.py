@@ -301,10 +301,20 @@ def test_policy_rejects_missing_or_corrupt_checkpoint_and_bad_parameters(
         assert policy.controller.policy is actor
     assert policy.get_parameter("checkpoint").value == str(checkpoint)
     for name, value in (("preference", [0.9, 0.9, 0.9]), ("stale_timeout", -1.0),
-                        ("torch_threads", 0)):
+                        ("torch_threads", 0), ("shield", "sometimes")):
         assert not policy.set_parameters([Parameter(name, value=value)])[0].successful
     assert policy.set_parameters([Parameter("preference", value=[0.5, 0.25, 0.25])])[0].successful
     np.testing.assert_allclose(policy.controller.preference, [0.5, 0.25, 0.25])
+
+
+def test_the_shield_parameter_puts_the_safety_filter_in_and_takes_it_out(ros_graph, checkpoint):
+    """The test checkpoint was trained without the filter: on (at start) puts it in, off and
+    auto (as trained) take it out, on puts it back (the same actor weights, reloaded)."""
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint, shield="on"))
+    assert policy.controller.policy.shield is not None
+    for value, on in (("off", False), ("on", True), ("auto", False)):
+        assert policy.set_parameters([Parameter("shield", value=value)])[0].successful
+        assert (policy.controller.policy.shield is not None) == on, value
 
 
 def test_policy_starts_without_a_readable_checkpoint_and_stands_still(ros_graph, tmp_path):

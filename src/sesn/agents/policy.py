@@ -25,6 +25,7 @@ from sesn.agents.checkpoint import (
     load_module_state,
 )
 from sesn.agents.networks import Actor, NetworkConfig
+from sesn.agents.shield import Shield, ShieldConfig
 from sesn.observation import LEGACY_OBS_DIM, LIDAR_RANGE, OBS_DIM, PRE_PEOPLE_OBS_DIM
 from sesn.training.dataclass_io import ConfigError, from_dict
 
@@ -33,7 +34,7 @@ class Policy:
     """A trained actor pi(s, w); see the module docstring."""
 
     def __init__(self, actor: Actor, method: str, meta: dict[str, Any] | None = None,
-                 lidar_range: float = LIDAR_RANGE) -> None:
+                 lidar_range: float = LIDAR_RANGE, shield: ShieldConfig | None = None) -> None:
         self.actor = actor.eval()
         self.method = method
         self.meta = meta or {}
@@ -42,6 +43,9 @@ class Policy:
         """Whether the networks read PEOPLE (the tracked people; /people on the graph)."""
         self.lidar_range = float(lidar_range)
         """The LiDAR range the policy was trained with, metres: its scans are normalised by it."""
+        self.shield = Shield(shield, self.lidar_range) if shield is not None else None
+        """The safety filter ``act`` passes its actions through (``sesn.agents.shield``), or
+        None."""
 
     @property
     def world_options(self) -> Any:
@@ -57,8 +61,11 @@ class Policy:
         if x.shape[-1] != OBS_DIM or x.ndim not in (1, 2):
             raise ValueError(f"observation must have shape ({OBS_DIM},) or (N, {OBS_DIM}), "
                              f"got {x.shape}")
+        batch = x.reshape(-1, OBS_DIM)
         with torch.no_grad():
-            a = self.actor(torch.from_numpy(x.reshape(-1, OBS_DIM))).numpy()
+            a = self.actor(torch.from_numpy(batch)).numpy()
+        if self.shield is not None:
+            a = self.shield.filter(batch, a)
         return a[0] if single else a
 
 
@@ -70,8 +77,11 @@ def network_config_from(path: Path, data: dict[str, Any]) -> NetworkConfig:
         raise CheckpointError(f"{path}: bad network configuration ({exc})") from exc
 
 
-def load_policy(path: str | Path, expect_method: str | None = None) -> Policy:
-    """Load the actor of a training checkpoint or of an exported policy file."""
+def load_policy(path: str | Path, expect_method: str | None = None,
+                shield: bool | None = None) -> Policy:
+    """Load the actor of a training checkpoint or of an exported policy file. ``shield``:
+    None runs the safety filter where the file was trained through it (its ``shield``
+    settings), True always (those settings, else the defaults), False never."""
     path = Path(path)
     data = load_checkpoint(path)
     cfg = network_config_from(path, data)
@@ -84,7 +94,22 @@ def load_policy(path: str | Path, expect_method: str | None = None) -> Policy:
     actor = Actor(cfg)
     load_module_state(path, actor, actor_state(path, data), "actor weights")
     meta = {k: data.get(k) for k in ("sesn_version", "git_commit", "method", "trainer_summary")}
-    return Policy(actor, str(data["method"]), meta, lidar_range_from(path, data))
+    trained = shield_from(path, data)
+    use = trained is not None if shield is None else shield
+    return Policy(actor, str(data["method"]), meta, lidar_range_from(path, data),
+                  (trained or ShieldConfig()) if use else None)
+
+
+def shield_from(path: Path, data: dict[str, Any]) -> ShieldConfig | None:
+    """The safety filter a file was trained through (None: none, also for files from before
+    it existed)."""
+    entry = data.get("shield")
+    if entry is None:
+        return None
+    try:
+        return ShieldConfig.from_dict(entry, str(path))
+    except ValueError as exc:
+        raise CheckpointError(str(exc)) from exc
 
 
 def readable_obs_dims(cfg: NetworkConfig) -> tuple[int, ...]:

@@ -35,6 +35,7 @@ from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 
 def configure(parser: argparse.ArgumentParser) -> None:
     from sesn.agents import DEFAULT_WEIGHTS
+    from sesn.agents.shield import add_shield_argument
 
     parser.add_argument("checkpoint", nargs="?", default=str(DEFAULT_WEIGHTS),
                         help="checkpoint or policy file (default: the shipped policy)")
@@ -50,6 +51,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=12345, help="seed of the evaluation worlds")
     parser.add_argument("--num-envs", type=int, default=10, help="worlds stepped side by side")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
+    add_shield_argument(parser)
     parser.add_argument("--suite", default=None, metavar="NAME",
                         help="evaluate every map of a suite (validation, test, paper) and print "
                              "one row per layout kind plus the mean")
@@ -121,11 +123,13 @@ def run_suite(args: argparse.Namespace, policy: Any, w: np.ndarray) -> int:
         return 2
     if not args.json:
         print(f"suite {args.suite}: {len(maps)} maps, {args.episodes} episodes each, "
-              f"w = {[round(float(x), 3) for x in w]}", flush=True)
+              f"w = {[round(float(x), 3) for x in w]}, safety filter "
+              f"{'on' if policy.shield else 'off'}", flush=True)
     res = suite_rows(policy.act, maps, args.episodes, [float(x) for x in w], args.num_envs,
                      args.seed, world_options=policy.world_options)
     if args.json:
-        result = {"checkpoint": args.checkpoint, "suite": args.suite, "seed": args.seed, **res}
+        result = {"checkpoint": args.checkpoint, "suite": args.suite, "seed": args.seed,
+                  "shield": policy.shield is not None, **res}
         print(json.dumps(strict_json(result), allow_nan=False))
         return 0
     print(SUITE_HEADER)
@@ -140,6 +144,7 @@ def run(args: argparse.Namespace) -> int:
 
         return print_bag_metrics(args.bag, args.json)
     from sesn.agents import CheckpointError, load_policy
+    from sesn.agents.shield import shield_choice
     from sesn.evaluation import default_ref_point, preference_rows
     from sesn.jsonio import strict_json
     from sesn.mo_metrics import front_quality, simplex_grid
@@ -148,7 +153,7 @@ def run(args: argparse.Namespace) -> int:
 
     set_torch_threads(args.torch_threads)
     try:
-        policy = load_policy(args.checkpoint)
+        policy = load_policy(args.checkpoint, shield=shield_choice(args.shield))
         if args.suite is not None and (args.sweep is not None or args.map != "difficult"):
             raise ValueError("--suite runs its own maps at one preference; give no --map or "
                              "--sweep with it")
@@ -179,7 +184,7 @@ def run(args: argparse.Namespace) -> int:
 
     result: dict[str, Any] = {"checkpoint": args.checkpoint, "map": scenario.name,
                               "scenario_file": scenario.source, "episodes": args.episodes,
-                              "seed": args.seed}
+                              "seed": args.seed, "shield": policy.shield is not None}
     if args.sweep is not None:
         ref = (parse_vector(args.ref_point, "--ref-point") if args.ref_point
                else default_ref_point(scenario.step_limit))

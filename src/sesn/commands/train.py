@@ -33,6 +33,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="override run.total_env_steps")
     parser.add_argument("--max-minutes", type=float, default=None,
                         help="override run.max_minutes (wall-clock stop)")
+    parser.add_argument("--shield", action="store_true",
+                        help="train through the safety filter (sets run.shield; with --resume, "
+                             "from the checkpoint's step on: fine-tuning a run with it)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--baseline-preference", default=None, metavar="W",
                         help="td3 / ddpg only: the fixed w = safety,efficiency,smoothness of "
@@ -98,8 +101,13 @@ def run(args: argparse.Namespace) -> int:
             set_baseline_preference(cfg, args)
         overrides = {k: v for k, v in (("total_env_steps", args.total_env_steps),
                                        ("max_minutes", args.max_minutes)) if v is not None}
+        if args.shield:
+            overrides["shield"] = True
         command = "sesn train " + shlex.join(sys.argv[2:] if len(sys.argv) > 2 else [])
         if args.backend == "ros":
+            if args.shield or cfg.run.shield:
+                raise ValueError("run.shield / --shield: the safety filter runs in the "
+                                 "in-process trainer only (--backend process)")
             # the same learner fed over the ROS graph, registered by the sesn_policy package
             summary = training_backend("ros")(cfg, args.method, args.seed, args.out,
                                        resume=args.resume, progress=not args.no_progress,

@@ -112,6 +112,10 @@ class RunConfig:
     teacher_floor: float = 0.0
     """The fraction of teacher_weight and teacher_share that stays after ``teacher_steps``
     (0: the teacher is gone by then)."""
+    shield: bool = False
+    """Train through the safety filter (``sesn.agents.shield``): every executed action, the
+    learner's, the teacher's and the random ones, is the filter's, and that is what the replay
+    buffer holds; the policy files record it, so they load with the filter on."""
     teacher_style: bool = False
     """The teacher drives in the style of each episode's w (``sesn.world.expert.TeacherStyle``:
     distance from people, speed, turn and speed changes); a relabelled sample then has no

@@ -2,7 +2,7 @@
 
     python -m sesn.training.generalisation RUN_DIR [RUN_DIR ...] --out docs/generalisation
         [--episodes 100] [--validation-episodes 20] [--snapshots 5] [--pictures WEIGHTS]
-        [--baseline WEIGHTS]
+        [--baseline WEIGHTS] [--shield auto|on|off]
 
 For every run: the last ``--snapshots`` snapshots (the final one among them) are scored on the
 validation suite (``--validation-episodes`` per map, the default w) and the best is chosen
@@ -15,7 +15,9 @@ Writes OUT/README.md (tables per layout kind and seed, the targets and whether t
 run's training wall time) and OUT/results.json; with ``--pictures WEIGHTS``, OUT/img/<kind>.png
 shows that policy's paths on the first test map of each layout kind. ``--baseline WEIGHTS``
 adds a column for a policy file (e.g. the shipped one) scored the same way without selection
-(cached in OUT/baseline.json).
+(cached in OUT/baseline.json). ``--shield on|off`` runs every policy with or without the safety
+filter (``sesn.agents.shield``; default auto: as each file was trained) and keeps its caches
+apart (``*-shield-on.json``).
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from sesn.agents.shield import add_shield_argument, shield_choice
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 from sesn.training.result_cache import cached, file_digest
@@ -55,12 +58,13 @@ def _candidates(run: Path, last: int) -> list[Path]:
     return snaps or ([final] if final.exists() else [])
 
 
-def _suite(policy_path: Path, suite: str, episodes: int, seed: int) -> dict[str, Any]:
+def _suite(policy_path: Path, suite: str, episodes: int, seed: int,
+           shield: bool | None = None) -> dict[str, Any]:
     from sesn.agents import load_policy
     from sesn.evaluation import suite_rows
     from sesn.world.suites import load_suite
 
-    policy = load_policy(policy_path)
+    policy = load_policy(policy_path, shield=shield)
     return suite_rows(policy.act, load_suite(suite), episodes, DEFAULT_PREFERENCE,
                       num_envs=min(episodes, 50), seed=seed,
                       world_options=policy.world_options)
@@ -75,19 +79,26 @@ def _summary(run: Path) -> dict[str, Any]:
     return {}
 
 
-def validation_result(weights: Path, episodes: int) -> dict[str, Any]:
+def _shield_tag(shield: bool | None) -> str:
+    """The cache-file suffix of a ``--shield`` choice ('' for auto, the files' own setting)."""
+    return "" if shield is None else f"-shield-{'on' if shield else 'off'}"
+
+
+def validation_result(weights: Path, episodes: int, shield: bool | None = None
+                      ) -> dict[str, Any]:
     """The validation suite's rows for one policy file, cached beside it (keyed by its bytes),
-    so snapshots can be scored while the run still trains and selection reuses the scores."""
+    so snapshots can be scored while the run still trains and selection reuses the scores.
+    ``shield``: ``load_policy``'s (None: as the file was trained)."""
     from sesn.world.suites import load_suite
 
-    cache = weights.with_name(f"{weights.stem}.validation-{episodes}.json")
+    cache = weights.with_name(f"{weights.stem}.validation-{episodes}{_shield_tag(shield)}.json")
     maps = [m.scenario.name for m in load_suite("validation")]  # a changed suite is re-scored
     return cached(cache, {"sha256": file_digest(weights), "episodes": episodes, "maps": maps},
-                   lambda: _suite(weights, "validation", episodes, seed=2024))
+                   lambda: _suite(weights, "validation", episodes, seed=2024, shield=shield))
 
 
 def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
-                 log: Any = print) -> dict[str, Any]:
+                 log: Any = print, shield: bool | None = None) -> dict[str, Any]:
     """Selection and test results of one run (cached in RUN/generalisation.json)."""
     candidates = _candidates(run, last)
     key = {"episodes": episodes, "validation_episodes": val_episodes, "snapshots": last,
@@ -98,7 +109,7 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
     def select_and_test() -> dict[str, Any]:
         rows: list[dict[str, Any]] = []
         for path in candidates:
-            res = validation_result(path, val_episodes)
+            res = validation_result(path, val_episodes, shield)
             rows.append({"path": str(path), "val_sr": res["mean"]["sr"],
                          "val_cr": res["mean"]["cr"],
                          "val_groups": {g["group"]: g["sr"] for g in res["groups"]},
@@ -107,13 +118,14 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
         best = max(rows, key=lambda r: (r["val_sr"], -r["val_cr"], r["order"]))
         log(f"{run}: selected {best['path']}")
         return {"rule": RULE, "selection": rows, "selected": best["path"],
-                "test": _suite(Path(best["path"]), "test", episodes, seed=4096),
-                "paper": _suite(Path(best["path"]), "paper", episodes, seed=8192),
+                "test": _suite(Path(best["path"]), "test", episodes, seed=4096, shield=shield),
+                "paper": _suite(Path(best["path"]), "paper", episodes, seed=8192,
+                                shield=shield),
                 "summary": _summary(run),
                 "run": json.loads((run / "run.json").read_text())
                 if (run / "run.json").exists() else {}}
 
-    return cached(run / "generalisation.json", key, select_and_test)
+    return cached(run / f"generalisation{_shield_tag(shield)}.json", key, select_and_test)
 
 
 def evaluate_weights(weights: Path, episodes: int, cache: Path) -> dict[str, Any]:
@@ -227,14 +239,15 @@ def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
     return report
 
 
-def draw_pictures(weights: Path, out: Path, episodes: int = 10) -> list[str]:
+def draw_pictures(weights: Path, out: Path, episodes: int = 10,
+                  shield: bool | None = None) -> list[str]:
     """The policy's paths on the first test map of every layout kind (OUT/img/<kind>.png)."""
     from sesn.agents import load_policy
     from sesn.evaluation import evaluate
     from sesn.plots import plot_episodes
     from sesn.world.suites import load_suite
 
-    policy = load_policy(weights)
+    policy = load_policy(weights, shield=shield)
     seen: set[str] = set()
     paths = []
     for sm in load_suite("test"):
@@ -261,13 +274,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--pictures", type=Path, default=None, metavar="WEIGHTS")
     ap.add_argument("--baseline", type=Path, default=None, metavar="WEIGHTS")
     add_torch_threads_argument(ap)
+    add_shield_argument(ap)
     args = ap.parse_args(argv)
     set_torch_threads(args.torch_threads)
-    results = [evaluate_run(r, args.episodes, args.validation_episodes, args.snapshots)
-               for r in args.runs]
+    shield = shield_choice(args.shield)
+    results = [evaluate_run(r, args.episodes, args.validation_episodes, args.snapshots,
+                            shield=shield) for r in args.runs]
     baseline = (evaluate_weights(args.baseline, args.episodes, args.out / "baseline.json")
                 if args.baseline else None)
-    pictures = draw_pictures(args.pictures, args.out) if args.pictures else []
+    pictures = draw_pictures(args.pictures, args.out, shield=shield) if args.pictures else []
     print(write_report(args.runs, results, args.out, argv, pictures, baseline, args.pictures))
     return 0
 

@@ -35,6 +35,7 @@ import torch
 from sesn.agents import METHODS, Agent, make_agent, uses_preference
 from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 from sesn.agents.policy import export_policy
+from sesn.agents.shield import Shield, ShieldConfig
 from sesn.curriculum import Curriculum, ReachCurriculum
 from sesn.evaluation import Task, make_vector_env, run_tasks
 from sesn.observation import OBS_DIM
@@ -229,6 +230,8 @@ class Trainer:
         from sesn.world.sim import WorldOptions
 
         self.world_options = WorldOptions(lidar_range=float(cfg.env.lidar_range))
+        self.shield = (Shield(ShieldConfig(), float(cfg.env.lidar_range)) if cfg.run.shield
+                       else None)
         self.agent: Agent = make_agent(method, cfg.td3, cfg.ddpg, device)
         self.buffer = ReplayBuffer(cfg.run.buffer_capacity)
         self.sample_w = preference_sampler(method, cfg.env.preference_sampling,
@@ -342,7 +345,8 @@ class Trainer:
         def act(obs: np.ndarray) -> np.ndarray:
             with torch.no_grad():
                 x = torch.from_numpy(obs.astype(np.float32)).to(self.device)
-                return actor(x).cpu().numpy()
+                a = actor(x).cpu().numpy()
+            return self.shield.filter(obs, a) if self.shield else a
 
         eps = run_tasks(act, tasks, venv=self.test_env, seed=int(self.rng.integers(1 << 30)))
         return [eps[i * m:(i + 1) * m] for i in range(len(goals))]
@@ -361,6 +365,7 @@ class Trainer:
             "obs_dim": OBS_DIM,
             "agent_config": config_to_dict(agent_cfg),  # type: ignore[arg-type]
             "normalisation": self._normalisation(agent_cfg),
+            "shield": self.shield.config.as_dict() if self.shield else None,
             "agent": self.agent.state_dict(),
             "trainer": {
                 "config": config_to_dict(cfg),
@@ -395,6 +400,7 @@ class Trainer:
             "obs_dim": OBS_DIM,
             "agent_config": config_to_dict(agent_cfg),  # type: ignore[arg-type]
             "normalisation": self._normalisation(agent_cfg),
+            "shield": self.shield.config.as_dict() if self.shield else None,
             "agent": {"actor": self.agent.actor.state_dict()},
             "trainer_summary": {"env_steps": self.counters.env_steps,
                                 "episodes": self.counters.episodes,
@@ -496,19 +502,22 @@ class Trainer:
     def _act(self, obs: np.ndarray) -> np.ndarray:
         """Uniform random actions for the first ``random_steps``, then the actor (or, in the
         episodes the teacher drives, the teacher) plus Gaussian exploration noise, clipped to
-        the action box. The teacher's actions in these states are kept for ``_store``."""
+        the action box, then through the safety filter when ``run.shield`` is on. The teacher's
+        actions in these states are kept for ``_store``."""
         run = self.cfg.run
         shape = (self.venv.num_envs, 2)
         self._teacher_action = (self.venv.teacher_actions(self.teacher)
                                 if self.teacher is not None else None)
         if self.counters.env_steps < run.random_steps:
-            return self.rng.uniform(-1.0, 1.0, size=shape).astype(np.float32)
-        with torch.no_grad():
-            action = self.agent.actor(torch.from_numpy(obs).to(self.device)).cpu().numpy()
-        if self._teacher_action is not None and self._taught.any():
-            action[self._taught] = self._teacher_action[self._taught]
-        action = action + self.rng.normal(0.0, run.exploration_noise, size=action.shape)
-        return np.clip(action, -1.0, 1.0).astype(np.float32)
+            action = self.rng.uniform(-1.0, 1.0, size=shape)
+        else:
+            with torch.no_grad():
+                action = self.agent.actor(torch.from_numpy(obs).to(self.device)).cpu().numpy()
+            if self._teacher_action is not None and self._taught.any():
+                action[self._taught] = self._teacher_action[self._taught]
+            action = action + self.rng.normal(0.0, run.exploration_noise, size=action.shape)
+        action = np.clip(action, -1.0, 1.0).astype(np.float32)
+        return self.shield.filter(obs, action) if self.shield else action
 
     def _store(self, obs: np.ndarray, action: np.ndarray, next_obs: np.ndarray,
                rvec: np.ndarray, terminated: np.ndarray, truncated: np.ndarray,

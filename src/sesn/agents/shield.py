@@ -1,0 +1,251 @@
+"""A safety filter between the policy and the wheels: the action kept, or the nearest safe one.
+
+Why: the learned policies' collisions are the most of their failures (docs/learning.md, What
+was tried 24: a collision ends 13-22 % of the validation episodes, in the crowds every
+failure), and a factory vehicle carries a protective field anyway. A filter that only caps the
+speed turned the collisions into timeouts (Not done, measured once); this one steers.
+
+Each step, for each robot, the filter rolls out ``candidates`` constant commands (v, phi)
+from the current pose with the unicycle model: the policy's own command, a grid of
+``speeds`` x ``turns`` commands, and every speed of the grid at the policy's turn rate. A
+command is *safe* when along its rollout
+
+* the robot centre stays ``clearance`` metres (default: the footprint's circumradius + 5 cm,
+  so the robot can always turn on the spot) from every LiDAR return, over ``horizon`` steps;
+* and stays ``people_clearance`` metres from the body of every tracked person (the
+  observation's PEOPLE block) walking on at its velocity, over ``people_horizon`` steps (2 s:
+  a person who walks into a stopped robot is a collision too, so the filter also moves out
+  of their way). Returns within ``person_radius`` + 0.15 m of a tracked person are left to
+  that prediction.
+
+Where the robot is already closer than a clearance (a person stepped up to it), the limit is
+what it has now, less 1-2 cm: moving away is always allowed. The policy's command passes
+unchanged when it is safe. Otherwise the safe command nearest to it (squared differences of v
+/ V_MAX and phi / PHI_MAX) is sent; when no candidate is safe, the one whose first breach
+comes last. Stopping is always possible within one 0.1 s step (the robot has no acceleration
+limits), so a static return never comes closer than the clearance.
+
+It reads the observation only (the scan, in metres via the policy's LiDAR range, and PEOPLE),
+so the env, the evaluation and the ROS policy node filter alike (``Policy.act``), and a run
+with ``run.shield`` trains through it (the replay buffer holds the actions that were
+executed). Compiled with numba: about 0.1 ms per robot and step.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+from typing import Any
+
+import numpy as np
+from numba import njit
+
+from sesn.observation import (
+    PEOPLE_FEATURES,
+    PEOPLE_SLOTS,
+    PEOPLE_SPEED_SCALE,
+    PEOPLE_START,
+    SCAN_START,
+)
+from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
+from sesn.world.robot import CIRCUMRADIUS, DT, PHI_MAX, V_MAX
+
+
+@dataclass(frozen=True)
+class ShieldConfig:
+    """The filter's settings (see the module docstring)."""
+
+    clearance: float = round(CIRCUMRADIUS + 0.05, 3)
+    """Metres from the robot centre to any LiDAR return that a command must keep."""
+    people_clearance: float = round(CIRCUMRADIUS + 0.05, 3)
+    """Metres from the robot centre to a tracked person's body (centre less person_radius)."""
+    person_radius: float = 0.3
+    """Body radius assumed for a tracked person, m."""
+    horizon: int = 5
+    """Steps (of DT) over which the static returns are checked."""
+    people_horizon: int = 20
+    """Steps over which the tracked people are checked, walking on at their velocity."""
+    speeds: int = 11
+    """Speeds of the candidate grid, 0 to V_MAX."""
+    turns: int = 11
+    """Turn rates of the candidate grid, -PHI_MAX to PHI_MAX."""
+
+    def __post_init__(self) -> None:
+        for name in ("clearance", "people_clearance", "person_radius"):
+            value = getattr(self, name)
+            if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"shield.{name} must be a finite number >= 0, got {value!r}")
+        for name, low in (("horizon", 1), ("people_horizon", 0), ("speeds", 2), ("turns", 3)):
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool) or value < low:
+                raise ValueError(f"shield.{name} must be an integer >= {low}, got {value!r}")
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str) -> ShieldConfig:
+        """From a checkpoint's ``shield`` entry; ValueError naming ``where`` if malformed."""
+        if not isinstance(data, dict):
+            raise ValueError(f"{where}: shield must be a mapping, got {type(data).__name__}")
+        known = {f.name for f in fields(cls)}
+        unknown = set(data) - known
+        if unknown:
+            raise ValueError(f"{where}: unknown shield setting(s) {sorted(unknown)}")
+        try:
+            return cls(**data)
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"{where}: {exc}") from exc
+
+
+_COS = np.cos(BEAM_ANGLES)
+_SIN = np.sin(BEAM_ANGLES)
+
+
+@njit(cache=True)
+def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
+            clearance: float, people_clearance: float, person_radius: float, horizon: int,
+            people_horizon: int, speeds: np.ndarray, turns: np.ndarray, cos_b: np.ndarray,
+            sin_b: np.ndarray, dt: float, v_max: float, phi_max: float,
+            out_v: np.ndarray, out_p: np.ndarray, changed: np.ndarray) -> None:
+    n = obs.shape[0]
+    n_grid = speeds.shape[0] * turns.shape[0]
+    n_cand = 1 + n_grid + speeds.shape[0]
+    steps = max(horizon, people_horizon)
+    # only returns this close can be reached within the horizon
+    reach = v_max * dt * horizon + clearance + 0.05
+    px = np.empty(N_BEAMS)
+    py = np.empty(N_BEAMS)
+    ppos = np.empty((PEOPLE_SLOTS, 2))
+    pvel = np.empty((PEOPLE_SLOTS, 2))
+    for i in range(n):
+        n_people = 0
+        now_people = np.inf
+        for s in range(PEOPLE_SLOTS):
+            base = PEOPLE_START + s * PEOPLE_FEATURES
+            if obs[i, base] > 0.5:
+                ppos[n_people, 0] = obs[i, base + 1] * lidar_range
+                ppos[n_people, 1] = obs[i, base + 2] * lidar_range
+                pvel[n_people, 0] = obs[i, base + 3] * PEOPLE_SPEED_SCALE
+                pvel[n_people, 1] = obs[i, base + 4] * PEOPLE_SPEED_SCALE
+                d = math.hypot(ppos[n_people, 0], ppos[n_people, 1]) - person_radius
+                now_people = min(now_people, d)
+                n_people += 1
+        n_pts = 0
+        now = np.inf
+        for b in range(N_BEAMS):
+            r = obs[i, SCAN_START + b] * lidar_range
+            if r >= 0.999 * lidar_range or r > reach:
+                continue
+            x = r * cos_b[b]
+            y = r * sin_b[b]
+            on_person = False
+            for k in range(n_people):
+                if math.hypot(x - ppos[k, 0], y - ppos[k, 1]) < person_radius + 0.15:
+                    on_person = True
+            if on_person:
+                continue
+            px[n_pts] = x
+            py[n_pts] = y
+            n_pts += 1
+            now = min(now, r)
+        limit = min(clearance, now - 0.01)
+        limit_people = min(people_clearance, now_people - 0.02)
+        best_k = 0
+        best_cost = np.inf
+        best_v = v0[i]
+        best_p = p0[i]
+        for k in range(n_cand):
+            if k == 0:
+                v, p = v0[i], p0[i]
+            elif k <= n_grid:
+                v = speeds[(k - 1) // turns.shape[0]]
+                p = turns[(k - 1) % turns.shape[0]]
+            else:
+                v, p = speeds[k - 1 - n_grid], p0[i]
+            x = 0.0
+            y = 0.0
+            th = 0.0
+            first = steps
+            for s in range(steps):
+                mid = th + 0.5 * p * dt
+                x += v * dt * math.cos(mid)
+                y += v * dt * math.sin(mid)
+                th += p * dt
+                hit = False
+                if s < horizon:
+                    for j in range(n_pts):
+                        if (x - px[j]) ** 2 + (y - py[j]) ** 2 < limit * limit:
+                            hit = True
+                            break
+                if not hit and s < people_horizon:
+                    t = (s + 1) * dt
+                    for j in range(n_people):
+                        d = math.hypot(x - ppos[j, 0] - pvel[j, 0] * t,
+                                       y - ppos[j, 1] - pvel[j, 1] * t) - person_radius
+                        if d < limit_people:
+                            hit = True
+                            break
+                if hit:
+                    first = s
+                    break
+            cost = ((v - v0[i]) / v_max) ** 2 + ((p - p0[i]) / phi_max) ** 2
+            if first < steps:
+                cost += 100.0 + 10.0 * (steps - first)
+            if k == 0 and first == steps:
+                best_k = 0
+                break
+            if cost < best_cost:
+                best_cost, best_k, best_v, best_p = cost, k, v, p
+        out_v[i] = best_v if best_k != 0 else v0[i]
+        out_p[i] = best_p if best_k != 0 else p0[i]
+        changed[i] = best_k != 0
+
+
+class Shield:
+    """``filter(obs, actions)``: the actions (N, 2) in [-1, 1] made safe for observations
+    (N, OBS_DIM) whose scans were normalised by ``lidar_range`` metres."""
+
+    def __init__(self, config: ShieldConfig, lidar_range: float) -> None:
+        self.config = config
+        self.lidar_range = float(lidar_range)
+        self._speeds = np.linspace(0.0, V_MAX, config.speeds)
+        self._turns = np.linspace(-PHI_MAX, PHI_MAX, config.turns)
+        self.steps = 0
+        """Robot-steps filtered so far."""
+        self.changed = 0
+        """Of those, the ones whose action the filter replaced."""
+
+    def filter(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        obs2 = np.ascontiguousarray(np.asarray(obs, dtype=np.float64).reshape(-1, obs.shape[-1]))
+        a = np.clip(np.asarray(actions, dtype=np.float64).reshape(-1, 2), -1.0, 1.0)
+        v0 = np.ascontiguousarray((a[:, 0] + 1.0) * 0.5 * V_MAX)
+        p0 = np.ascontiguousarray(a[:, 1] * PHI_MAX)
+        n = len(obs2)
+        out_v, out_p = np.empty(n), np.empty(n)
+        changed = np.zeros(n, dtype=np.bool_)
+        c = self.config
+        _filter(obs2, v0, p0, self.lidar_range, float(c.clearance), float(c.people_clearance),
+                float(c.person_radius), int(c.horizon), int(c.people_horizon), self._speeds,
+                self._turns, _COS, _SIN, DT, V_MAX, PHI_MAX, out_v, out_p, changed)
+        self.steps += n
+        self.changed += int(changed.sum())
+        out = np.stack([2.0 * out_v / V_MAX - 1.0, out_p / PHI_MAX], axis=-1)
+        out = np.where(changed[:, None], out, a)
+        return out.astype(np.float32).reshape(np.shape(actions))
+
+
+SHIELD_CHOICES = {"auto": None, "on": True, "off": False}
+"""``--shield`` of the evaluation commands: ``load_policy``'s ``shield`` argument."""
+
+
+def add_shield_argument(parser: Any) -> None:
+    """``--shield auto|on|off`` on an argparse parser (read back with ``shield_choice``)."""
+    parser.add_argument("--shield", choices=sorted(SHIELD_CHOICES), default="auto",
+                        help="the safety filter (sesn.agents.shield): auto = as the policy "
+                             "file was trained (default), on = always, off = never")
+
+
+def shield_choice(text: str) -> bool | None:
+    """``load_policy``'s ``shield`` for a ``--shield`` value."""
+    return SHIELD_CHOICES[text]

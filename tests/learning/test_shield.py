@@ -1,0 +1,160 @@
+"""The safety filter (sesn.agents.shield): it keeps safe actions, stops a robot driven at a
+wall in a real env, steps out of an oncoming person's way, and travels with the policy file."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import torch
+from test_training import tiny_config
+
+from sesn.agents import load_policy
+from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
+from sesn.agents.shield import Shield, ShieldConfig
+from sesn.env import VectorFactoryNav, action_to_command
+from sesn.observation import make_observation
+from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
+from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF
+from sesn.world.sim import WorldOptions
+
+W = np.array([0.55, 0.35, 0.1])
+FULL_AHEAD = np.array([[1.0, 0.0]], np.float32)
+
+
+def wall_ahead(distance: float, max_range: float = 10.0) -> np.ndarray:
+    """Ranges of a LiDAR facing a straight wall ``distance`` metres ahead."""
+    cos = np.cos(BEAM_ANGLES)
+    r = np.where(cos > 1e-6, distance / np.maximum(cos, 1e-6), max_range)
+    return np.minimum(r, max_range)
+
+
+def observation(ranges: np.ndarray, people: np.ndarray | None = None) -> np.ndarray:
+    return make_observation(ranges, None, 0.0, 0.0, 0.0, 0.0, 0.0, (5.0, 0.0), W,
+                            max_range=10.0, people=people, people_radius=0.25)[None]
+
+
+def test_a_safe_action_passes_unchanged():
+    shield = Shield(ShieldConfig(), 10.0)
+    obs = observation(np.full(N_BEAMS, 10.0))
+    actions = np.array([[0.3, -0.2]], np.float32)
+    np.testing.assert_array_equal(shield.filter(obs, actions), actions)
+    assert shield.changed == 0 and shield.steps == 1
+
+
+def test_full_speed_at_a_near_wall_is_slowed_to_what_keeps_the_clearance():
+    cfg = ShieldConfig()
+    shield = Shield(cfg, 10.0)
+    out = shield.filter(observation(wall_ahead(0.6)), FULL_AHEAD)
+    v, phi = action_to_command(out[0])
+    assert shield.changed == 1
+    # the centre may come no nearer than the clearance within the horizon
+    reach = 0.6 - cfg.clearance
+    for k in range(1, cfg.horizon + 1):
+        heading = phi * DT * (k - 0.5)
+        assert v * DT * k * math.cos(heading) <= reach + 1e-6
+
+
+def test_a_robot_driven_at_a_wall_in_a_real_env_stops_without_touching_it():
+    """Always full speed ahead towards the east wall of the empty room: the bare command
+    collides, the filtered one never does and stops within a few cm of the clearance."""
+    def drive(shielded: bool) -> tuple[str | None, float]:
+        venv = VectorFactoryNav(1, "empty", seed=0, world_options=WorldOptions(lidar_range=10.0))
+        venv.set_task(0, start=(7.0, 8.0, 0.0), goal=(2.0, 2.0))
+        shield = Shield(ShieldConfig(), 10.0)
+        obs, _ = venv.reset(seed=0)
+        for _ in range(100):
+            a = shield.filter(obs, FULL_AHEAD) if shielded else FULL_AHEAD
+            obs, _, _, _, info = venv.step(a)
+            if info["episodes"][0] is not None:
+                return info["episodes"][0].outcome, math.nan
+        return None, float(venv.world.pose[0, 0])
+
+    assert drive(False)[0] == "collision"
+    outcome, x = drive(True)
+    assert outcome is None
+    assert 10.0 - ShieldConfig().clearance - 0.12 <= x <= 10.0 - ShieldConfig().clearance
+
+
+def test_a_stopped_robot_moves_out_of_the_way_of_a_person_walking_at_it():
+    """A person 2 m ahead and 0.5 m to the left walking at the robot at 1 m/s: standing still,
+    their body would pass 0.2 m from the robot centre within the people horizon, so the
+    filter sends a command that is not standing still, and along its rollout the person's
+    body keeps the clearance."""
+    cfg = ShieldConfig()
+    people = np.array([[2.0, 0.5, -1.0, 0.0]])  # map frame = robot frame here
+    obs = observation(np.full(N_BEAMS, 10.0), people)
+    stand = np.array([[-1.0, 0.0]], np.float32)
+    shield = Shield(cfg, 10.0)
+    out = shield.filter(obs, stand)
+    assert shield.changed == 1
+    v, phi = action_to_command(out[0])
+    x = y = th = 0.0
+    for k in range(1, cfg.people_horizon + 1):
+        mid = th + 0.5 * phi * DT
+        x, y, th = x + v * DT * math.cos(mid), y + v * DT * math.sin(mid), th + phi * DT
+        gap = math.hypot(x - (2.0 - 1.0 * DT * k), y - 0.5) - cfg.person_radius
+        assert gap >= cfg.people_clearance - 1e-6, k
+
+
+def test_a_robot_already_too_close_may_move_away():
+    """Inside the clearance (a person stepped up to it) the limit is the distance it has, so
+    backing off is allowed and closing in is not."""
+    shield = Shield(ShieldConfig(), 10.0)
+    obs = observation(wall_ahead(0.3))
+    out = shield.filter(obs, FULL_AHEAD)
+    v, _ = action_to_command(out[0])
+    assert v == 0.0  # no speed towards the wall is safe; turning on the spot is
+
+
+@pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),
+                                         ("horizon", 0), ("speeds", 1), ("turns", 2.5),
+                                         ("people_horizon", True)])
+def test_bad_settings_name_the_field(field, value):
+    with pytest.raises(ValueError, match=f"shield.{field}"):
+        ShieldConfig(**{field: value})
+
+
+def test_the_clearance_lets_the_robot_turn_on_the_spot():
+    assert ShieldConfig().clearance > CIRCUMRADIUS > max(FOOTPRINT_HALF)
+
+
+def test_a_run_trained_through_the_filter_records_it_and_its_policy_loads_with_it(tmp_path):
+    from sesn.training.trainer import Trainer
+
+    trainer = Trainer(tiny_config(total_env_steps=200, shield=True), "sesn", 0, tmp_path,
+                      progress=False)
+    trainer.train()
+    assert trainer.shield is not None and trainer.shield.steps >= 200
+    for name in ("final.pt", "policy.pt"):
+        assert load_policy(tmp_path / name).shield is not None, name
+        assert load_policy(tmp_path / name, shield=False).shield is None
+    # a file without the entry (every policy before the filter) loads without it, unless asked
+    bare = load_checkpoint(tmp_path / "policy.pt")
+    bare.pop("shield")
+    save_checkpoint(tmp_path / "bare.pt", bare)
+    assert load_policy(tmp_path / "bare.pt").shield is None
+    assert load_policy(tmp_path / "bare.pt", shield=True).shield.config == ShieldConfig()
+    # the filter runs inside act: a full-speed actor stops short of a near wall
+    policy = load_policy(tmp_path / "policy.pt")
+    with torch.no_grad():
+        for p in policy.actor.parameters():
+            p.zero_()
+    obs = observation(wall_ahead(0.5))
+    assert action_to_command(policy.actor(torch.from_numpy(obs)).detach().numpy()[0])[0] == 0.5
+    assert action_to_command(policy.act(obs[0]))[0] <= 0.3
+
+
+def test_a_malformed_shield_entry_is_a_clear_error(tmp_path):
+    from sesn.training.trainer import Trainer
+
+    Trainer(tiny_config(total_env_steps=100, shield=True), "sesn", 0, tmp_path,
+            progress=False).train()
+    data = load_checkpoint(tmp_path / "policy.pt")
+    for entry, message in (({"clearance": "wide"}, "shield.clearance"),
+                           ({"radius": 1.0}, "unknown shield setting"), ([0.37], "mapping")):
+        data["shield"] = entry
+        save_checkpoint(tmp_path / "bad.pt", data)
+        with pytest.raises(CheckpointError, match=message):
+            load_policy(tmp_path / "bad.pt")
