@@ -158,3 +158,23 @@ def test_a_malformed_shield_entry_is_a_clear_error(tmp_path):
         save_checkpoint(tmp_path / "bad.pt", data)
         with pytest.raises(CheckpointError, match=message):
             load_policy(tmp_path / "bad.pt")
+
+
+def corridor(half_width: float, x0: float, x1: float, max_range: float = 10.0) -> np.ndarray:
+    """Ranges of a LiDAR in front of a corridor: walls y = +-half_width for x in [x0, x1]."""
+    sin, cos = np.sin(BEAM_ANGLES), np.cos(BEAM_ANGLES)
+    t = half_width / np.maximum(np.abs(sin), 1e-9)
+    x = t * cos
+    return np.where((x >= x0) & (x <= x1), np.minimum(t, max_range), max_range)
+
+
+def test_the_box_shape_lets_the_footprint_into_a_passage_the_circle_refuses():
+    """A 0.7 m passage starts 0.3 m ahead: 0.35 m from the centre line is under the circle's
+    clearance (0.37 m), but the 0.4 m wide footprint keeps 0.15 m per side."""
+    obs = observation(corridor(0.35, 0.3, 1.0))
+    circle, box = Shield(ShieldConfig(), 10.0), Shield(ShieldConfig(shape="box"), 10.0)
+    slow = np.array([[-0.4, 0.0]], np.float32)  # 0.3 m/s straight ahead
+    assert action_to_command(circle.filter(obs, slow)[0])[0] < 0.3
+    np.testing.assert_array_equal(box.filter(obs, slow), slow)
+    with pytest.raises(ValueError, match="shield.shape"):
+        ShieldConfig(shape="triangle")

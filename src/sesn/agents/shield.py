@@ -11,7 +11,8 @@ from the current pose with the unicycle model: the policy's own command, a grid 
 command is *safe* when along its rollout
 
 * the robot centre stays ``clearance`` metres (default: the footprint's circumradius + 5 cm,
-  so the robot can always turn on the spot) from every LiDAR return, over ``horizon`` steps;
+  so the robot can always turn on the spot) from every LiDAR return, over ``horizon`` steps
+  (``shape="box"``: the footprint rectangle stays ``box_margin`` from them);
 * and stays ``people_clearance`` metres from the body of every tracked person (the
   observation's PEOPLE block) walking on at its velocity, over ``people_horizon`` steps (2 s:
   a person who walks into a stopped robot is a collision too, so the filter also moves out
@@ -48,7 +49,7 @@ from sesn.observation import (
     SCAN_START,
 )
 from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
-from sesn.world.robot import CIRCUMRADIUS, DT, PHI_MAX, V_MAX
+from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF, PHI_MAX, V_MAX
 
 
 @dataclass(frozen=True)
@@ -61,6 +62,14 @@ class ShieldConfig:
     """Metres from the robot centre to a tracked person's body (centre less person_radius)."""
     person_radius: float = 0.3
     """Body radius assumed for a tracked person, m."""
+    shape: str = "circle"
+    """What keeps the clearance from the LiDAR returns: ``circle`` (the robot centre,
+    ``clearance``) or ``box`` (the footprint rectangle, ``box_margin`` from its edge: up to
+    17 cm closer beside the robot than the circle, so narrower doorways pass, but turning on
+    the spot may then be refused). People are kept at ``people_clearance`` from the centre
+    either way."""
+    box_margin: float = 0.05
+    """``box``: metres from the footprint's edge to any LiDAR return."""
     horizon: int = 5
     """Steps (of DT) over which the static returns are checked."""
     people_horizon: int = 20
@@ -71,7 +80,9 @@ class ShieldConfig:
     """Turn rates of the candidate grid, -PHI_MAX to PHI_MAX."""
 
     def __post_init__(self) -> None:
-        for name in ("clearance", "people_clearance", "person_radius"):
+        if self.shape not in ("circle", "box"):
+            raise ValueError(f"shield.shape must be 'circle' or 'box', got {self.shape!r}")
+        for name in ("clearance", "people_clearance", "person_radius", "box_margin"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"shield.{name} must be a finite number >= 0, got {value!r}")
@@ -103,9 +114,26 @@ _SIN = np.sin(BEAM_ANGLES)
 
 
 @njit(cache=True)
+def _gap(x: float, y: float, th: float, qx: float, qy: float, box: bool, hx: float,
+         hy: float) -> float:
+    """Distance from the robot at (x, y, th) to the point (qx, qy): from its centre, or (box)
+    from its footprint rectangle (0 inside)."""
+    dx = qx - x
+    dy = qy - y
+    if not box:
+        return math.sqrt(dx * dx + dy * dy)
+    c = math.cos(th)
+    s = math.sin(th)
+    ex = max(abs(c * dx + s * dy) - hx, 0.0)
+    ey = max(abs(-s * dx + c * dy) - hy, 0.0)
+    return math.sqrt(ex * ex + ey * ey)
+
+
+@njit(cache=True)
 def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             clearance: float, people_clearance: float, person_radius: float, horizon: int,
-            people_horizon: int, speeds: np.ndarray, turns: np.ndarray, cos_b: np.ndarray,
+            people_horizon: int, box: bool, hx: float, hy: float,
+            speeds: np.ndarray, turns: np.ndarray, cos_b: np.ndarray,
             sin_b: np.ndarray, dt: float, v_max: float, phi_max: float,
             out_v: np.ndarray, out_p: np.ndarray, changed: np.ndarray) -> None:
     n = obs.shape[0]
@@ -113,7 +141,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
     n_cand = 1 + n_grid + speeds.shape[0]
     steps = max(horizon, people_horizon)
     # only returns this close can be reached within the horizon
-    reach = v_max * dt * horizon + clearance + 0.05
+    reach = v_max * dt * horizon + clearance + 0.05 + (math.hypot(hx, hy) if box else 0.0)
     px = np.empty(N_BEAMS)
     py = np.empty(N_BEAMS)
     ppos = np.empty((PEOPLE_SLOTS, 2))
@@ -148,7 +176,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             px[n_pts] = x
             py[n_pts] = y
             n_pts += 1
-            now = min(now, r)
+            now = min(now, _gap(0.0, 0.0, 0.0, x, y, box, hx, hy))
         limit = min(clearance, now - 0.01)
         limit_people = min(people_clearance, now_people - 0.02)
         best_k = 0
@@ -175,7 +203,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                 hit = False
                 if s < horizon:
                     for j in range(n_pts):
-                        if (x - px[j]) ** 2 + (y - py[j]) ** 2 < limit * limit:
+                        if _gap(x, y, th, px[j], py[j], box, hx, hy) < limit:
                             hit = True
                             break
                 if not hit and s < people_horizon:
@@ -225,8 +253,11 @@ class Shield:
         out_v, out_p = np.empty(n), np.empty(n)
         changed = np.zeros(n, dtype=np.bool_)
         c = self.config
-        _filter(obs2, v0, p0, self.lidar_range, float(c.clearance), float(c.people_clearance),
-                float(c.person_radius), int(c.horizon), int(c.people_horizon), self._speeds,
+        box = c.shape == "box"
+        _filter(obs2, v0, p0, self.lidar_range,
+                float(c.box_margin if box else c.clearance), float(c.people_clearance),
+                float(c.person_radius), int(c.horizon), int(c.people_horizon), box,
+                FOOTPRINT_HALF[0], FOOTPRINT_HALF[1], self._speeds,
                 self._turns, _COS, _SIN, DT, V_MAX, PHI_MAX, out_v, out_p, changed)
         self.steps += n
         self.changed += int(changed.sum())

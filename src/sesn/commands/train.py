@@ -33,9 +33,12 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="override run.total_env_steps")
     parser.add_argument("--max-minutes", type=float, default=None,
                         help="override run.max_minutes (wall-clock stop)")
-    parser.add_argument("--shield", action="store_true",
-                        help="train through the safety filter (sets run.shield; with --resume, "
-                             "from the checkpoint's step on: fine-tuning a run with it)")
+    parser.add_argument("--shield", nargs="?", const="circle", choices=["circle", "box"],
+                        default=None, metavar="SHAPE",
+                        help="train through the safety filter, its clearance kept by the robot "
+                             "centre (circle, the default) or by the footprint (box); sets "
+                             "run.shield and run.shield_shape, with --resume from the "
+                             "checkpoint's step on (fine-tuning a run with it)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--baseline-preference", default=None, metavar="W",
                         help="td3 / ddpg only: the fixed w = safety,efficiency,smoothness of "
@@ -102,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
         overrides = {k: v for k, v in (("total_env_steps", args.total_env_steps),
                                        ("max_minutes", args.max_minutes)) if v is not None}
         if args.shield:
-            overrides["shield"] = True
+            overrides.update(shield=True, shield_shape=args.shield)
         command = "sesn train " + shlex.join(sys.argv[2:] if len(sys.argv) > 2 else [])
         if args.backend == "ros":
             if args.shield or cfg.run.shield:

@@ -116,6 +116,9 @@ class RunConfig:
     """Train through the safety filter (``sesn.agents.shield``): every executed action, the
     learner's, the teacher's and the random ones, is the filter's, and that is what the replay
     buffer holds; the policy files record it, so they load with the filter on."""
+    shield_shape: str = "circle"
+    """The filter's ``ShieldConfig.shape``: ``circle`` (clearance from the robot centre) or
+    ``box`` (from the footprint rectangle)."""
     teacher_style: bool = False
     """The teacher drives in the style of each episode's w (``sesn.world.expert.TeacherStyle``:
     distance from people, speed, turn and speed changes); a relabelled sample then has no
@@ -177,6 +180,9 @@ class TrainConfig:
             raise ConfigError(f"run.teacher_steps must be >= 0, got {run.teacher_steps!r}")
         if not 0.0 <= run.teacher_floor <= 1.0:
             raise ConfigError(f"run.teacher_floor must be in [0, 1], got {run.teacher_floor!r}")
+        if run.shield_shape not in ("circle", "box"):
+            raise ConfigError(f"run.shield_shape must be 'circle' or 'box', got "
+                              f"{run.shield_shape!r}")
         if not 0.0 <= self.run.relabel_fraction <= 1.0:
             raise ConfigError(
                 f"run.relabel_fraction must be in [0, 1], got {self.run.relabel_fraction}"

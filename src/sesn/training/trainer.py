@@ -230,8 +230,8 @@ class Trainer:
         from sesn.world.sim import WorldOptions
 
         self.world_options = WorldOptions(lidar_range=float(cfg.env.lidar_range))
-        self.shield = (Shield(ShieldConfig(), float(cfg.env.lidar_range)) if cfg.run.shield
-                       else None)
+        self.shield = (Shield(ShieldConfig(shape=cfg.run.shield_shape),
+                              float(cfg.env.lidar_range)) if cfg.run.shield else None)
         self.agent: Agent = make_agent(method, cfg.td3, cfg.ddpg, device)
         self.buffer = ReplayBuffer(cfg.run.buffer_capacity)
         self.sample_w = preference_sampler(method, cfg.env.preference_sampling,
