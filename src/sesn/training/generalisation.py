@@ -71,12 +71,13 @@ def _suite(policy_path: Path, suite: str, episodes: int, seed: int,
 
 
 def _summary(run: Path) -> dict[str, Any]:
+    """The training summary of the run's furthest file: final.pt, or checkpoint.pt where the
+    run went on (a resumed, fine-tuned run stopped before its end keeps an older final.pt)."""
     from sesn.agents.checkpoint import load_checkpoint
 
-    for name in ("final.pt", "checkpoint.pt"):
-        if (run / name).exists():
-            return dict(load_checkpoint(run / name)["trainer"]["summary"])
-    return {}
+    found = [dict(load_checkpoint(run / name)["trainer"]["summary"])
+             for name in ("final.pt", "checkpoint.pt") if (run / name).exists()]
+    return max(found, key=lambda d: d.get("env_steps", 0), default={})
 
 
 def _shield_tag(shield: bool | None) -> str:
