@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import shutil
 
+from test_training import tiny_config
+
 from sesn.training.generalisation import _summary
 from sesn.training.trainer import Trainer
-from test_training import tiny_config
 
 
 def test_a_resumed_run_stopped_early_reports_its_checkpoint_not_its_old_final(tmp_path):
