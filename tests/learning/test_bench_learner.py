@@ -1,4 +1,5 @@
-"""`sesn bench learner` runs and reports every row (speed itself is never asserted here)."""
+"""`sesn bench learner`, `eval` and `shield` run and report every row (speed itself is never
+asserted here)."""
 
 from __future__ import annotations
 
@@ -33,3 +34,14 @@ def test_bench_eval_prints_one_row_per_thread_count_and_process_count(capsys) ->
     assert {(r[0], r[1]) for r in rows} == {(str(t), str(p)) for t in {1, os.cpu_count() or 1}
                                            for p in (1, 2)}
     assert float(rows[0][3]) == 1.0  # the baseline row is the ratios' reference
+
+
+def test_bench_shield_prints_each_part_and_the_share_replaced(capsys) -> None:
+    assert main(["bench", "shield", "--scenario", "simple", "--worlds", "4", "--steps", "30",
+                 "--repeat", "1"]) == 0
+    out = capsys.readouterr().out
+    parts = {line.rsplit(None, 2)[0].strip(): line.split()[-1] for line in out.splitlines()
+             if line.strip().startswith(("env step", "actor forward", "filter ("))}
+    assert set(parts) == {"env step", "actor forward", "filter (circle)", "filter (box)"}, out
+    assert float(parts["actor forward"]) == 1.0  # the ratios' reference
+    assert "actions the filter replaced: circle" in out

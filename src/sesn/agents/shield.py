@@ -29,7 +29,8 @@ limits), so a static return never comes closer than the clearance.
 It reads the observation only (the scan, in metres via the policy's LiDAR range, and PEOPLE),
 so the env, the evaluation and the ROS policy node filter alike (``Policy.act``), and a run
 with ``run.shield`` trains through it (the replay buffer holds the actions that were
-executed). Compiled with numba: about 0.1 ms per robot and step.
+executed). Compiled with numba: about 0.01 ms per robot and step, a third of the actor's
+forward pass (``sesn bench shield``).
 """
 
 from __future__ import annotations

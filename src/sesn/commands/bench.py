@@ -240,7 +240,8 @@ def _memory_of_worlds(scenario: str, n: int) -> tuple[float, float]:
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("target", choices=["sim", "learner", "eval"], help="what to benchmark")
+    parser.add_argument("target", choices=["sim", "learner", "eval", "shield"],
+                        help="what to benchmark")
     parser.add_argument("--config", default="factory",
                         help="learner: the training config whose networks are measured")
     parser.add_argument("--batches", type=int, nargs="+", default=[256, 1024],
@@ -259,7 +260,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--episodes", type=int, default=20,
                         help="eval: episodes (on --scenario) per process and measurement")
     parser.add_argument("--policy", default=None,
-                        help="eval: policy file (default: the shipped weights)")
+                        help="eval, shield: policy file (default: the shipped weights)")
     parser.add_argument("--expert-episodes", type=int, default=100,
                         help="episodes of the scripted reference driver per test map (0: skip)")
 
@@ -310,11 +311,34 @@ def run_eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def run_shield(args: argparse.Namespace) -> int:
+    from sesn.agents import DEFAULT_WEIGHTS
+    from sesn.torch_threads import set_torch_threads
+    from sesn.training.benchmark import shield_report
+
+    set_torch_threads(1)
+    policy = args.policy or str(DEFAULT_WEIGHTS)
+    worlds = args.worlds[0]
+    rep = shield_report(policy, args.scenario, worlds, args.steps, args.repeat)
+    print(f"sesn bench shield: {worlds} worlds on {args.scenario}, {args.steps} steps of "
+          f"policy {policy} (unfiltered), 1 torch thread; median of {args.repeat} passes over "
+          f"the recorded states")
+    base = rep["ms_per_step"]["actor forward"]
+    print(f"{'part':>16} {'ms per step':>12} {'vs actor forward':>17}")
+    for part, ms in rep["ms_per_step"].items():
+        print(f"{part:>16} {ms:>12.3f} {ms / base:>17.2f}")
+    print("actions the filter replaced: " + ", ".join(
+        f"{shape} {share:.1%}" for shape, share in rep["changed"].items()))
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
     if args.target == "learner":
         return run_learner(args)
     if args.target == "eval":
         return run_eval(args)
+    if args.target == "shield":
+        return run_shield(args)
     import numba
 
     print(f"sesn bench sim: scenario {args.scenario}, {args.steps} batch steps per size, "

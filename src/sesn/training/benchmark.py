@@ -194,6 +194,54 @@ def eval_threads_report(episodes: int, policy_path: str,
     return rows
 
 
+def shield_report(policy_path: str, scenario: str, worlds: int, steps: int,
+                  repeat: int = 3) -> dict[str, Any]:
+    """Milliseconds per batch step of ``worlds`` worlds: the env step, the actor's forward
+    pass, and the safety filter of each shape (``sesn.agents.shield``), measured on the
+    observations and actions of one recorded rollout of the policy (unfiltered) so that every
+    part sees the same states; medians of ``repeat`` passes. The filter's cost depends on
+    how many returns are near and how many people are tracked, hence a rollout, not one
+    observation."""
+    import dataclasses
+
+    from sesn.agents import load_policy
+    from sesn.agents.shield import Shield, ShieldConfig
+    from sesn.env import VectorFactoryNav
+
+    policy = load_policy(policy_path, shield=False)
+    venv = VectorFactoryNav(worlds, scenario, seed=0, world_options=policy.world_options,
+                            record_trajectory=False)
+    obs, _ = venv.reset(seed=0)
+    observations, actions = [], []
+    t_env = 0.0
+    for _ in range(steps):
+        a = policy.act(obs)
+        observations.append(obs.copy())
+        actions.append(a)
+        t0 = time.perf_counter()
+        obs, *_ = venv.step(a)
+        t_env += time.perf_counter() - t0
+
+    def per_step(fn: Any) -> float:
+        fn(observations[0], actions[0])  # compile / warm up outside the clock
+        runs = []
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            for o, a in zip(observations, actions, strict=True):
+                fn(o, a)
+            runs.append((time.perf_counter() - t0) / steps * 1e3)
+        return float(np.median(runs))
+
+    shields = {shape: Shield(dataclasses.replace(ShieldConfig(), shape=shape),
+                             policy.lidar_range) for shape in ("circle", "box")}
+    rows = {"env step": t_env / steps * 1e3,
+            "actor forward": per_step(lambda o, a: policy.act(o))}
+    for shape, shield in shields.items():
+        rows[f"filter ({shape})"] = per_step(shield.filter)
+    changed = {shape: sh.changed / max(sh.steps, 1) for shape, sh in shields.items()}
+    return {"ms_per_step": rows, "changed": changed, "worlds": worlds, "steps": steps}
+
+
 def bench_trainer(cfg: TrainConfig, steps: int) -> dict[str, float]:
     from sesn.training.trainer import Trainer
 
