@@ -317,6 +317,45 @@ def test_the_shield_parameter_puts_the_safety_filter_in_and_takes_it_out(ros_gra
         assert (policy.controller.policy.shield is not None) == on, value
 
 
+def full_ahead_checkpoint(path):
+    """A policy file whose actor always commands full speed straight ahead."""
+    import torch
+
+    from sesn.agents.checkpoint import load_checkpoint, save_checkpoint
+
+    data = load_checkpoint(untrained_checkpoint(path.with_name("untrained.pt")))
+    actor = data["agent"]["actor"]
+    actor["trunk.head.weight"] = torch.zeros_like(actor["trunk.head.weight"])
+    actor["trunk.head.bias"] = torch.tensor([[[20.0, 0.0]]])  # tanh -> (1, 0): v max, no turn
+    header = ("format", "format_version", "sesn_version")
+    save_checkpoint(path, {k: v for k, v in data.items() if k not in header})
+    return path
+
+
+@pytest.mark.parametrize("shield", ["off", "on"])
+def test_with_the_shield_on_a_robot_driven_at_a_wall_stops_short_of_it(ros_graph, tmp_path,
+                                                                       shield):
+    """A policy that always drives full ahead, from the empty room's start (2, 2) facing the
+    east wall at x = 10, goal in the north-west corner: without the filter the episode ends
+    in a collision; with it the robot stops 0.37 m (the clearance) from the wall and waits out
+    the step limit, the filter having replaced the commands on /cmd_vel."""
+    policy_file = full_ahead_checkpoint(tmp_path / "ahead.pt")
+    ros_graph.add(sim_node(ros_graph.context, scenario="empty", seed=1, markers_every=0))
+    ros_graph.add(policy_node(ros_graph.context, checkpoint=policy_file, shield=shield))
+    probe = Probe(ros_graph, f"probe_{shield}")
+    probe.wait_connected()
+    probe.send_goal(2.0, 9.0)
+    assert ros_graph.spin_until(lambda: len(probe.episodes) >= 1, timeout=60)
+    outcome = probe.episodes[0]
+    if shield == "off":
+        assert outcome.status == EpisodeOutcome.COLLISION
+        return
+    assert outcome.status == EpisodeOutcome.TIMEOUT
+    xs = [m.pose.pose.position.x for m in probe.odom]
+    assert 10.0 - 0.37 - 0.12 <= max(xs) <= 10.0 - 0.37
+    assert min(c.linear.x for c in probe.cmds) == 0.0  # the filter held it
+
+
 def test_policy_starts_without_a_readable_checkpoint_and_stands_still(ros_graph, tmp_path):
     policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=tmp_path / "none.pt"))
     assert policy.controller.policy is None
