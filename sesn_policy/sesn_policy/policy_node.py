@@ -35,6 +35,7 @@ from sesn_bringup.node_main import run_node
 from sesn_bringup.qos import LATCHED, STREAM
 from sesn_bringup.throttle import ThrottledLog, rejection_cause
 
+from sesn.agents.shield import SHIELD_CHOICES
 from sesn.goals import MAP_FRAMES
 from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_preference
 from sesn_msgs.msg import EpisodeOutcome, People, Preference
@@ -45,8 +46,6 @@ from sesn_policy.navigate_server import NavigateServer
 LATENCIES_KEPT = 20_000
 """/scan -> /cmd_vel latencies kept for the summary (the last 20k commands: about 0.7 MiB, so a
 node that runs for days stays flat; a 3.2 MiB buffer of 100k showed as growth in the soak)."""
-SHIELD_VALUES = ("auto", "on", "off")
-"""Values of the ``shield`` parameter (``sesn.agents.shield.SHIELD_CHOICES``)."""
 NO_MAP_WARNING = ("no `scenario` parameter: goals are checked for finiteness only; set "
                   "`scenario` to check them against the map")
 
@@ -158,8 +157,8 @@ class PolicyNode(Node):
                 return "people_max_age must be >= 0 seconds"
             if p.name == "watchdog_period" and not (p.value > 0.0):
                 return "watchdog_period must be > 0"
-            if p.name == "shield" and p.value not in SHIELD_VALUES:
-                return f"shield must be one of {', '.join(SHIELD_VALUES)}, got {p.value!r}"
+            if p.name == "shield" and p.value not in SHIELD_CHOICES:
+                return f"shield must be one of {', '.join(SHIELD_CHOICES)}, got {p.value!r}"
             if p.name == "torch_threads" and not (isinstance(p.value, int) and p.value >= 1):
                 return "torch_threads must be an integer >= 1"
             if p.name == "preference":

@@ -52,6 +52,9 @@ from sesn.observation import (
 from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
 from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF, PHI_MAX, V_MAX
 
+SHAPES = ("circle", "box")
+"""``ShieldConfig.shape``: what keeps the clearance from the LiDAR returns."""
+
 
 @dataclass(frozen=True)
 class ShieldConfig:
@@ -81,8 +84,9 @@ class ShieldConfig:
     """Turn rates of the candidate grid, -PHI_MAX to PHI_MAX."""
 
     def __post_init__(self) -> None:
-        if self.shape not in ("circle", "box"):
-            raise ValueError(f"shield.shape must be 'circle' or 'box', got {self.shape!r}")
+        if self.shape not in SHAPES:
+            raise ValueError(f"shield.shape must be one of {', '.join(SHAPES)}, got "
+                             f"{self.shape!r}")
         for name in ("clearance", "people_clearance", "person_radius", "box_margin"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
@@ -226,8 +230,8 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                 break
             if cost < best_cost:
                 best_cost, best_k, best_v, best_p = cost, k, v, p
-        out_v[i] = best_v if best_k != 0 else v0[i]
-        out_p[i] = best_p if best_k != 0 else p0[i]
+        out_v[i] = best_v
+        out_p[i] = best_p
         changed[i] = best_k != 0
 
 
@@ -246,7 +250,8 @@ class Shield:
         """Of those, the ones whose action the filter replaced."""
 
     def filter(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
-        obs2 = np.ascontiguousarray(np.asarray(obs, dtype=np.float64).reshape(-1, obs.shape[-1]))
+        x = np.asarray(obs, dtype=np.float64)
+        obs2 = np.ascontiguousarray(x.reshape(-1, x.shape[-1]))
         a = np.clip(np.asarray(actions, dtype=np.float64).reshape(-1, 2), -1.0, 1.0)
         v0 = np.ascontiguousarray((a[:, 0] + 1.0) * 0.5 * V_MAX)
         p0 = np.ascontiguousarray(a[:, 1] * PHI_MAX)

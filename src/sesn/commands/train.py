@@ -18,6 +18,7 @@ from types import FrameType
 from typing import Any
 
 from sesn.agents import METHODS
+from sesn.agents.shield import SHAPES
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
@@ -33,7 +34,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="override run.total_env_steps")
     parser.add_argument("--max-minutes", type=float, default=None,
                         help="override run.max_minutes (wall-clock stop)")
-    parser.add_argument("--shield", nargs="?", const="circle", choices=["circle", "box"],
+    parser.add_argument("--shield", nargs="?", const=SHAPES[0], choices=SHAPES,
                         default=None, metavar="SHAPE",
                         help="train through the safety filter, its clearance kept by the robot "
                              "centre (circle, the default) or by the footprint (box); sets "

@@ -10,6 +10,7 @@ from typing import Any
 
 import yaml
 
+from sesn.agents.shield import SHAPES
 from sesn.agents.td3 import TD3Config, ddpg_config
 from sesn.curriculum import CurriculumConfig
 from sesn.preferences import BASELINE_PREFERENCE, PreferenceError, validate_preference
@@ -180,8 +181,8 @@ class TrainConfig:
             raise ConfigError(f"run.teacher_steps must be >= 0, got {run.teacher_steps!r}")
         if not 0.0 <= run.teacher_floor <= 1.0:
             raise ConfigError(f"run.teacher_floor must be in [0, 1], got {run.teacher_floor!r}")
-        if run.shield_shape not in ("circle", "box"):
-            raise ConfigError(f"run.shield_shape must be 'circle' or 'box', got "
+        if run.shield_shape not in SHAPES:
+            raise ConfigError(f"run.shield_shape must be one of {', '.join(SHAPES)}, got "
                               f"{run.shield_shape!r}")
         if not 0.0 <= self.run.relabel_fraction <= 1.0:
             raise ConfigError(
