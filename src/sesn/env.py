@@ -658,6 +658,13 @@ class VectorFactoryNav:
         info = {"final_obs": final_obs, "episodes": episodes, "outcomes": outcomes}
         return obs, r, term, trunc, info
 
+    def odometry(self) -> tuple[np.ndarray, np.ndarray]:
+        """(poses (N, 3) x, y, yaw; goals (N, 2)) of every world, map frame: what a robot's
+        odometry and its operator's goal give (``sesn.agents.waypoints`` reads them)."""
+        cores = [(self._cores[c], row) for c, row in self._where]
+        return (np.stack([core.world.pose[row] for core, row in cores]),
+                np.stack([core.goal[row] for core, row in cores]))
+
     def teacher_actions(self, teacher: Any) -> np.ndarray:
         """Actions (N, 2) of a privileged teacher (``sesn.world.expert.GeodesicTeacher``) for
         every world's current state: it reads each world's map, goal field, pose, raw LiDAR

@@ -60,13 +60,16 @@ def run_tasks(
     venv: Any | None = None,
     world_options: Any = None,
     privileged: bool = False,
+    waypoints: Any = None,
 ) -> list[EpisodeMetrics]:
     """One episode per task; returns their metrics in the order of ``tasks``.
 
     ``world_options`` (``sesn.world.sim.WorldOptions``) are the new env's: pass a policy's
     ``Policy.world_options`` so that it sees the LiDAR it was trained with. ``privileged``:
     ``act`` is called as act(obs, venv), for drivers that read the worlds themselves (the
-    training teacher)."""
+    training teacher). ``waypoints``: a ``sesn.agents.waypoints.WaypointConfig``; the policy
+    then sees each world's waypoint as its goal (a planner on a map built from its own scans
+    and odometry)."""
     if not tasks:
         return []
     if venv is None:
@@ -84,11 +87,22 @@ def run_tasks(
     for i in range(n):  # queue the follow-up task for the automatic reset
         if queues[i]:
             _apply(venv, i, tasks[queues[i][0]])
+    planner = None
+    if waypoints is not None:
+        from sesn.agents.waypoints import WaypointPlanner
+
+        planner = WaypointPlanner(n, waypoints, venv.world.options.lidar_range)
+        obs = planner.steer(obs, *venv.odometry())
     remaining = len(tasks)
     while remaining:
         actions = (cast(PrivilegedActFn, act)(obs, venv) if privileged
                    else cast(ActFn, act)(obs))
         obs, _, _, _, info = venv.step(actions)
+        if planner is not None:
+            for i, ep in enumerate(info["episodes"]):
+                if ep is not None:
+                    planner.reset(i)
+            obs = planner.steer(obs, *venv.odometry())
         for i, ep in enumerate(info["episodes"]):
             if ep is None or running[i] is None:
                 continue
@@ -109,13 +123,14 @@ def evaluate(
     seed: int = 0,
     world_options: Any = None,
     privileged: bool = False,
+    waypoints: Any = None,
 ) -> tuple[dict[str, float], list[EpisodeMetrics]]:
     """The paper's table row (sesn.metrics.aggregate) over ``episodes`` runs of ``scenario``
-    (``privileged``: as for ``run_tasks``)."""
+    (``privileged``, ``waypoints``: as for ``run_tasks``)."""
     w = tuple(float(x) for x in preference)
     tasks = [Task(preference=w) for _ in range(episodes)]  # type: ignore[arg-type]
     eps = run_tasks(act, tasks, scenario, num_envs, seed, world_options=world_options,
-                    privileged=privileged)
+                    privileged=privileged, waypoints=waypoints)
     return aggregate(eps), eps
 
 
@@ -128,14 +143,16 @@ def preference_rows(
     seed: int = 0,
     on_row: Callable[[dict[str, Any]], None] | None = None,
     world_options: Any = None,
+    waypoints: Any = None,
 ) -> tuple[list[dict[str, Any]], list[list[EpisodeMetrics]]]:
     """One row per preference (the ``sesn evaluate --json`` row: w, ROW_KEYS, n and the mean
     undiscounted vector return) and each preference's episodes; ``on_row`` sees each row as it
-    is made."""
+    is made (``waypoints``: as for ``run_tasks``)."""
     rows: list[dict[str, Any]] = []
     per_pref: list[list[EpisodeMetrics]] = []
     for w in preferences:
-        m, eps = evaluate(act, scenario, episodes, w, num_envs, seed, world_options)
+        m, eps = evaluate(act, scenario, episodes, w, num_envs, seed, world_options,
+                          waypoints=waypoints)
         vec = np.mean([e.vector_return for e in eps], axis=0)
         rows.append({"preference": [float(x) for x in w], **{k: float(m[k]) for k in ROW_KEYS},
                      "n": int(m["n"]), "vector_return": [float(x) for x in vec]})
@@ -172,6 +189,7 @@ def suite_rows(
     on_map: Callable[[dict[str, Any]], None] | None = None,
     world_options: Any = None,
     privileged: bool = False,
+    waypoints: Any = None,
 ) -> dict[str, Any]:
     """Evaluate ``episodes`` episodes on every map of a suite (``sesn.world.suites``).
 
@@ -179,7 +197,8 @@ def suite_rows(
     episodes of its maps, "mean": the mean of the group rows}. A row has ROW_KEYS, n and
     ``path_ratio``: the mean over successful episodes of path length / (the certified shortest
     path of its task (``sesn.world.geodesic``) less the goal radius, since an episode ends on
-    arriving within it). Map i runs with seed + i. ``privileged``: as for ``run_tasks``.
+    arriving within it). Map i runs with seed + i. ``privileged``, ``waypoints``: as for
+    ``run_tasks``.
     """
     from sesn.world.geodesic import Reachability
 
@@ -196,7 +215,7 @@ def suite_rows(
                       preference=w)  # type: ignore[arg-type]
                  for k in range(episodes)]
         eps = run_tasks(act, tasks, scn, num_envs, seed + i, world_options=world_options,
-                        privileged=privileged)
+                        privileged=privileged, waypoints=waypoints)
         scored = [(e, shortest[k % len(pairs)]) for k, e in enumerate(eps)]
         row = _suite_row(scored)
         row.update({"group": sm.group, "map": scn.name, "scenario_file": scn.source})

@@ -93,6 +93,7 @@ __all__ = [
     "VEL_START",
     "V_INDEX",
     "V_MAX",
+    "goal_features",
     "history_features",
     "make_observation",
     "people_features",
@@ -228,6 +229,18 @@ def history_features(past_xy: np.ndarray, x: np.ndarray | float, y: np.ndarray |
     return np.stack([fwd, left], axis=-1).reshape(*fwd.shape[:-1], 2 * len(HISTORY_LAGS))
 
 
+def goal_features(x: np.ndarray | float, y: np.ndarray | float, yaw: np.ndarray | float,
+                  goal: np.ndarray | tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """GOAL's two entries (normalised distance, normalised angle) of a point ``goal`` (..., 2)
+    in the map frame, seen from the pose (x, y, yaw); float64, broadcast like the inputs."""
+    g = np.asarray(goal, dtype=np.float64)
+    dx = g[..., 0] - np.asarray(x, dtype=np.float64)
+    dy = g[..., 1] - np.asarray(y, dtype=np.float64)
+    angle = np.mod(np.arctan2(dy, dx) - yaw + np.pi, 2.0 * np.pi) - np.pi
+    return (np.minimum(np.hypot(dx, dy), GOAL_DIST_SCALE) / GOAL_DIST_SCALE,
+            np.clip(angle / np.pi, -1.0, 1.0))
+
+
 def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
                      x: np.ndarray | float, y: np.ndarray | float, yaw: np.ndarray | float,
                      v: np.ndarray | float, phi: np.ndarray | float,
@@ -274,11 +287,7 @@ def make_observation(ranges: np.ndarray, prev_ranges: np.ndarray | None,
     obs[..., SCAN] = r * inv
     if prev is not None:
         obs[..., SCAN_DIFF] = (r - prev) * inv
-    dx = g[..., 0] - x
-    dy = g[..., 1] - y
-    angle = np.mod(np.arctan2(dy, dx) - yaw + np.pi, 2.0 * np.pi) - np.pi
-    obs[..., GOAL_DIST_INDEX] = np.minimum(np.hypot(dx, dy), GOAL_DIST_SCALE) / GOAL_DIST_SCALE
-    obs[..., GOAL_ANGLE_INDEX] = np.clip(angle / np.pi, -1.0, 1.0)
+    obs[..., GOAL_DIST_INDEX], obs[..., GOAL_ANGLE_INDEX] = goal_features(x, y, yaw, g)
     obs[..., V_INDEX] = v / V_MAX
     obs[..., PHI_INDEX] = phi / PHI_MAX
     obs[..., PREF] = pw

@@ -26,6 +26,7 @@ from sesn.agents.checkpoint import (
 )
 from sesn.agents.networks import Actor, NetworkConfig
 from sesn.agents.shield import Shield, ShieldConfig
+from sesn.agents.waypoints import WaypointConfig
 from sesn.observation import LEGACY_OBS_DIM, LIDAR_RANGE, OBS_DIM, PRE_PEOPLE_OBS_DIM
 from sesn.training.dataclass_io import ConfigError, from_dict
 
@@ -34,7 +35,8 @@ class Policy:
     """A trained actor pi(s, w); see the module docstring."""
 
     def __init__(self, actor: Actor, method: str, meta: dict[str, Any] | None = None,
-                 lidar_range: float = LIDAR_RANGE, shield: ShieldConfig | None = None) -> None:
+                 lidar_range: float = LIDAR_RANGE, shield: ShieldConfig | None = None,
+                 waypoints: WaypointConfig | None = None) -> None:
         self.actor = actor.eval()
         self.method = method
         self.meta = meta or {}
@@ -46,6 +48,10 @@ class Policy:
         self.shield = Shield(shield, self.lidar_range) if shield is not None else None
         """The safety filter ``act`` passes its actions through (``sesn.agents.shield``), or
         None."""
+        self.waypoints = waypoints
+        """Settings of the waypoint planner that the evaluation runs in front of ``act``
+        (``sesn.agents.waypoints``: it needs the robot's odometry, which ``act`` does not
+        see), or None: the policy drives to the goal itself."""
 
     @property
     def world_options(self) -> Any:
@@ -78,10 +84,12 @@ def network_config_from(path: Path, data: dict[str, Any]) -> NetworkConfig:
 
 
 def load_policy(path: str | Path, expect_method: str | None = None,
-                shield: bool | None = None) -> Policy:
+                shield: bool | None = None, waypoints: bool = False) -> Policy:
     """Load the actor of a training checkpoint or of an exported policy file. ``shield``:
     None runs the safety filter where the file was trained through it (its ``shield``
-    settings), True always (those settings, else the defaults), False never."""
+    settings), True always (those settings, else the defaults), False never. ``waypoints``:
+    the evaluation hands the policy waypoints of ``sesn.agents.waypoints`` (default
+    settings) instead of the goal."""
     path = Path(path)
     data = load_checkpoint(path)
     cfg = network_config_from(path, data)
@@ -97,7 +105,8 @@ def load_policy(path: str | Path, expect_method: str | None = None,
     trained = shield_from(path, data)
     use = trained is not None if shield is None else shield
     return Policy(actor, str(data["method"]), meta, lidar_range_from(path, data),
-                  (trained or ShieldConfig()) if use else None)
+                  (trained or ShieldConfig()) if use else None,
+                  WaypointConfig() if waypoints else None)
 
 
 def shield_from(path: Path, data: dict[str, Any]) -> ShieldConfig | None:

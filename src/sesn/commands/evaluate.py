@@ -52,6 +52,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--num-envs", type=int, default=10, help="worlds stepped side by side")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     add_shield_argument(parser)
+    parser.add_argument("--waypoints", action="store_true",
+                        help="hand the policy waypoints from a map it builds of its own scans "
+                             "(sesn.agents.waypoints) instead of the goal")
     parser.add_argument("--suite", default=None, metavar="NAME",
                         help="evaluate every map of a suite (validation, test, paper) and print "
                              "one row per layout kind plus the mean")
@@ -124,12 +127,14 @@ def run_suite(args: argparse.Namespace, policy: Any, w: np.ndarray) -> int:
     if not args.json:
         print(f"suite {args.suite}: {len(maps)} maps, {args.episodes} episodes each, "
               f"w = {[round(float(x), 3) for x in w]}, safety filter "
-              f"{'on' if policy.shield else 'off'}", flush=True)
+              f"{'on' if policy.shield else 'off'}, waypoints "
+              f"{'on' if policy.waypoints else 'off'}", flush=True)
     res = suite_rows(policy.act, maps, args.episodes, [float(x) for x in w], args.num_envs,
-                     args.seed, world_options=policy.world_options)
+                     args.seed, world_options=policy.world_options, waypoints=policy.waypoints)
     if args.json:
         result = {"checkpoint": args.checkpoint, "suite": args.suite, "seed": args.seed,
-                  "shield": policy.shield is not None, **res}
+                  "shield": policy.shield is not None,
+                  "waypoints": policy.waypoints is not None, **res}
         print(json.dumps(strict_json(result), allow_nan=False))
         return 0
     print(SUITE_HEADER)
@@ -153,7 +158,8 @@ def run(args: argparse.Namespace) -> int:
 
     set_torch_threads(args.torch_threads)
     try:
-        policy = load_policy(args.checkpoint, shield=shield_choice(args.shield))
+        policy = load_policy(args.checkpoint, shield=shield_choice(args.shield),
+                             waypoints=args.waypoints)
         if args.suite is not None and (args.sweep is not None or args.map != "difficult"):
             raise ValueError("--suite runs its own maps at one preference; give no --map or "
                              "--sweep with it")
@@ -180,11 +186,13 @@ def run(args: argparse.Namespace) -> int:
     if not args.json:
         print(HEADER)
     rows, _ = preference_rows(policy.act, scenario, prefs, args.episodes, args.num_envs,
-                              args.seed, on_row=print_row, world_options=policy.world_options)
+                              args.seed, on_row=print_row, world_options=policy.world_options,
+                              waypoints=policy.waypoints)
 
     result: dict[str, Any] = {"checkpoint": args.checkpoint, "map": scenario.name,
                               "scenario_file": scenario.source, "episodes": args.episodes,
-                              "seed": args.seed, "shield": policy.shield is not None}
+                              "seed": args.seed, "shield": policy.shield is not None,
+                              "waypoints": policy.waypoints is not None}
     if args.sweep is not None:
         ref = (parse_vector(args.ref_point, "--ref-point") if args.ref_point
                else default_ref_point(scenario.step_limit))

@@ -2,7 +2,7 @@
 
     python -m sesn.training.generalisation RUN_DIR [RUN_DIR ...] --out docs/generalisation
         [--episodes 100] [--validation-episodes 20] [--snapshots 5] [--pictures WEIGHTS]
-        [--baseline WEIGHTS] [--shield auto|on|off]
+        [--baseline WEIGHTS] [--shield auto|on|off] [--waypoints]
 
 For every run: the last ``--snapshots`` snapshots (the final one among them) are scored on the
 validation suite (``--validation-episodes`` per map, the default w) and the best is chosen
@@ -17,7 +17,9 @@ shows that policy's paths on the first test map of each layout kind. ``--baselin
 adds a column for a policy file (e.g. the shipped one) scored the same way without selection
 (cached in OUT/baseline.json). ``--shield on|off`` runs every policy with or without the safety
 filter (``sesn.agents.shield``; default auto: as each file was trained) and keeps its caches
-apart (``*-shield-on.json``).
+apart (``*-shield-on.json``). ``--waypoints`` hands every policy the waypoints of a map it
+builds from its own scans (``sesn.agents.waypoints``) instead of the goal, cached apart as well
+(``*-waypoints.json``).
 """
 
 from __future__ import annotations
@@ -59,15 +61,15 @@ def _candidates(run: Path, last: int) -> list[Path]:
 
 
 def _suite(policy_path: Path, suite: str, episodes: int, seed: int,
-           shield: bool | None = None) -> dict[str, Any]:
+           shield: bool | None = None, waypoints: bool = False) -> dict[str, Any]:
     from sesn.agents import load_policy
     from sesn.evaluation import suite_rows
     from sesn.world.suites import load_suite
 
-    policy = load_policy(policy_path, shield=shield)
+    policy = load_policy(policy_path, shield=shield, waypoints=waypoints)
     return suite_rows(policy.act, load_suite(suite), episodes, DEFAULT_PREFERENCE,
                       num_envs=min(episodes, 50), seed=seed,
-                      world_options=policy.world_options)
+                      world_options=policy.world_options, waypoints=policy.waypoints)
 
 
 def _summary(run: Path) -> dict[str, Any]:
@@ -80,26 +82,31 @@ def _summary(run: Path) -> dict[str, Any]:
     return max(found, key=lambda d: d.get("env_steps", 0), default={})
 
 
-def _shield_tag(shield: bool | None) -> str:
-    """The cache-file suffix of a ``--shield`` choice ('' for auto, the files' own setting)."""
-    return "" if shield is None else f"-shield-{'on' if shield else 'off'}"
+def _tag(shield: bool | None, waypoints: bool = False) -> str:
+    """The cache-file suffix of a ``--shield`` choice ('' for auto, the files' own setting)
+    and of ``--waypoints``."""
+    return (("" if shield is None else f"-shield-{'on' if shield else 'off'}")
+            + ("-waypoints" if waypoints else ""))
 
 
-def validation_result(weights: Path, episodes: int, shield: bool | None = None
-                      ) -> dict[str, Any]:
+def validation_result(weights: Path, episodes: int, shield: bool | None = None,
+                      waypoints: bool = False) -> dict[str, Any]:
     """The validation suite's rows for one policy file, cached beside it (keyed by its bytes),
     so snapshots can be scored while the run still trains and selection reuses the scores.
-    ``shield``: ``load_policy``'s (None: as the file was trained)."""
+    ``shield``, ``waypoints``: ``load_policy``'s (None: as the file was trained)."""
     from sesn.world.suites import load_suite
 
-    cache = weights.with_name(f"{weights.stem}.validation-{episodes}{_shield_tag(shield)}.json")
+    cache = weights.with_name(
+        f"{weights.stem}.validation-{episodes}{_tag(shield, waypoints)}.json")
     maps = [m.scenario.name for m in load_suite("validation")]  # a changed suite is re-scored
     return cached(cache, {"sha256": file_digest(weights), "episodes": episodes, "maps": maps},
-                   lambda: _suite(weights, "validation", episodes, seed=2024, shield=shield))
+                   lambda: _suite(weights, "validation", episodes, seed=2024, shield=shield,
+                                  waypoints=waypoints))
 
 
 def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
-                 log: Any = print, shield: bool | None = None) -> dict[str, Any]:
+                 log: Any = print, shield: bool | None = None,
+                 waypoints: bool = False) -> dict[str, Any]:
     """Selection and test results of one run (cached in RUN/generalisation.json)."""
     candidates = _candidates(run, last)
     key = {"episodes": episodes, "validation_episodes": val_episodes, "snapshots": last,
@@ -110,7 +117,7 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
     def select_and_test() -> dict[str, Any]:
         rows: list[dict[str, Any]] = []
         for path in candidates:
-            res = validation_result(path, val_episodes, shield)
+            res = validation_result(path, val_episodes, shield, waypoints)
             rows.append({"path": str(path), "val_sr": res["mean"]["sr"],
                          "val_cr": res["mean"]["cr"],
                          "val_groups": {g["group"]: g["sr"] for g in res["groups"]},
@@ -119,14 +126,15 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
         best = max(rows, key=lambda r: (r["val_sr"], -r["val_cr"], r["order"]))
         log(f"{run}: selected {best['path']}")
         return {"rule": RULE, "selection": rows, "selected": best["path"],
-                "test": _suite(Path(best["path"]), "test", episodes, seed=4096, shield=shield),
+                "test": _suite(Path(best["path"]), "test", episodes, seed=4096, shield=shield,
+                               waypoints=waypoints),
                 "paper": _suite(Path(best["path"]), "paper", episodes, seed=8192,
-                                shield=shield),
+                                shield=shield, waypoints=waypoints),
                 "summary": _summary(run),
                 "run": json.loads((run / "run.json").read_text())
                 if (run / "run.json").exists() else {}}
 
-    return cached(run / f"generalisation{_shield_tag(shield)}.json", key, select_and_test)
+    return cached(run / f"generalisation{_tag(shield, waypoints)}.json", key, select_and_test)
 
 
 def evaluate_weights(weights: Path, episodes: int, cache: Path) -> dict[str, Any]:
@@ -241,14 +249,14 @@ def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
 
 
 def draw_pictures(weights: Path, out: Path, episodes: int = 10,
-                  shield: bool | None = None) -> list[str]:
+                  shield: bool | None = None, waypoints: bool = False) -> list[str]:
     """The policy's paths on the first test map of every layout kind (OUT/img/<kind>.png)."""
     from sesn.agents import load_policy
     from sesn.evaluation import evaluate
     from sesn.plots import plot_episodes
     from sesn.world.suites import load_suite
 
-    policy = load_policy(weights, shield=shield)
+    policy = load_policy(weights, shield=shield, waypoints=waypoints)
     seen: set[str] = set()
     paths = []
     for sm in load_suite("test"):
@@ -256,7 +264,7 @@ def draw_pictures(weights: Path, out: Path, episodes: int = 10,
             continue
         seen.add(sm.group)
         m, eps = evaluate(policy.act, sm.scenario, episodes, DEFAULT_PREFERENCE, episodes, 99,
-                          policy.world_options)
+                          policy.world_options, waypoints=policy.waypoints)
         p = plot_episodes(sm.scenario, eps, out / "img" / f"{sm.group}.png",
                           title=f"{sm.group}: {sm.scenario.name}, {episodes} episodes, "
                                 f"SR {100 * m['sr']:.0f} %")
@@ -276,14 +284,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--baseline", type=Path, default=None, metavar="WEIGHTS")
     add_torch_threads_argument(ap)
     add_shield_argument(ap)
+    ap.add_argument("--waypoints", action="store_true",
+                    help="hand every policy waypoints (sesn.agents.waypoints) instead of the "
+                         "goal; cached apart (*-waypoints.json)")
     args = ap.parse_args(argv)
     set_torch_threads(args.torch_threads)
     shield = shield_choice(args.shield)
     results = [evaluate_run(r, args.episodes, args.validation_episodes, args.snapshots,
-                            shield=shield) for r in args.runs]
+                            shield=shield, waypoints=args.waypoints) for r in args.runs]
     baseline = (evaluate_weights(args.baseline, args.episodes, args.out / "baseline.json")
                 if args.baseline else None)
-    pictures = draw_pictures(args.pictures, args.out, shield=shield) if args.pictures else []
+    pictures = (draw_pictures(args.pictures, args.out, shield=shield, waypoints=args.waypoints)
+                if args.pictures else [])
     print(write_report(args.runs, results, args.out, argv, pictures, baseline, args.pictures))
     return 0
 

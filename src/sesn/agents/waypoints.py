@@ -1,0 +1,469 @@
+"""Waypoints from a map the robot builds itself: the way out of dead ends for a map-free policy.
+
+Why: the learned policies have no memory beyond the current scan, and the aisles are where
+they fail (docs/learning.md, What was tried 25: 31 % in the test suite's shelving layouts,
+most of the rest timeouts): the goal lies behind a shelf row, the straight line leads into
+the row or down a closed aisle, and the policy, seeing the goal just past the shelf, stays
+there. A pose history in the observation did not help (What was tried 9).
+
+Each robot keeps an evidence grid built only from its own LiDAR scans and odometry (no prior
+map): the cell a return falls in gains ``hit`` evidence, the cells a beam passes through lose
+``miss`` (so the trail of a walking person clears once the robot sees through it), and
+returns on a tracked person (the observation's PEOPLE block) are not entered. Every
+``replan_every`` steps an A* search on that grid finds the cheapest path to the goal that the
+robot has not yet seen to be blocked: unknown cells count as free (the free-space assumption
+of navigation in unknown terrain, as in D* Lite), cells within ``inflate`` of an obstacle
+are closed (except right around the robot, which may stand closer to a wall, and the goal)
+and cells within ``soft`` pay a surcharge that keeps the path in
+the middle of an aisle. The policy is then handed the point ``lookahead`` metres along that
+path as its goal: the GOAL block of its observation is rewritten, nothing else. Once the
+robot has looked into a closed aisle, the path leads out of it and round the row.
+
+The policy itself is unchanged (trained with the true goal); only its goal input moves. The
+grid covers the box around the start and the goal with ``margin`` metres on each side; where
+the robot is outside it, or no path is found, the true goal is passed through.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+from typing import Any
+
+import numpy as np
+from numba import njit
+
+from sesn.observation import (
+    GOAL_ANGLE_INDEX,
+    GOAL_DIST_INDEX,
+    PEOPLE_FEATURES,
+    PEOPLE_SLOTS,
+    PEOPLE_START,
+    SCAN_START,
+    goal_features,
+)
+from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
+
+
+@dataclass(frozen=True)
+class WaypointConfig:
+    """The planner's settings (see the module docstring)."""
+
+    cell: float = 0.2
+    """Grid resolution, m."""
+    margin: float = 12.0
+    """The grid reaches this far beyond the box around start and goal, m."""
+    lookahead: float = 3.0
+    """Path length from the robot to the waypoint handed to the policy, m."""
+    replan_every: int = 5
+    """Steps between two searches (the waypoint follows the last path in between)."""
+    inflate: float = 0.25
+    """Paths keep their cell centres this far from obstacle cells (the footprint's half
+    width, 0.2 m, plus a little), m; except within ``near`` of the start and the goal."""
+    near: float = 0.6
+    """Around the robot and the goal only the obstacle cells themselves are closed, m."""
+    soft: float = 0.8
+    """Cells closer than this to an obstacle pay up to ``soft_cost`` extra per metre, m."""
+    soft_cost: float = 2.0
+    """Extra cost factor at ``inflate`` from an obstacle, falling linearly to 0 at ``soft``."""
+    hit: int = 3
+    """Evidence a return adds to its cell."""
+    miss: int = 1
+    """Evidence a beam passing through a cell removes."""
+    occupied: int = 3
+    """Evidence from which a cell is an obstacle."""
+    top: int = 9
+    """Evidence ceiling (a wall seen for a while takes top / miss passes to clear)."""
+    person_radius: float = 0.5
+    """Returns within this of a tracked person's centre are not entered, m."""
+
+    def __post_init__(self) -> None:
+        for name in ("cell", "lookahead", "inflate", "near", "soft", "person_radius"):
+            value = getattr(self, name)
+            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0.0):
+                raise ValueError(f"waypoints.{name} must be a finite number > 0, got {value!r}")
+        for name in ("margin", "soft_cost"):
+            value = getattr(self, name)
+            if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"waypoints.{name} must be a finite number >= 0, got "
+                                 f"{value!r}")
+        for name in ("replan_every", "hit", "miss", "occupied", "top"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+                raise ValueError(f"waypoints.{name} must be an integer >= 1, got {value!r}")
+        if self.occupied > self.top:
+            raise ValueError(f"waypoints.occupied ({self.occupied}) must be <= waypoints.top "
+                             f"({self.top})")
+        if self.soft < self.inflate:
+            raise ValueError(f"waypoints.soft ({self.soft}) must be >= waypoints.inflate "
+                             f"({self.inflate})")
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: Any, where: str) -> WaypointConfig:
+        """From a mapping (a checkpoint's or a config's entry); ValueError naming ``where``."""
+        if not isinstance(data, dict):
+            raise ValueError(f"{where}: waypoints must be a mapping, got {type(data).__name__}")
+        unknown = set(data) - {f.name for f in fields(cls)}
+        if unknown:
+            raise ValueError(f"{where}: unknown waypoints setting(s) {sorted(unknown)}")
+        try:
+            return cls(**data)
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"{where}: {exc}") from exc
+
+
+_COS = np.cos(BEAM_ANGLES)
+_SIN = np.sin(BEAM_ANGLES)
+_SQRT2 = math.sqrt(2.0)
+
+
+@njit(cache=True)
+def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: float,
+               cell: float, x: float, y: float, yaw: float, ranges: np.ndarray,
+               max_range: float, people: np.ndarray, n_people: int, person_r: float, hit: int,
+               miss: int, top: int, cos_b: np.ndarray, sin_b: np.ndarray) -> None:
+    """Enter one scan (metres, robot-frame beams) taken at (x, y, yaw) into the grid ``ev``.
+
+    The returns go in first and mark their cells in ``stamp`` with ``scan_id``; a beam then
+    clears only cells that no return of the same scan fell in, so beams grazing a wall that
+    the scan sees do not erase it."""
+    h, w = ev.shape
+    cy, sy = math.cos(yaw), math.sin(yaw)
+    nb = len(ranges)
+    for b in range(nb):
+        r = ranges[b]
+        if r >= max_range - 1e-3:
+            continue
+        c = cos_b[b] * cy - sin_b[b] * sy
+        s = sin_b[b] * cy + cos_b[b] * sy
+        hx = x + c * r
+        hy = y + s * r
+        on_person = False
+        for p in range(n_people):
+            if (hx - people[p, 0]) ** 2 + (hy - people[p, 1]) ** 2 < person_r * person_r:
+                on_person = True
+        j = int(math.floor((hx - ox) / cell))
+        i = int(math.floor((hy - oy) / cell))
+        if 0 <= i < h and 0 <= j < w:
+            stamp[i, j] = scan_id  # a person's cell is not cleared by this scan either
+            if not on_person:
+                ev[i, j] = min(ev[i, j] + hit, top)
+    step = 0.5 * cell
+    for b in range(nb):
+        r = ranges[b]
+        c = cos_b[b] * cy - sin_b[b] * sy
+        s = sin_b[b] * cy + cos_b[b] * sy
+        free_to = r - cell if r < max_range - 1e-3 else r
+        last = -1
+        t = 0.0
+        while t < free_to:
+            j = int(math.floor((x + c * t - ox) / cell))
+            i = int(math.floor((y + s * t - oy) / cell))
+            if 0 <= i < h and 0 <= j < w:
+                k = i * w + j
+                if k != last and stamp[i, j] != scan_id:
+                    ev[i, j] = max(ev[i, j] - miss, 0)
+                last = k
+            t += step
+
+
+@njit(cache=True)
+def _clearance(ev: np.ndarray, occupied: int, cell: float, cap: float) -> np.ndarray:
+    """Distance (m, at most ``cap``) from each cell to the nearest obstacle cell: a two-pass
+    chamfer transform (steps 1 and sqrt 2)."""
+    h, w = ev.shape
+    d = np.full((h, w), cap)
+    diag = _SQRT2 * cell
+    for i in range(h):
+        for j in range(w):
+            if ev[i, j] >= occupied:
+                d[i, j] = 0.0
+                continue
+            v = d[i, j]
+            if i > 0:
+                v = min(v, d[i - 1, j] + cell)
+                if j > 0:
+                    v = min(v, d[i - 1, j - 1] + diag)
+                if j < w - 1:
+                    v = min(v, d[i - 1, j + 1] + diag)
+            if j > 0:
+                v = min(v, d[i, j - 1] + cell)
+            d[i, j] = v
+    for i in range(h - 1, -1, -1):
+        for j in range(w - 1, -1, -1):
+            v = d[i, j]
+            if i < h - 1:
+                v = min(v, d[i + 1, j] + cell)
+                if j > 0:
+                    v = min(v, d[i + 1, j - 1] + diag)
+                if j < w - 1:
+                    v = min(v, d[i + 1, j + 1] + diag)
+            if j < w - 1:
+                v = min(v, d[i, j + 1] + cell)
+            d[i, j] = v
+    return d
+
+
+@njit(cache=True)
+def _heap_push(keys: np.ndarray, items: np.ndarray, size: int, key: float, item: int) -> int:
+    k = size
+    keys[k] = key
+    items[k] = item
+    while k > 0:
+        parent = (k - 1) // 2
+        if keys[parent] <= keys[k]:
+            break
+        keys[parent], keys[k] = keys[k], keys[parent]
+        items[parent], items[k] = items[k], items[parent]
+        k = parent
+    return size + 1
+
+
+@njit(cache=True)
+def _heap_pop(keys: np.ndarray, items: np.ndarray, size: int) -> int:
+    """Removes the smallest entry (left at index ``size - 1``); returns the new size."""
+    size -= 1
+    keys[0], keys[size] = keys[size], keys[0]
+    items[0], items[size] = items[size], items[0]
+    k = 0
+    while True:
+        left = 2 * k + 1
+        if left >= size:
+            break
+        m = left
+        if left + 1 < size and keys[left + 1] < keys[left]:
+            m = left + 1
+        if keys[k] <= keys[m]:
+            break
+        keys[m], keys[k] = keys[k], keys[m]
+        items[m], items[k] = items[k], items[m]
+        k = m
+    return size
+
+
+@njit(cache=True)
+def _astar(clear: np.ndarray, cell: float, start: int, goal: int, inflate: float,
+           near: float, soft: float, soft_cost: float) -> np.ndarray:
+    """Cell indices of the cheapest 8-connected path start -> goal (empty when none).
+
+    Cells within ``inflate`` of an obstacle are closed, except within ``near`` of the start
+    and the goal (a robot beside a wall must get out; a goal may lie near one); obstacle
+    cells themselves are closed everywhere."""
+    h, w = clear.shape
+    n = h * w
+    g = np.full(n, np.inf)
+    parent = np.full(n, -1, dtype=np.int64)
+    closed = np.zeros(n, dtype=np.bool_)
+    cap = 8 * n + 1
+    keys = np.empty(cap)
+    items = np.empty(cap, dtype=np.int64)
+    gi, gj = goal // w, goal % w
+    si, sj = start // w, start % w
+    near_cells = (near / cell) ** 2
+    g[start] = 0.0
+    size = _heap_push(keys, items, 0, 0.0, start)
+    di = (-1, -1, -1, 0, 0, 1, 1, 1)
+    dj = (-1, 0, 1, -1, 1, -1, 0, 1)
+    found = False
+    while size > 0:
+        size = _heap_pop(keys, items, size)
+        u = items[size]
+        if closed[u]:
+            continue
+        if u == goal:
+            found = True
+            break
+        closed[u] = True
+        ui, uj = u // w, u % w
+        for k in range(8):
+            vi, vj = ui + di[k], uj + dj[k]
+            if vi < 0 or vi >= h or vj < 0 or vj >= w:
+                continue
+            v = vi * w + vj
+            if closed[v]:
+                continue
+            c = clear[vi, vj]
+            if c <= 0.0:
+                continue  # an obstacle cell itself
+            if c < inflate:
+                if (min((vi - si) ** 2 + (vj - sj) ** 2, (vi - gi) ** 2 + (vj - gj) ** 2)
+                        > near_cells):
+                    continue
+                factor = 1.0 + soft_cost
+            elif c < soft:
+                factor = 1.0 + soft_cost * (soft - c) / (soft - inflate)
+            else:
+                factor = 1.0
+            length = cell * (_SQRT2 if di[k] != 0 and dj[k] != 0 else 1.0)
+            cand = g[u] + length * factor
+            if cand < g[v] and size < cap:
+                g[v] = cand
+                parent[v] = u
+                ai, aj = abs(vi - gi), abs(vj - gj)
+                hcost = cell * (max(ai, aj) + (_SQRT2 - 1.0) * min(ai, aj))
+                size = _heap_push(keys, items, size, cand + hcost, v)
+    if not found:
+        return np.empty(0, dtype=np.int64)
+    count = 1
+    u = goal
+    while u != start:
+        u = parent[u]
+        count += 1
+    path = np.empty(count, dtype=np.int64)
+    u = goal
+    for k in range(count - 1, -1, -1):
+        path[k] = u
+        u = parent[u]
+    return path
+
+
+class _Map:
+    """One robot's evidence grid, goal and last path."""
+
+    def __init__(self, config: WaypointConfig, pose: np.ndarray, goal: np.ndarray) -> None:
+        m = config.margin
+        lo = np.minimum(pose[:2], goal) - m
+        hi = np.maximum(pose[:2], goal) + m
+        self.origin = lo
+        shape = np.maximum(np.ceil((hi - lo) / config.cell).astype(np.int64), 1)
+        self.ev = np.zeros((int(shape[1]), int(shape[0])), dtype=np.int64)
+        self.stamp = np.zeros(self.ev.shape, dtype=np.int64)
+        self.scans = 0
+        self.goal = np.array(goal, dtype=np.float64)
+        self.path = np.empty((0, 2))
+        self.along = 0
+        """Index of the path point nearest the robot at the last step."""
+        self.age = 0
+        """Steps since the last search."""
+        self.last_xy = np.array(pose[:2], dtype=np.float64)
+
+    def cell_of(self, xy: np.ndarray, cell: float) -> int:
+        """Flat index of the cell holding ``xy``, or -1 outside the grid."""
+        h, w = self.ev.shape
+        j = int(math.floor((xy[0] - self.origin[0]) / cell))
+        i = int(math.floor((xy[1] - self.origin[1]) / cell))
+        if 0 <= i < h and 0 <= j < w:
+            return i * w + j
+        return -1
+
+
+class WaypointPlanner:
+    """``steer(obs, poses, goals)``: the observations with their GOAL block aimed at each
+    robot's waypoint; see the module docstring. One map per robot (``n`` of them), started
+    afresh by ``reset(i)`` (and whenever robot i's goal changes or its pose jumps)."""
+
+    def __init__(self, n: int, config: WaypointConfig, lidar_range: float) -> None:
+        self.config = config
+        self.lidar_range = float(lidar_range)
+        self.maps: list[_Map | None] = [None] * n
+        self.searches = 0
+        """A* searches run so far."""
+        self.steered = 0
+        """Robot-steps whose goal was replaced by a waypoint."""
+
+    def reset(self, i: int) -> None:
+        """Forget robot i's map (its episode ended)."""
+        self.maps[i] = None
+
+    def waypoint(self, i: int) -> np.ndarray | None:
+        """Robot i's current waypoint (map frame), or None where its goal is passed through."""
+        mp = self.maps[i]
+        if mp is None or len(mp.path) == 0:
+            return None
+        return self._ahead(mp)
+
+    def steer(self, obs: np.ndarray, poses: np.ndarray, goals: np.ndarray) -> np.ndarray:
+        """Observations (N, OBS_DIM) -> a copy with GOAL aimed at the waypoints; ``poses``
+        (N, 3) the robots' odometry (x, y, yaw), ``goals`` (N, 2) their goals (map frame)."""
+        x = np.array(obs, dtype=np.float32, copy=True)
+        batch = x.reshape(-1, x.shape[-1])
+        poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
+        goals = np.asarray(goals, dtype=np.float64).reshape(-1, 2)
+        if not (len(batch) == len(poses) == len(goals) == len(self.maps)):
+            raise ValueError(f"steer needs {len(self.maps)} observations, poses and goals, got "
+                             f"{len(batch)}, {len(poses)}, {len(goals)}")
+        c = self.config
+        for i in range(len(batch)):
+            pose, goal = poses[i], goals[i]
+            mp = self.maps[i]
+            if (mp is None or not np.allclose(mp.goal, goal)
+                    or np.hypot(*(pose[:2] - mp.last_xy)) > 1.0):
+                mp = self.maps[i] = _Map(c, pose, goal)
+                mp.age = c.replan_every  # search on the first step
+            mp.last_xy = pose[:2].copy()
+            self._enter_scan(mp, batch[i], pose)
+            if mp.age >= c.replan_every:
+                self._search(mp, pose)
+            mp.age += 1
+            if len(mp.path) == 0:
+                continue
+            target = self._ahead(mp, pose)
+            if target is None:
+                continue
+            d, angle = goal_features(pose[0], pose[1], pose[2], target)
+            batch[i, GOAL_DIST_INDEX] = d
+            batch[i, GOAL_ANGLE_INDEX] = angle
+            self.steered += 1
+        return x
+
+    def _enter_scan(self, mp: _Map, row: np.ndarray, pose: np.ndarray) -> None:
+        c = self.config
+        ranges = np.ascontiguousarray(row[SCAN_START:SCAN_START + N_BEAMS],
+                                      dtype=np.float64) * self.lidar_range
+        people = np.zeros((PEOPLE_SLOTS, 2))
+        n_people = 0
+        cy, sy = math.cos(pose[2]), math.sin(pose[2])
+        for k in range(PEOPLE_SLOTS):
+            base = PEOPLE_START + k * PEOPLE_FEATURES
+            if row[base] < 0.5:
+                continue
+            fwd = float(row[base + 1]) * self.lidar_range
+            left = float(row[base + 2]) * self.lidar_range
+            people[n_people] = (pose[0] + cy * fwd - sy * left, pose[1] + sy * fwd + cy * left)
+            n_people += 1
+        mp.scans += 1
+        _integrate(mp.ev, mp.stamp, mp.scans, float(mp.origin[0]), float(mp.origin[1]), c.cell,
+                   float(pose[0]), float(pose[1]), float(pose[2]), ranges, self.lidar_range, people, n_people,
+                   c.person_radius, c.hit, c.miss, c.top, _COS, _SIN)
+
+    def _search(self, mp: _Map, pose: np.ndarray) -> None:
+        c = self.config
+        mp.age = 0
+        start = mp.cell_of(pose[:2], c.cell)
+        goal = mp.cell_of(mp.goal, c.cell)
+        if start < 0 or goal < 0:
+            mp.path = np.empty((0, 2))
+            return
+        clear = _clearance(mp.ev, c.occupied, c.cell, c.soft + c.cell)
+        cells = _astar(clear, c.cell, start, goal, c.inflate, c.near, c.soft, c.soft_cost)
+        self.searches += 1
+        if len(cells) == 0:
+            mp.path = np.empty((0, 2))
+            return
+        w = mp.ev.shape[1]
+        pts = np.stack([mp.origin[0] + (cells % w + 0.5) * c.cell,
+                        mp.origin[1] + (cells // w + 0.5) * c.cell], axis=-1)
+        pts[0] = pose[:2]
+        pts[-1] = mp.goal
+        mp.path = pts
+        mp.along = 0
+
+    def _ahead(self, mp: _Map, pose: np.ndarray | None = None) -> np.ndarray | None:
+        """The path point ``lookahead`` beyond the one nearest the robot; None when the goal
+        is nearer than that along the path (the true goal is then passed through)."""
+        path = mp.path
+        if pose is not None:
+            # the nearest path point, searched a little ahead of the last one (monotone)
+            hi = min(len(path), mp.along + 40)
+            seg = path[mp.along:hi]
+            k = int(np.argmin(np.hypot(seg[:, 0] - pose[0], seg[:, 1] - pose[1])))
+            mp.along += k
+        steps = np.hypot(*np.diff(path[mp.along:], axis=0).T)
+        run = np.cumsum(steps)
+        beyond = np.nonzero(run >= self.config.lookahead)[0]
+        if len(beyond) == 0:
+            return None
+        return path[mp.along + 1 + int(beyond[0])]

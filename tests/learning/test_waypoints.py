@@ -1,0 +1,181 @@
+"""The waypoint planner (sesn.agents.waypoints): it maps what the LiDAR sees, keeps a wall that
+beams graze, leaves tracked people out, routes round a wall across the way, and takes a
+goal-seeking driver out of a dead end in a real env where the bare goal leads it into the
+wall."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from sesn.agents.waypoints import WaypointConfig, WaypointPlanner
+from sesn.env import VectorFactoryNav
+from sesn.evaluation import Task, run_tasks
+from sesn.metrics import aggregate
+from sesn.observation import GOAL, GOAL_ANGLE_INDEX, GOAL_DIST_INDEX, GOAL_DIST_SCALE
+from sesn.world.scenario import load_scenario
+from sesn.world.sim import WorldOptions
+
+W = (0.55, 0.35, 0.1)
+WO = WorldOptions(lidar_range=10.0)
+
+
+def room_with_wall(tmp_path, wall_half: float = 2.5) -> str:
+    """A 14 x 10 m room, start (2, 5) facing east, goal (12, 5), and a 0.2 m wall across the
+    way at x = 6 from y = 5 - wall_half to 5 + wall_half (a pocket's back: the straight line
+    runs into it)."""
+    data = {
+        "name": "wall-across", "description": "a wall between start and goal", "seed": 0,
+        "bounds": [0.0, 0.0, 14.0, 10.0],
+        "robot": {"start": [2.0, 5.0, 0.0], "goal": [12.0, 5.0], "step_limit": 600},
+        "walls": [{"start": [6.0, 5.0 - wall_half], "end": [6.0, 5.0 + wall_half],
+                   "thickness": 0.2}],
+        "obstacles": [], "speed_zones": [], "people": [],
+    }
+    path = tmp_path / "wall.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return str(path)
+
+
+def first_step(scenario: str, config: WaypointConfig | None = None
+               ) -> tuple[VectorFactoryNav, WaypointPlanner, np.ndarray, np.ndarray]:
+    venv = VectorFactoryNav(1, scenario, seed=0, world_options=WO)
+    venv.set_task(0, preference=W)
+    obs, _ = venv.reset(seed=0)
+    planner = WaypointPlanner(1, config or WaypointConfig(), 10.0)
+    return venv, planner, obs, planner.steer(obs, *venv.odometry())
+
+
+def test_a_wall_across_the_way_is_mapped_and_the_waypoint_leads_round_it(tmp_path):
+    venv, planner, obs, steered = first_step(room_with_wall(tmp_path))
+    mp = planner.maps[0]
+    assert mp is not None and planner.searches == 1
+    # the wall's face (x = 5.9) is in the grid where the LiDAR sees it
+    cell = planner.config.cell
+    rows = ((np.array([4.0, 5.0, 6.0]) - mp.origin[1]) / cell).astype(int)
+    col = int((5.9 - mp.origin[0]) / cell)
+    assert (mp.ev[rows, col - 1:col + 2].max(axis=1) >= planner.config.occupied).all()
+    # the path passes beyond the wall's end (y = 5 +- 2.5) with the inflation to spare
+    path = mp.path
+    crossing = path[np.argmin(np.abs(path[:, 0] - 6.0))]
+    assert abs(crossing[1] - 5.0) >= 2.5 + planner.config.inflate
+    # only GOAL changed: a waypoint `lookahead` along the path, off to one side of the goal
+    # (which is dead ahead: angle 0)
+    others = np.ones(obs.shape[1], bool)
+    others[GOAL] = False
+    np.testing.assert_array_equal(steered[:, others], obs[:, others])
+    assert obs[0, GOAL_ANGLE_INDEX] == pytest.approx(0.0, abs=1e-6)
+    assert abs(steered[0, GOAL_ANGLE_INDEX]) > 0.1
+    reach = planner.config.lookahead + math.sqrt(2.0) * cell  # the first path point past it
+    assert steered[0, GOAL_DIST_INDEX] * GOAL_DIST_SCALE <= reach
+    np.testing.assert_allclose(planner.waypoint(0), path[np.searchsorted(
+        np.cumsum(np.hypot(*np.diff(path, axis=0).T)), planner.config.lookahead) + 1])
+
+
+def test_with_a_clear_line_the_goal_passes_unchanged_near_the_end(tmp_path):
+    """In the empty room the path is the straight line; within lookahead of the goal the
+    policy sees the goal itself."""
+    venv = VectorFactoryNav(1, "empty", seed=0, world_options=WO)
+    venv.set_task(0, start=(5.0, 5.0, 0.0), goal=(7.5, 5.0), preference=W)
+    obs, _ = venv.reset(seed=0)
+    planner = WaypointPlanner(1, WaypointConfig(), 10.0)
+    np.testing.assert_array_equal(planner.steer(obs, *venv.odometry()), obs)
+    assert planner.waypoint(0) is None and planner.steered == 0
+
+
+def test_beams_grazing_a_wall_the_scan_sees_do_not_erase_it(tmp_path):
+    """Driving 0.45 m beside the wall for 3 m: every cell of the face that the robot passed
+    stays an obstacle although most beams that reach it skim along it."""
+    venv = VectorFactoryNav(1, room_with_wall(tmp_path), seed=0, world_options=WO)
+    venv.set_task(0, start=(5.45, 2.0, math.pi / 2), goal=(5.45, 9.0), preference=W)
+    obs, _ = venv.reset(seed=0)
+    planner = WaypointPlanner(1, WaypointConfig(), 10.0)
+    for _ in range(30):
+        planner.steer(obs, *venv.odometry())
+        obs, _, _, _, info = venv.step(np.array([[0.0, 0.0]], np.float32))  # 0.5 m/s ahead
+        assert info["episodes"][0] is None
+    planner.steer(obs, *venv.odometry())
+    mp = planner.maps[0]
+    assert mp is not None
+    cell = planner.config.cell
+    col = int((5.9 - mp.origin[0]) / cell)
+    for y in np.arange(2.5, 5.0, cell):
+        row = int((y - mp.origin[1]) / cell)
+        assert mp.ev[row, col - 1:col + 2].max() >= planner.config.occupied, y
+
+
+def test_a_tracked_person_leaves_no_obstacle_but_an_untracked_return_does():
+    from sesn.observation import make_observation
+    from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
+
+    ranges = np.full(N_BEAMS, 10.0)
+    ahead = int(np.argmin(np.abs(BEAM_ANGLES)))
+    ranges[ahead - 1:ahead + 2] = 2.0  # something 2 m ahead
+    person = np.array([[2.25, 0.0, 0.0, 0.0]])
+    counts = []
+    for people in (person, None):
+        obs = make_observation(ranges, None, 0.0, 0.0, 0.0, 0.0, 0.0, (20.0, 0.0),
+                               np.array(W), max_range=10.0, people=people,
+                               people_radius=0.25)[None]
+        planner = WaypointPlanner(1, WaypointConfig(), 10.0)
+        planner.steer(obs, np.zeros((1, 3)), np.array([[20.0, 0.0]]))
+        counts.append(int((planner.maps[0].ev >= planner.config.occupied).sum()))
+    assert counts[0] == 0 and counts[1] >= 1
+
+
+def test_a_new_goal_or_a_jump_in_the_pose_starts_a_new_map(tmp_path):
+    venv, planner, obs, _ = first_step(room_with_wall(tmp_path))
+    first = planner.maps[0]
+    poses, goals = venv.odometry()
+    planner.steer(obs, poses, goals)
+    assert planner.maps[0] is first
+    planner.steer(obs, poses, goals + 1.0)
+    assert planner.maps[0] is not first
+    second = planner.maps[0]
+    planner.steer(obs, poses + np.array([[2.0, 0.0, 0.0]]), goals + 1.0)
+    assert planner.maps[0] is not second
+    planner.reset(0)
+    assert planner.maps[0] is None
+
+
+def seek_goal(obs: np.ndarray) -> np.ndarray:
+    """A map-free driver: turn towards the goal the observation shows, faster when facing it."""
+    angle = obs[:, GOAL_ANGLE_INDEX] * math.pi
+    v = np.clip(np.cos(angle), 0.0, 1.0) * 0.8
+    return np.stack([2.0 * v - 1.0, np.clip(2.0 * angle, -1.0, 1.0)], axis=-1).astype(
+        np.float32)
+
+
+def test_waypoints_take_a_goal_seeking_driver_round_the_wall_in_a_real_env(tmp_path):
+    """The bare goal leads the driver straight into the wall; with waypoints from its own map
+    every episode arrives (run_tasks, the evaluation's loop). The driver does not avoid
+    obstacles at all (a policy does), so its waypoint is held closer than the default, or it
+    cuts the corner at the wall's end."""
+    scenario = load_scenario(room_with_wall(tmp_path))
+    tasks = [Task(preference=W) for _ in range(4)]
+    bare = aggregate(run_tasks(seek_goal, tasks, scenario, num_envs=2, seed=1,
+                               world_options=WO))
+    led = aggregate(run_tasks(seek_goal, tasks, scenario, num_envs=2, seed=1,
+                              world_options=WO, waypoints=WaypointConfig(lookahead=1.5)))
+    assert bare["cr"] == 1.0
+    assert led["sr"] == 1.0
+
+
+@pytest.mark.parametrize("field, value", [("cell", 0.0), ("lookahead", -1.0),
+                                          ("replan_every", 0), ("hit", 1.5),
+                                          ("inflate", float("nan")), ("soft", 0.1),
+                                          ("occupied", 20)])
+def test_bad_settings_name_the_field(field, value):
+    with pytest.raises(ValueError, match=f"waypoints.{field}"):
+        WaypointConfig(**{field: value})
+    with pytest.raises(ValueError, match="somewhere: unknown waypoints setting"):
+        WaypointConfig.from_dict({"cells": 0.1}, "somewhere")
+
+
+def test_steer_checks_the_batch_sizes():
+    planner = WaypointPlanner(2, WaypointConfig(), 10.0)
+    with pytest.raises(ValueError, match="needs 2 observations"):
+        planner.steer(np.zeros((1, 388), np.float32), np.zeros((1, 3)), np.zeros((1, 2)))
