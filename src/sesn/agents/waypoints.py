@@ -426,8 +426,8 @@ class WaypointPlanner:
             n_people += 1
         mp.scans += 1
         _integrate(mp.ev, mp.stamp, mp.scans, float(mp.origin[0]), float(mp.origin[1]), c.cell,
-                   float(pose[0]), float(pose[1]), float(pose[2]), ranges, self.lidar_range, people, n_people,
-                   c.person_radius, c.hit, c.miss, c.top, _COS, _SIN)
+                   float(pose[0]), float(pose[1]), float(pose[2]), ranges, self.lidar_range,
+                   people, n_people, c.person_radius, c.hit, c.miss, c.top, _COS, _SIN)
 
     def _search(self, mp: _Map, pose: np.ndarray) -> None:
         c = self.config
