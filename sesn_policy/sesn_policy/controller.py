@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Protocol
 import numpy as np
 
 from sesn import env as sesn_env
+from sesn.agents.waypoints import WaypointPlanner
 from sesn.goals import check_goal, goal_in_map
 from sesn.observation import HISTORY_LAGS, LIDAR_RANGE, N_BEAMS, V_MAX, make_observation
 from sesn.preferences import DEFAULT_PREFERENCE, validate_preference
@@ -125,6 +126,9 @@ class Controller:
         """The robot's position at each step of this episode (HISTORY), the latest last."""
         self.people: np.ndarray | None = None
         """The latest tracked people (P, 5) (``check_people``); None: none tracked."""
+        self.planner: WaypointPlanner | None = None
+        """The waypoint planner of a policy that has one (``Policy.waypoints``): its map of
+        this episode's scans, made afresh when the goal changes or a new episode begins."""
 
     @property
     def uses_people(self) -> bool:
@@ -164,6 +168,8 @@ class Controller:
         HISTORY are zero (as after env.reset)."""
         self.prev_ranges = None
         self.positions.clear()
+        if self.planner is not None:
+            self.planner.reset(0)
 
     def command(self, ranges: Sequence[float] | np.ndarray, pose: Pose2D) -> tuple[float, float]:
         """(v, phi) for this step; (0, 0) without a goal or a policy. Raises on bad input."""
@@ -181,9 +187,23 @@ class Controller:
             return 0.0, 0.0
         obs = build_observation(r, prev, pose, self.goal, self.preference, self.positions,
                                 self.max_range, self.people)
+        obs = self._aim_at_waypoint(obs, pose)
         action = np.asarray(self.policy.act(obs), dtype=np.float64).reshape(-1)
         v, phi = sesn_env.action_to_command(np.clip(action, -1.0, 1.0))
         return float(v), float(phi)
+
+    def _aim_at_waypoint(self, obs: np.ndarray, pose: Pose2D) -> np.ndarray:
+        """``obs`` with its goal replaced by the waypoint, for a policy with waypoints (the
+        evaluation's ``sesn.agents.waypoints``, fed by /odom); else ``obs`` as it is."""
+        cfg = getattr(self.policy, "waypoints", None)
+        if cfg is None or self.goal is None:
+            self.planner = None
+            return obs
+        if (self.planner is None or self.planner.config != cfg
+                or self.planner.lidar_range != self.max_range):
+            self.planner = WaypointPlanner(1, cfg, self.max_range)
+        return self.planner.steer(obs[None], np.array([[pose.x, pose.y, pose.yaw]]),
+                                  np.array([self.goal]))[0]
 
     def clear_goal(self) -> None:
         """Hold no goal: every command is (0, 0) until the next goal (a cancelled navigation)."""

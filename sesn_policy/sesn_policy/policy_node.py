@@ -11,7 +11,8 @@ odom that have not arrived for ``stale_timeout`` seconds of the steady clock, wh
 ``use_sim_time`` says (a dead sim stops /clock too), make it publish zero velocity until they
 return. The ``shield`` parameter puts the safety filter (``sesn.agents.shield``) between the
 actor and /cmd_vel: ``auto`` (default) as the policy file was trained, ``on`` or ``off``.
-Logic lives in ``sesn_policy.controller``.
+``waypoints`` (default false) hands the policy waypoints from a map it builds of its own scans
+and odometry (``sesn.agents.waypoints``) instead of the goal. Logic lives in ``sesn_policy.controller``.
 """
 
 from __future__ import annotations
@@ -50,15 +51,21 @@ NO_MAP_WARNING = ("no `scenario` parameter: goals are checked for finiteness onl
                   "`scenario` to check them against the map")
 
 
-def load_checkpoint_policy(path: str, shield: str = "auto"):
+POLICY_PARAMETERS = ("checkpoint", "shield", "waypoints")
+"""Parameters whose change reloads the policy file."""
+
+
+def load_checkpoint_policy(path: str, shield: str = "auto", waypoints: bool = False):
     """The policy at ``path`` ("" = the shipped default) with the safety filter as ``shield``
-    says (auto: as the file was trained; on; off); raises on any problem."""
+    says (auto: as the file was trained; on; off) and the waypoint planner if ``waypoints``;
+    raises on any problem."""
     from sesn.agents import DEFAULT_WEIGHTS, load_policy
     from sesn.agents.shield import shield_choice
 
     target = Path(path) if path else DEFAULT_WEIGHTS
-    policy = load_policy(target, shield=shield_choice(shield))
-    return policy, f"{target} (safety filter {'on' if policy.shield else 'off'})"
+    policy = load_policy(target, shield=shield_choice(shield), waypoints=bool(waypoints))
+    return policy, (f"{target} (safety filter {'on' if policy.shield else 'off'}, waypoints "
+                    f"{'on' if policy.waypoints else 'off'})")
 
 
 def checkpoint_problem(path: str, exc: Exception) -> str:
@@ -88,8 +95,9 @@ class PolicyNode(Node):
         self.declare_parameter("torch_threads", 1)
         self.declare_parameter("people_max_age", 0.5)
         self.declare_parameter("shield", "auto")
+        self.declare_parameter("waypoints", False)
         names = ("checkpoint", "stale_timeout", "watchdog_period", "preference", "scenario",
-                 "torch_threads", "people_max_age", "shield")
+                 "torch_threads", "people_max_age", "shield", "waypoints")
         reason = self._check([self.get_parameter(n) for n in names])
         if reason is not None:
             raise ValueError(f"policy_node: bad parameter: {reason}")
@@ -106,7 +114,8 @@ class PolicyNode(Node):
         path = self.get_parameter("checkpoint").value
         policy = None
         try:
-            policy, where = load_checkpoint_policy(path, self.get_parameter("shield").value)
+            policy, where = load_checkpoint_policy(path, self.get_parameter("shield").value,
+                                                   self.get_parameter("waypoints").value)
             self.get_logger().info(f"loaded policy {where}")
         except Exception as exc:  # any unreadable checkpoint: keep running, stand still
             self.get_logger().error(f"{checkpoint_problem(path, exc)}; standing still")
@@ -174,14 +183,15 @@ class PolicyNode(Node):
         given = {p.name: p.value for p in params}
         for p in params if reason is None else ():
             try:
-                if p.name in ("checkpoint", "shield") and "policy" not in loaded:
+                if p.name in POLICY_PARAMETERS and "policy" not in loaded:
                     path = given.get("checkpoint", self.get_parameter("checkpoint").value)
                     shield = given.get("shield", self.get_parameter("shield").value)
-                    loaded["policy"] = load_checkpoint_policy(path, shield)
+                    waypoints = given.get("waypoints", self.get_parameter("waypoints").value)
+                    loaded["policy"] = load_checkpoint_policy(path, shield, waypoints)
                 elif p.name == "scenario":
                     loaded["scenario"] = load_map(p.value)
             except Exception as exc:
-                reason = (checkpoint_problem(path, exc) if p.name in ("checkpoint", "shield")
+                reason = (checkpoint_problem(path, exc) if p.name in POLICY_PARAMETERS
                           else f"scenario: {exc}")
                 break
         if reason is not None:

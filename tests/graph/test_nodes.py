@@ -356,6 +356,51 @@ def test_with_the_shield_on_a_robot_driven_at_a_wall_stops_short_of_it(ros_graph
     assert min(c.linear.x for c in probe.cmds) == 0.0  # the filter held it
 
 
+def test_the_waypoints_parameter_aims_the_policy_round_a_wall_across_the_way(ros_graph, tmp_path,
+                                                                             checkpoint):
+    """The sim runs a room with a wall across the way from the start (2, 5) to the goal
+    (12, 5), 2.5 m ahead (within the test policy's 3.5 m LiDAR). With ``waypoints`` on, the goal the actor reads is the planner's waypoint at most
+    3.3 m off, beside the wall (the planner's map is made of /scan and /odom); switched off,
+    the actor reads the goal itself, about 10 m ahead."""
+    import yaml
+
+    from sesn.observation import GOAL_DIST_INDEX, GOAL_DIST_SCALE
+
+    room = {"name": "wall-across", "description": "a wall between start and goal", "seed": 0,
+            "bounds": [0.0, 0.0, 14.0, 10.0],
+            "robot": {"start": [2.0, 5.0, 0.0], "goal": [12.0, 5.0], "step_limit": 2000},
+            "walls": [{"start": [4.5, 2.5], "end": [4.5, 7.5], "thickness": 0.2}],
+            "obstacles": [], "speed_zones": [], "people": []}
+    path = tmp_path / "wall.yaml"
+    path.write_text(yaml.safe_dump(room))
+    ros_graph.add(sim_node(ros_graph.context, scenario=str(path), seed=1, markers_every=0))
+    node = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint, waypoints=True))
+    seen: list[np.ndarray] = []
+
+    def record_inputs() -> None:  # what the real actor is given, step by step
+        policy = node.controller.policy
+        act = policy.act
+        policy.act = lambda obs: (seen.append(np.array(obs)), act(obs))[1]
+
+    record_inputs()
+    assert node.controller.policy.waypoints is not None
+    probe = Probe(ros_graph, "probe_waypoints")
+    probe.wait_connected()
+    probe.send_goal(12.0, 5.0)
+    assert ros_graph.spin_until(lambda: len(seen) >= 5, timeout=30)
+    assert all(o[GOAL_DIST_INDEX] * GOAL_DIST_SCALE <= 3.3 for o in seen)
+    waypoint = node.controller.planner.waypoint(0)
+    assert waypoint is not None and abs(waypoint[1] - 5.0) > 1.0
+
+    assert node.set_parameters([Parameter("waypoints", value=False)])[0].successful
+    assert node.controller.policy.waypoints is None
+    record_inputs()
+    count = len(seen)
+    assert ros_graph.spin_until(lambda: len(seen) >= count + 3, timeout=30)
+    assert all(o[GOAL_DIST_INDEX] * GOAL_DIST_SCALE > 6.0 for o in seen[count:])
+    assert node.controller.planner is None
+
+
 def test_policy_starts_without_a_readable_checkpoint_and_stands_still(ros_graph, tmp_path):
     policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=tmp_path / "none.pt"))
     assert policy.controller.policy is None

@@ -55,6 +55,10 @@ class WaypointConfig:
     """The grid reaches this far beyond the box around start and goal, m."""
     lookahead: float = 3.0
     """Path length from the robot to the waypoint handed to the policy, m."""
+    sight: bool = True
+    """Hand the furthest point within ``lookahead`` that the robot sees in a straight line
+    (keeping ``inflate`` from the mapped obstacles), so that the waypoint never lies behind
+    a corner."""
     replan_every: int = 5
     """Steps between two searches (the waypoint follows the last path in between)."""
     inflate: float = 0.25
@@ -91,6 +95,8 @@ class WaypointConfig:
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool) or value < 1:
                 raise ValueError(f"waypoints.{name} must be an integer >= 1, got {value!r}")
+        if not isinstance(self.sight, bool):
+            raise ValueError(f"waypoints.sight must be true or false, got {self.sight!r}")
         if self.occupied > self.top:
             raise ValueError(f"waypoints.occupied ({self.occupied}) must be <= waypoints.top "
                              f"({self.top})")
@@ -320,6 +326,25 @@ def _astar(clear: np.ndarray, cell: float, start: int, goal: int, inflate: float
     return path
 
 
+@njit(cache=True)
+def _visible(clear: np.ndarray, ox: float, oy: float, cell: float, x0: float, y0: float,
+             x1: float, y1: float, inflate: float, near: float) -> bool:
+    """Whether the segment (x0, y0) -> (x1, y1) keeps ``inflate`` from every obstacle cell
+    of the map, not counting its first ``near`` metres (the robot may stand closer)."""
+    h, w = clear.shape
+    length = math.hypot(x1 - x0, y1 - y0)
+    n = int(length / (0.5 * cell)) + 1
+    for k in range(n + 1):
+        t = k / n
+        if t * length < near:
+            continue
+        j = int(math.floor((x0 + t * (x1 - x0) - ox) / cell))
+        i = int(math.floor((y0 + t * (y1 - y0) - oy) / cell))
+        if 0 <= i < h and 0 <= j < w and clear[i, j] < inflate:
+            return False
+    return True
+
+
 class _Map:
     """One robot's evidence grid, goal and last path."""
 
@@ -334,6 +359,8 @@ class _Map:
         self.scans = 0
         self.goal = np.array(goal, dtype=np.float64)
         self.path = np.empty((0, 2))
+        self.clear = np.zeros((1, 1))
+        """Distance to the nearest obstacle cell at the last search (``_clearance``)."""
         self.along = 0
         """Index of the path point nearest the robot at the last step."""
         self.age = 0
@@ -437,7 +464,7 @@ class WaypointPlanner:
         if start < 0 or goal < 0:
             mp.path = np.empty((0, 2))
             return
-        clear = _clearance(mp.ev, c.occupied, c.cell, c.soft + c.cell)
+        clear = mp.clear = _clearance(mp.ev, c.occupied, c.cell, c.soft + c.cell)
         cells = _astar(clear, c.cell, start, goal, c.inflate, c.near, c.soft, c.soft_cost)
         self.searches += 1
         if len(cells) == 0:
@@ -452,8 +479,10 @@ class WaypointPlanner:
         mp.along = 0
 
     def _ahead(self, mp: _Map, pose: np.ndarray | None = None) -> np.ndarray | None:
-        """The path point ``lookahead`` beyond the one nearest the robot; None when the goal
-        is nearer than that along the path (the true goal is then passed through)."""
+        """The path point ``lookahead`` beyond the one nearest the robot, or (``sight``) the
+        furthest point up to there that the robot sees in a straight line; None when that is
+        the goal (the true goal is then passed through)."""
+        c = self.config
         path = mp.path
         if pose is not None:
             # the nearest path point, searched a little ahead of the last one (monotone)
@@ -461,9 +490,19 @@ class WaypointPlanner:
             seg = path[mp.along:hi]
             k = int(np.argmin(np.hypot(seg[:, 0] - pose[0], seg[:, 1] - pose[1])))
             mp.along += k
-        steps = np.hypot(*np.diff(path[mp.along:], axis=0).T)
-        run = np.cumsum(steps)
-        beyond = np.nonzero(run >= self.config.lookahead)[0]
-        if len(beyond) == 0:
+        if mp.along >= len(path) - 1:
             return None
-        return path[mp.along + 1 + int(beyond[0])]
+        run = np.cumsum(np.hypot(*np.diff(path[mp.along:], axis=0).T))
+        beyond = np.nonzero(run >= c.lookahead)[0]
+        end = mp.along + 1 + int(beyond[0]) if len(beyond) else len(path) - 1
+        if c.sight and pose is not None:
+            k = end
+            while k > mp.along + 1 and not _visible(
+                    mp.clear, float(mp.origin[0]), float(mp.origin[1]), c.cell,
+                    float(pose[0]), float(pose[1]), float(path[k, 0]), float(path[k, 1]),
+                    c.inflate, c.near):
+                k -= 1
+            end = k
+        if end == len(path) - 1:
+            return None
+        return path[end]
