@@ -12,7 +12,8 @@ odom that have not arrived for ``stale_timeout`` seconds of the steady clock, wh
 return. The ``shield`` parameter puts the safety filter (``sesn.agents.shield``) between the
 actor and /cmd_vel: ``auto`` (default) as the policy file was trained, ``on`` or ``off``.
 ``waypoints`` (default false) hands the policy waypoints from a map it builds of its own scans
-and odometry (``sesn.agents.waypoints``) instead of the goal. Logic lives in ``sesn_policy.controller``.
+and odometry (``sesn.agents.waypoints``) instead of the goal. Logic lives in
+``sesn_policy.controller``.
 """
 
 from __future__ import annotations

@@ -359,9 +359,10 @@ def test_with_the_shield_on_a_robot_driven_at_a_wall_stops_short_of_it(ros_graph
 def test_the_waypoints_parameter_aims_the_policy_round_a_wall_across_the_way(ros_graph, tmp_path,
                                                                              checkpoint):
     """The sim runs a room with a wall across the way from the start (2, 5) to the goal
-    (12, 5), 2.5 m ahead (within the test policy's 3.5 m LiDAR). With ``waypoints`` on, the goal the actor reads is the planner's waypoint at most
-    3.3 m off, beside the wall (the planner's map is made of /scan and /odom); switched off,
-    the actor reads the goal itself, about 10 m ahead."""
+    (12, 5), 2.5 m ahead (within the test policy's 3.5 m LiDAR). With ``waypoints`` on, the
+    goal the actor reads is the planner's waypoint at most 3.3 m off, beside the wall (the
+    planner's map is made of /scan and /odom); switched off, the actor reads the goal itself,
+    about 10 m ahead."""
     import yaml
 
     from sesn.observation import GOAL_DIST_INDEX, GOAL_DIST_SCALE
