@@ -162,3 +162,15 @@ def test_torch_threads_option_sets_the_process_threads(policy_file, capsys):
             assert "--torch-threads must be" in capsys.readouterr().err
     finally:
         torch.set_num_threads(old)
+
+
+def test_waypoints_flag_reaches_the_rollouts_and_the_json(policy_file, capsys):
+    """``--waypoints`` loads the policy with the planner and says so in the JSON; the goal of
+    the empty room is in sight, so the episodes match the run without it."""
+    rows = []
+    for extra in ([], ["--waypoints"]):
+        assert main(["evaluate", str(policy_file), "--map", "empty", "--episodes", "2",
+                     "--num-envs", "2", "--json", *extra]) == 0
+        rows.append(json.loads(capsys.readouterr().out, parse_constant=_no_nan))
+    assert rows[0]["waypoints"] is False and rows[1]["waypoints"] is True
+    assert rows[1]["sr"] == rows[0]["sr"] and rows[1]["ap"] == pytest.approx(rows[0]["ap"])

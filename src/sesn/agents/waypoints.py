@@ -15,9 +15,11 @@ robot has not yet seen to be blocked: unknown cells count as free (the free-spac
 of navigation in unknown terrain, as in D* Lite), cells within ``inflate`` of an obstacle
 are closed (except right around the robot, which may stand closer to a wall, and the goal)
 and cells within ``soft`` pay a surcharge that keeps the path in
-the middle of an aisle. The policy is then handed the point ``lookahead`` metres along that
-path as its goal: the GOAL block of its observation is rewritten, nothing else. Once the
-robot has looked into a closed aisle, the path leads out of it and round the row.
+the middle of an aisle. While the straight line to the goal crosses no mapped obstacle the
+policy gets the goal itself; otherwise it is handed the furthest point of that path within
+``lookahead`` metres that it sees in a straight line, as its goal: the GOAL block of its
+observation is rewritten, nothing else. Once the robot has looked into a closed aisle, the
+path leads out of it and round the row.
 
 The policy itself is unchanged (trained with the true goal); only its goal input moves. The
 grid covers the box around the start and the goal with ``margin`` metres on each side; where
@@ -56,9 +58,10 @@ class WaypointConfig:
     lookahead: float = 3.0
     """Path length from the robot to the waypoint handed to the policy, m."""
     sight: bool = True
-    """Hand the furthest point within ``lookahead`` that the robot sees in a straight line
-    (keeping ``inflate`` from the mapped obstacles), so that the waypoint never lies behind
-    a corner."""
+    """Pass the goal through while the straight line to it keeps ``inflate`` from every
+    mapped obstacle (so on open floor the policy drives as without the planner), and else
+    hand the furthest path point within ``lookahead`` in such a line of sight (so the
+    waypoint never lies behind a corner)."""
     replan_every: int = 5
     """Steps between two searches (the waypoint follows the last path in between)."""
     inflate: float = 0.25
@@ -481,7 +484,8 @@ class WaypointPlanner:
     def _ahead(self, mp: _Map, pose: np.ndarray | None = None) -> np.ndarray | None:
         """The path point ``lookahead`` beyond the one nearest the robot, or (``sight``) the
         furthest point up to there that the robot sees in a straight line; None when that is
-        the goal (the true goal is then passed through)."""
+        the goal, or (``sight``) when the goal itself is in sight (the true goal is then passed
+        through)."""
         c = self.config
         path = mp.path
         if pose is not None:
@@ -492,6 +496,10 @@ class WaypointPlanner:
             mp.along += k
         if mp.along >= len(path) - 1:
             return None
+        if c.sight and pose is not None and _visible(
+                mp.clear, float(mp.origin[0]), float(mp.origin[1]), c.cell, float(pose[0]),
+                float(pose[1]), float(mp.goal[0]), float(mp.goal[1]), c.inflate, c.near):
+            return None  # nothing mapped in the way: the policy drives to the goal itself
         run = np.cumsum(np.hypot(*np.diff(path[mp.along:], axis=0).T))
         beyond = np.nonzero(run >= c.lookahead)[0]
         end = mp.along + 1 + int(beyond[0]) if len(beyond) else len(path) - 1
