@@ -11,8 +11,9 @@ odom that have not arrived for ``stale_timeout`` seconds of the steady clock, wh
 ``use_sim_time`` says (a dead sim stops /clock too), make it publish zero velocity until they
 return. The ``shield`` parameter puts the safety filter (``sesn.agents.shield``) between the
 actor and /cmd_vel: ``auto`` (default) as the policy file was trained, ``on`` or ``off``.
-``waypoints`` (default false) hands the policy waypoints from a map it builds of its own scans
-and odometry (``sesn.agents.waypoints``) instead of the goal. Logic lives in
+``waypoints`` hands the policy waypoints from a map it builds of its own scans and odometry
+(``sesn.agents.waypoints``) instead of the goal: ``auto`` (default) as the policy file says,
+``on`` or ``off``. Logic lives in
 ``sesn_policy.controller``.
 """
 
@@ -38,6 +39,7 @@ from sesn_bringup.qos import LATCHED, STREAM
 from sesn_bringup.throttle import ThrottledLog, rejection_cause
 
 from sesn.agents.shield import SHIELD_CHOICES
+from sesn.agents.waypoints import WAYPOINTS_CHOICES
 from sesn.goals import MAP_FRAMES
 from sesn.preferences import DEFAULT_PREFERENCE, PreferenceError, validate_preference
 from sesn_msgs.msg import EpisodeOutcome, People, Preference
@@ -56,15 +58,16 @@ POLICY_PARAMETERS = ("checkpoint", "shield", "waypoints")
 """Parameters whose change reloads the policy file."""
 
 
-def load_checkpoint_policy(path: str, shield: str = "auto", waypoints: bool = False):
+def load_checkpoint_policy(path: str, shield: str = "auto", waypoints: str = "auto"):
     """The policy at ``path`` ("" = the shipped default) with the safety filter as ``shield``
-    says (auto: as the file was trained; on; off) and the waypoint planner if ``waypoints``;
-    raises on any problem."""
+    says (auto: as the file was trained; on; off) and the waypoint planner as ``waypoints``
+    says (auto: as the file says; on; off); raises on any problem."""
     from sesn.agents import DEFAULT_WEIGHTS, load_policy
     from sesn.agents.shield import shield_choice
 
     target = Path(path) if path else DEFAULT_WEIGHTS
-    policy = load_policy(target, shield=shield_choice(shield), waypoints=bool(waypoints))
+    policy = load_policy(target, shield=shield_choice(shield),
+                         waypoints=shield_choice(waypoints))
     return policy, (f"{target} (safety filter {'on' if policy.shield else 'off'}, waypoints "
                     f"{'on' if policy.waypoints else 'off'})")
 
@@ -96,7 +99,7 @@ class PolicyNode(Node):
         self.declare_parameter("torch_threads", 1)
         self.declare_parameter("people_max_age", 0.5)
         self.declare_parameter("shield", "auto")
-        self.declare_parameter("waypoints", False)
+        self.declare_parameter("waypoints", "auto")
         names = ("checkpoint", "stale_timeout", "watchdog_period", "preference", "scenario",
                  "torch_threads", "people_max_age", "shield", "waypoints")
         reason = self._check([self.get_parameter(n) for n in names])
@@ -169,6 +172,9 @@ class PolicyNode(Node):
                 return "watchdog_period must be > 0"
             if p.name == "shield" and p.value not in SHIELD_CHOICES:
                 return f"shield must be one of {', '.join(SHIELD_CHOICES)}, got {p.value!r}"
+            if p.name == "waypoints" and p.value not in WAYPOINTS_CHOICES:
+                return (f"waypoints must be one of {', '.join(WAYPOINTS_CHOICES)}, got "
+                        f"{p.value!r}")
             if p.name == "torch_threads" and not (isinstance(p.value, int) and p.value >= 1):
                 return "torch_threads must be an integer >= 1"
             if p.name == "preference":

@@ -361,8 +361,8 @@ def test_the_waypoints_parameter_aims_the_policy_round_a_wall_across_the_way(ros
     """The sim runs a room with a wall across the way from the start (2, 5) to the goal
     (12, 5), 2.5 m ahead (within the test policy's 3.5 m LiDAR). With ``waypoints`` on, the
     goal the actor reads is the planner's waypoint at most 3.3 m off, beside the wall (the
-    planner's map is made of /scan and /odom); switched off, the actor reads the goal itself,
-    about 10 m ahead."""
+    planner's map is made of /scan and /odom); back on auto (the test file records no
+    planner), the actor reads the goal itself, about 10 m ahead."""
     import yaml
 
     from sesn.observation import GOAL_DIST_INDEX, GOAL_DIST_SCALE
@@ -375,7 +375,7 @@ def test_the_waypoints_parameter_aims_the_policy_round_a_wall_across_the_way(ros
     path = tmp_path / "wall.yaml"
     path.write_text(yaml.safe_dump(room))
     ros_graph.add(sim_node(ros_graph.context, scenario=str(path), seed=1, markers_every=0))
-    node = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint, waypoints=True))
+    node = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint, waypoints="on"))
     seen: list[np.ndarray] = []
 
     def record_inputs() -> None:  # what the real actor is given, step by step
@@ -393,7 +393,8 @@ def test_the_waypoints_parameter_aims_the_policy_round_a_wall_across_the_way(ros
     waypoint = node.controller.planner.waypoint(0)
     assert waypoint is not None and abs(waypoint[1] - 5.0) > 1.0
 
-    assert node.set_parameters([Parameter("waypoints", value=False)])[0].successful
+    assert not node.set_parameters([Parameter("waypoints", value="sometimes")])[0].successful
+    assert node.set_parameters([Parameter("waypoints", value="auto")])[0].successful
     assert node.controller.policy.waypoints is None
     record_inputs()
     count = len(seen)

@@ -168,9 +168,30 @@ def test_waypoints_flag_reaches_the_rollouts_and_the_json(policy_file, capsys):
     """``--waypoints`` loads the policy with the planner and says so in the JSON; the goal of
     the empty room is in sight, so the episodes match the run without it."""
     rows = []
-    for extra in ([], ["--waypoints"]):
+    for extra in ([], ["--waypoints", "on"]):
         assert main(["evaluate", str(policy_file), "--map", "empty", "--episodes", "2",
                      "--num-envs", "2", "--json", *extra]) == 0
         rows.append(json.loads(capsys.readouterr().out, parse_constant=_no_nan))
     assert rows[0]["waypoints"] is False and rows[1]["waypoints"] is True
     assert rows[1]["sr"] == rows[0]["sr"] and rows[1]["ap"] == pytest.approx(rows[0]["ap"])
+
+
+def test_a_file_that_records_the_waypoint_planner_loads_with_it(policy_file):
+    """``sesn.training.ship --waypoints`` writes the planner's settings into the policy file:
+    auto then loads it with them, off without; a malformed entry names the field."""
+    from sesn.agents import CheckpointError, load_policy
+    from sesn.agents.checkpoint import load_checkpoint
+    from sesn.agents.waypoints import WaypointConfig
+    from sesn.training.ship import record_waypoints
+
+    assert load_policy(policy_file).waypoints is None
+    assert load_policy(policy_file, waypoints=True).waypoints == WaypointConfig()
+    record_waypoints(policy_file, WaypointConfig(lookahead=4.0))
+    assert load_policy(policy_file).waypoints == WaypointConfig(lookahead=4.0)
+    assert load_policy(policy_file, waypoints=False).waypoints is None
+    data = load_checkpoint(policy_file)
+    data["waypoints"] = {"lookahead": "far"}
+    save_checkpoint(policy_file, {k: v for k, v in data.items()
+                                  if k not in ("format", "format_version", "sesn_version")})
+    with pytest.raises(CheckpointError, match="waypoints.lookahead"):
+        load_policy(policy_file)

@@ -84,12 +84,12 @@ def network_config_from(path: Path, data: dict[str, Any]) -> NetworkConfig:
 
 
 def load_policy(path: str | Path, expect_method: str | None = None,
-                shield: bool | None = None, waypoints: bool = False) -> Policy:
+                shield: bool | None = None, waypoints: bool | None = None) -> Policy:
     """Load the actor of a training checkpoint or of an exported policy file. ``shield``:
     None runs the safety filter where the file was trained through it (its ``shield``
-    settings), True always (those settings, else the defaults), False never. ``waypoints``:
-    the evaluation hands the policy waypoints of ``sesn.agents.waypoints`` (default
-    settings) instead of the goal."""
+    settings), True always (those settings, else the defaults), False never. ``waypoints``,
+    the same for the waypoint planner (``sesn.agents.waypoints``) and the file's
+    ``waypoints`` settings (a shipped policy records them; ``sesn.training.ship``)."""
     path = Path(path)
     data = load_checkpoint(path)
     cfg = network_config_from(path, data)
@@ -104,9 +104,11 @@ def load_policy(path: str | Path, expect_method: str | None = None,
     meta = {k: data.get(k) for k in ("sesn_version", "git_commit", "method", "trainer_summary")}
     trained = shield_from(path, data)
     use = trained is not None if shield is None else shield
+    planned = waypoints_from(path, data)
+    plan = planned is not None if waypoints is None else waypoints
     return Policy(actor, str(data["method"]), meta, lidar_range_from(path, data),
                   (trained or ShieldConfig()) if use else None,
-                  WaypointConfig() if waypoints else None)
+                  (planned or WaypointConfig()) if plan else None)
 
 
 def shield_from(path: Path, data: dict[str, Any]) -> ShieldConfig | None:
@@ -117,6 +119,17 @@ def shield_from(path: Path, data: dict[str, Any]) -> ShieldConfig | None:
         return None
     try:
         return ShieldConfig.from_dict(entry, str(path))
+    except ValueError as exc:
+        raise CheckpointError(str(exc)) from exc
+
+
+def waypoints_from(path: Path, data: dict[str, Any]) -> WaypointConfig | None:
+    """The waypoint planner a file says to drive with (None: none)."""
+    entry = data.get("waypoints")
+    if entry is None:
+        return None
+    try:
+        return WaypointConfig.from_dict(entry, str(path))
     except ValueError as exc:
         raise CheckpointError(str(exc)) from exc
 

@@ -46,6 +46,18 @@ from sesn.observation import (
 )
 from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
 
+WAYPOINTS_CHOICES = ("auto", "on", "off")
+"""``--waypoints`` and the policy node's parameter: ``load_policy``'s ``waypoints`` through
+``sesn.agents.shield.shield_choice`` (auto: as the policy file says)."""
+
+
+def add_waypoints_argument(parser: Any) -> None:
+    """``--waypoints auto|on|off`` on an argparse parser."""
+    parser.add_argument("--waypoints", choices=WAYPOINTS_CHOICES, default="auto",
+                        help="the waypoint planner (sesn.agents.waypoints: a map of the "
+                             "robot's own scans, the policy aimed along its A* path): auto = "
+                             "as the policy file says (default), on = always, off = never")
+
 
 @dataclass(frozen=True)
 class WaypointConfig:

@@ -36,6 +36,7 @@ from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 def configure(parser: argparse.ArgumentParser) -> None:
     from sesn.agents import DEFAULT_WEIGHTS
     from sesn.agents.shield import add_shield_argument
+    from sesn.agents.waypoints import add_waypoints_argument
 
     parser.add_argument("checkpoint", nargs="?", default=str(DEFAULT_WEIGHTS),
                         help="checkpoint or policy file (default: the shipped policy)")
@@ -52,9 +53,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--num-envs", type=int, default=10, help="worlds stepped side by side")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     add_shield_argument(parser)
-    parser.add_argument("--waypoints", action="store_true",
-                        help="hand the policy waypoints from a map it builds of its own scans "
-                             "(sesn.agents.waypoints) instead of the goal")
+    add_waypoints_argument(parser)
     parser.add_argument("--suite", default=None, metavar="NAME",
                         help="evaluate every map of a suite (validation, test, paper) and print "
                              "one row per layout kind plus the mean")
@@ -159,7 +158,7 @@ def run(args: argparse.Namespace) -> int:
     set_torch_threads(args.torch_threads)
     try:
         policy = load_policy(args.checkpoint, shield=shield_choice(args.shield),
-                             waypoints=args.waypoints)
+                             waypoints=shield_choice(args.waypoints))
         if args.suite is not None and (args.sweep is not None or args.map != "difficult"):
             raise ValueError("--suite runs its own maps at one preference; give no --map or "
                              "--sweep with it")

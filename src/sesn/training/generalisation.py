@@ -2,7 +2,7 @@
 
     python -m sesn.training.generalisation RUN_DIR [RUN_DIR ...] --out docs/generalisation
         [--episodes 100] [--validation-episodes 20] [--snapshots 5] [--pictures WEIGHTS]
-        [--baseline WEIGHTS] [--shield auto|on|off] [--waypoints]
+        [--baseline WEIGHTS] [--shield auto|on|off] [--waypoints auto|on|off]
 
 For every run: the last ``--snapshots`` snapshots (the final one among them) are scored on the
 validation suite (``--validation-episodes`` per map, the default w) and the best is chosen
@@ -17,9 +17,9 @@ shows that policy's paths on the first test map of each layout kind. ``--baselin
 adds a column for a policy file (e.g. the shipped one) scored the same way without selection
 (cached in OUT/baseline.json). ``--shield on|off`` runs every policy with or without the safety
 filter (``sesn.agents.shield``; default auto: as each file was trained) and keeps its caches
-apart (``*-shield-on.json``). ``--waypoints`` hands every policy the waypoints of a map it
-builds from its own scans (``sesn.agents.waypoints``) instead of the goal, cached apart as well
-(``*-waypoints.json``).
+apart (``*-shield-on.json``); ``--waypoints on|off`` likewise for the waypoint planner
+(``sesn.agents.waypoints``: the policy aimed along a path on a map of its own scans;
+``*-waypoints-on.json``).
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ from typing import Any
 import numpy as np
 
 from sesn.agents.shield import add_shield_argument, shield_choice
+from sesn.agents.waypoints import add_waypoints_argument
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 from sesn.training.result_cache import cached, file_digest
@@ -61,7 +62,7 @@ def _candidates(run: Path, last: int) -> list[Path]:
 
 
 def _suite(policy_path: Path, suite: str, episodes: int, seed: int,
-           shield: bool | None = None, waypoints: bool = False) -> dict[str, Any]:
+           shield: bool | None = None, waypoints: bool | None = None) -> dict[str, Any]:
     from sesn.agents import load_policy
     from sesn.evaluation import suite_rows
     from sesn.world.suites import load_suite
@@ -82,15 +83,15 @@ def _summary(run: Path) -> dict[str, Any]:
     return max(found, key=lambda d: d.get("env_steps", 0), default={})
 
 
-def _tag(shield: bool | None, waypoints: bool = False) -> str:
-    """The cache-file suffix of a ``--shield`` choice ('' for auto, the files' own setting)
-    and of ``--waypoints``."""
-    return (("" if shield is None else f"-shield-{'on' if shield else 'off'}")
-            + ("-waypoints" if waypoints else ""))
+def _tag(shield: bool | None, waypoints: bool | None = None) -> str:
+    """The cache-file suffix of the ``--shield`` and ``--waypoints`` choices ('' for auto,
+    the files' own setting)."""
+    return "".join("" if on is None else f"-{name}-{'on' if on else 'off'}"
+                   for name, on in (("shield", shield), ("waypoints", waypoints)))
 
 
 def validation_result(weights: Path, episodes: int, shield: bool | None = None,
-                      waypoints: bool = False) -> dict[str, Any]:
+                      waypoints: bool | None = None) -> dict[str, Any]:
     """The validation suite's rows for one policy file, cached beside it (keyed by its bytes),
     so snapshots can be scored while the run still trains and selection reuses the scores.
     ``shield``, ``waypoints``: ``load_policy``'s (None: as the file was trained)."""
@@ -106,7 +107,7 @@ def validation_result(weights: Path, episodes: int, shield: bool | None = None,
 
 def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
                  log: Any = print, shield: bool | None = None,
-                 waypoints: bool = False) -> dict[str, Any]:
+                 waypoints: bool | None = None) -> dict[str, Any]:
     """Selection and test results of one run (cached in RUN/generalisation.json)."""
     candidates = _candidates(run, last)
     key = {"episodes": episodes, "validation_episodes": val_episodes, "snapshots": last,
@@ -249,7 +250,7 @@ def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
 
 
 def draw_pictures(weights: Path, out: Path, episodes: int = 10,
-                  shield: bool | None = None, waypoints: bool = False) -> list[str]:
+                  shield: bool | None = None, waypoints: bool | None = None) -> list[str]:
     """The policy's paths on the first test map of every layout kind (OUT/img/<kind>.png)."""
     from sesn.agents import load_policy
     from sesn.evaluation import evaluate
@@ -284,17 +285,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--baseline", type=Path, default=None, metavar="WEIGHTS")
     add_torch_threads_argument(ap)
     add_shield_argument(ap)
-    ap.add_argument("--waypoints", action="store_true",
-                    help="hand every policy waypoints (sesn.agents.waypoints) instead of the "
-                         "goal; cached apart (*-waypoints.json)")
+    add_waypoints_argument(ap)
     args = ap.parse_args(argv)
     set_torch_threads(args.torch_threads)
     shield = shield_choice(args.shield)
+    waypoints = shield_choice(args.waypoints)
     results = [evaluate_run(r, args.episodes, args.validation_episodes, args.snapshots,
-                            shield=shield, waypoints=args.waypoints) for r in args.runs]
+                            shield=shield, waypoints=waypoints) for r in args.runs]
     baseline = (evaluate_weights(args.baseline, args.episodes, args.out / "baseline.json")
                 if args.baseline else None)
-    pictures = (draw_pictures(args.pictures, args.out, shield=shield, waypoints=args.waypoints)
+    pictures = (draw_pictures(args.pictures, args.out, shield=shield, waypoints=waypoints)
                 if args.pictures else [])
     print(write_report(args.runs, results, args.out, argv, pictures, baseline, args.pictures))
     return 0

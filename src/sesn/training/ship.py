@@ -5,7 +5,10 @@
 Copies RUN_DIR's policy export to src/sesn/weights/sesn_default.pt and writes
 sesn_default.yaml beside it with the exact training command, seed, wall time, environment steps,
 updates, the git commit the run was trained from, and the ``sesn evaluate`` rows (JSON figures
-and the Markdown table) on the simple and difficult maps at the default preference.
+and the Markdown table) on the simple and difficult maps at the default preference. With
+``--waypoints`` the shipped file records the waypoint planner's settings (``waypoints``:
+``sesn.agents.waypoints.WaypointConfig``), so that every evaluation and the policy node drive
+it with the planner unless told ``--waypoints off``.
 """
 
 from __future__ import annotations
@@ -20,8 +23,18 @@ import numpy as np
 import yaml
 
 from sesn.agents import DEFAULT_WEIGHTS
-from sesn.agents.checkpoint import git_commit, load_checkpoint
+from sesn.agents.checkpoint import git_commit, load_checkpoint, save_checkpoint
 from sesn.agents.policy import export_policy
+from sesn.agents.waypoints import WaypointConfig
+
+
+def record_waypoints(weights: Path, config: WaypointConfig) -> None:
+    """Rewrite the policy file ``weights`` with the planner's settings in its ``waypoints``
+    key (the policy then loads with the planner: ``load_policy(waypoints=None)``)."""
+    data = load_checkpoint(weights)
+    data["waypoints"] = config.as_dict()
+    header = ("format", "format_version", "sesn_version")
+    save_checkpoint(weights, {k: v for k, v in data.items() if k not in header})
 
 
 def evaluate_json(weights: Path, scenario: str, episodes: int, preference: str) -> dict:
@@ -69,6 +82,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--suites", type=Path, default=None, metavar="GENERALISATION_JSON",
                     help="RUN_DIR/generalisation.json of sesn.training.generalisation: its "
                          "selection and per-layout suite results go into the sidecar")
+    ap.add_argument("--waypoints", action="store_true",
+                    help="record the waypoint planner (default settings) in the shipped file")
     args = ap.parse_args(argv)
 
     ckpt = args.run_dir / args.checkpoint
@@ -79,6 +94,8 @@ def main(argv: list[str] | None = None) -> int:
         export_policy(ckpt, args.out)
     else:
         args.out.write_bytes(ckpt.read_bytes())
+    if args.waypoints:
+        record_waypoints(args.out, WaypointConfig())
 
     from sesn.commands.evaluate import format_row
 
@@ -103,6 +120,7 @@ def main(argv: list[str] | None = None) -> int:
         "updates": summary.get("updates"),
         "train_sr100": summary.get("train_sr100"),
         "checkpoint_shipped": args.checkpoint,
+        "waypoints": WaypointConfig().as_dict() if args.waypoints else None,
         "note": args.note,
         "wall_time_note": ("wall_time_s, env_steps, episodes and updates are the run's counters "
                            "when the shipped checkpoint was written"),
