@@ -65,7 +65,7 @@ class WaypointConfig:
 
     cell: float = 0.2
     """Grid resolution, m."""
-    margin: float = 12.0
+    margin: float = 8.0
     """The grid reaches this far beyond the box around start and goal, m."""
     lookahead: float = 3.0
     """Path length from the robot to the waypoint handed to the policy, m."""
@@ -74,7 +74,7 @@ class WaypointConfig:
     mapped obstacle (so on open floor the policy drives as without the planner), and else
     hand the furthest path point within ``lookahead`` in such a line of sight (so the
     waypoint never lies behind a corner)."""
-    replan_every: int = 5
+    replan_every: int = 10
     """Steps between two searches (the waypoint follows the last path in between)."""
     inflate: float = 0.25
     """Paths keep their cell centres this far from obstacle cells (the footprint's half
@@ -172,7 +172,7 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: f
             stamp[i, j] = scan_id  # a person's cell is not cleared by this scan either
             if not on_person:
                 ev[i, j] = min(ev[i, j] + hit, top)
-    step = 0.5 * cell
+    step = 0.75 * cell  # a beam may skip a cell corner; the next scans clear it
     for b in range(nb):
         r = ranges[b]
         c = cos_b[b] * cy - sin_b[b] * sy
@@ -431,8 +431,8 @@ class WaypointPlanner:
         for i in range(len(batch)):
             pose, goal = poses[i], goals[i]
             mp = self.maps[i]
-            if (mp is None or not np.allclose(mp.goal, goal)
-                    or np.hypot(*(pose[:2] - mp.last_xy)) > 1.0):
+            if (mp is None or abs(mp.goal[0] - goal[0]) > 1e-6 or abs(mp.goal[1] - goal[1]) > 1e-6
+                    or math.hypot(pose[0] - mp.last_xy[0], pose[1] - mp.last_xy[1]) > 1.0):
                 mp = self.maps[i] = _Map(c, pose, goal)
                 mp.age = c.replan_every  # search on the first step
             mp.last_xy = pose[:2].copy()
@@ -499,30 +499,43 @@ class WaypointPlanner:
         the goal, or (``sight``) when the goal itself is in sight (the true goal is then passed
         through)."""
         c = self.config
-        path = mp.path
-        if pose is not None:
-            # the nearest path point, searched a little ahead of the last one (monotone)
-            hi = min(len(path), mp.along + 40)
-            seg = path[mp.along:hi]
-            k = int(np.argmin(np.hypot(seg[:, 0] - pose[0], seg[:, 1] - pose[1])))
-            mp.along += k
-        if mp.along >= len(path) - 1:
-            return None
-        if c.sight and pose is not None and _visible(
-                mp.clear, float(mp.origin[0]), float(mp.origin[1]), c.cell, float(pose[0]),
-                float(pose[1]), float(mp.goal[0]), float(mp.goal[1]), c.inflate, c.near):
-            return None  # nothing mapped in the way: the policy drives to the goal itself
-        run = np.cumsum(np.hypot(*np.diff(path[mp.along:], axis=0).T))
-        beyond = np.nonzero(run >= c.lookahead)[0]
-        end = mp.along + 1 + int(beyond[0]) if len(beyond) else len(path) - 1
-        if c.sight and pose is not None:
-            k = end
-            while k > mp.along + 1 and not _visible(
-                    mp.clear, float(mp.origin[0]), float(mp.origin[1]), c.cell,
-                    float(pose[0]), float(pose[1]), float(path[k, 0]), float(path[k, 1]),
-                    c.inflate, c.near):
-                k -= 1
+        track = pose is not None
+        x, y = (float(pose[0]), float(pose[1])) if track else (0.0, 0.0)
+        mp.along, end = _ahead_index(mp.path, mp.along, track, x, y, c.lookahead,
+                                     c.sight and track, mp.clear, float(mp.origin[0]),
+                                     float(mp.origin[1]), c.cell, c.inflate, c.near)
+        return None if end < 0 else mp.path[end]
+
+
+@njit(cache=True)
+def _ahead_index(path: np.ndarray, along: int, track: bool, x: float, y: float,
+                 lookahead: float, sight: bool, clear: np.ndarray, ox: float, oy: float,
+                 cell: float, inflate: float, near: float) -> tuple[int, int]:
+    """(the path index nearest the robot, the waypoint's index or -1 for the goal itself):
+    ``WaypointPlanner._ahead``'s arithmetic."""
+    n = len(path)
+    if track:
+        # the nearest path point, searched a little ahead of the last one (monotone)
+        best, best_d = along, np.inf
+        for k in range(along, min(n, along + 40)):
+            d = (path[k, 0] - x) ** 2 + (path[k, 1] - y) ** 2
+            if d < best_d:
+                best, best_d = k, d
+        along = best
+    if along >= n - 1:
+        return along, -1
+    if sight and _visible(clear, ox, oy, cell, x, y, path[n - 1, 0], path[n - 1, 1], inflate,
+                          near):
+        return along, -1  # nothing mapped in the way: the policy drives to the goal itself
+    run = 0.0
+    end = n - 1
+    for k in range(along + 1, n):
+        run += math.hypot(path[k, 0] - path[k - 1, 0], path[k, 1] - path[k - 1, 1])
+        if run >= lookahead:
             end = k
-        if end == len(path) - 1:
-            return None
-        return path[end]
+            break
+    if sight:
+        while end > along + 1 and not _visible(clear, ox, oy, cell, x, y, path[end, 0],
+                                               path[end, 1], inflate, near):
+            end -= 1
+    return along, (-1 if end == n - 1 else end)
