@@ -500,7 +500,7 @@ class WaypointPlanner:
         through)."""
         c = self.config
         track = pose is not None
-        x, y = (float(pose[0]), float(pose[1])) if track else (0.0, 0.0)
+        x, y = (float(pose[0]), float(pose[1])) if pose is not None else (0.0, 0.0)
         mp.along, end = _ahead_index(mp.path, mp.along, track, x, y, c.lookahead,
                                      c.sight and track, mp.clear, float(mp.origin[0]),
                                      float(mp.origin[1]), c.cell, c.inflate, c.near)

@@ -2,7 +2,7 @@
 
     python -m sesn.training.preference_report POLICY [POLICY ...] --out docs/preference
         [--labels A,B] [--episodes 100] [--edge-episodes 100] [--grid-episodes 100]
-        [--grid-step 0.1]
+        [--grid-step 0.1] [--waypoints auto|on|off]
 
 For every policy file (a shipped weights file or a run's snapshot; ``teacher`` in place of a
 file: the styled training teacher, ``GeodesicTeacher(style=TeacherStyle())``, which reads the
@@ -18,8 +18,10 @@ map and the people, so what imitating it could give at best):
   within 5 points of the default w's; the hypervolume and expected utility of the front of mean
   vector returns, and a Pareto-front picture (pairs of objectives).
 
-Results are cached per policy in OUT/<label>.json, keyed by the policy file's sha256, the seed and
-the episode counts (a second call only rewrites the report);
+``--waypoints`` runs the policies with or without the waypoint planner (``sesn.agents.waypoints``;
+default auto: as each file says). Results are cached per policy in OUT/<label>.json, keyed by
+the policy file's sha256, the seed, the episode counts and ``--waypoints`` (a second call only
+rewrites the report);
 OUT/README.md has the tables, OUT/img/ the plots.
 """
 
@@ -34,6 +36,8 @@ from typing import Any
 
 import numpy as np
 
+from sesn.agents.shield import shield_choice
+from sesn.agents.waypoints import add_waypoints_argument
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 from sesn.training.result_cache import file_digest
@@ -119,9 +123,10 @@ class _Driver:
     act: Any
     world_options: Any
     privileged: bool = False
+    waypoints: Any = None
 
 
-def _driver(path: Path) -> _Driver:
+def _driver(path: Path, waypoints: bool | None = None) -> _Driver:
     if str(path) == TEACHER:
         from sesn.world.expert import GeodesicTeacher, TeacherStyle
         from sesn.world.sim import WorldOptions
@@ -131,8 +136,8 @@ def _driver(path: Path) -> _Driver:
                        WorldOptions(lidar_range=10.0), privileged=True)
     from sesn.agents import load_policy
 
-    policy = load_policy(path)
-    return _Driver(policy.act, policy.world_options)
+    policy = load_policy(path, waypoints=waypoints)
+    return _Driver(policy.act, policy.world_options, waypoints=policy.waypoints)
 
 
 def _digest(path: Path) -> str:
@@ -152,7 +157,7 @@ def _row(policy: _Driver, scenarios: list[Any], w: tuple[float, ...], episodes: 
     for k, scn in enumerate(scenarios):
         eps.extend(evaluate(policy.act, scn, episodes, w, num_envs=min(50, episodes),
                             seed=seed + 7919 * k, world_options=policy.world_options,
-                            privileged=policy.privileged)[1])
+                            privileged=policy.privileged, waypoints=policy.waypoints)[1])
     m = aggregate(eps)
     row = {"preference": [float(x) for x in w], "n": int(m["n"]),
            **{k: float(m[k]) for k in STYLE_METRICS},
@@ -161,13 +166,15 @@ def _row(policy: _Driver, scenarios: list[Any], w: tuple[float, ...], episodes: 
 
 
 def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes: int,
-                    grid_step: float, seed: int, log: Any = print) -> dict[str, Any]:
-    """Styles, edges and grid of one policy (see the module docstring)."""
+                    grid_step: float, seed: int, log: Any = print,
+                    waypoints: bool | None = None) -> dict[str, Any]:
+    """Styles, edges and grid of one policy (see the module docstring); ``waypoints``:
+    ``load_policy``'s (None: as the file says)."""
     from sesn.mo_metrics import front_quality, simplex_grid
     from sesn.world.scenario import load_scenario
     from sesn.world.suites import load_suite
 
-    policy = _driver(path)
+    policy = _driver(path, waypoints)
     difficult = [load_scenario("difficult")]
     crowd = [m.scenario for m in load_suite("test") if m.group == "crowd"]
     out: dict[str, Any] = {"policy": str(path), "episodes": episodes,
@@ -319,8 +326,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--grid-step", type=float, default=0.1)
     ap.add_argument("--seed", type=int, default=4242)
     add_torch_threads_argument(ap)
+    add_waypoints_argument(ap)
     args = ap.parse_args(argv)
     set_torch_threads(args.torch_threads)
+    waypoints = shield_choice(args.waypoints)
     labels = (args.labels.split(",") if args.labels
               else [p.parent.parent.name + "/" + p.stem if p.parent.name == "snapshots"
                     else p.stem for p in args.policies])
@@ -338,11 +347,13 @@ def main(argv: list[str] | None = None) -> int:
         cache = args.out / f"{_slug(label)}.json"
         key = {"policy": str(path), "sha256": _digest(path), "seed": args.seed,
                "episodes": args.episodes, "edge_episodes": args.edge_episodes,
-               "grid_episodes": args.grid_episodes, "grid_step": args.grid_step}
+               "grid_episodes": args.grid_episodes, "grid_step": args.grid_step,
+               "waypoints": args.waypoints}
         res = json.loads(cache.read_text()) if cache.exists() else None
         if res is None or any(res.get(k) != v for k, v in key.items()):
             res = {**evaluate_policy(path, args.episodes, args.edge_episodes,
-                                     args.grid_episodes, args.grid_step, args.seed), **key}
+                                     args.grid_episodes, args.grid_step, args.seed,
+                                     waypoints=waypoints), **key}
             cache.write_text(json.dumps(res, indent=1))  # a cache: NaN kept as NaN
         results[label] = res
     draw(results, args.out / "img")
