@@ -145,8 +145,11 @@ _SQRT2 = math.sqrt(2.0)
 def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: float,
                cell: float, x: float, y: float, yaw: float, ranges: np.ndarray,
                max_range: float, people: np.ndarray, n_people: int, person_r: float, hit: int,
-               miss: int, top: int, cos_b: np.ndarray, sin_b: np.ndarray) -> None:
-    """Enter one scan (metres, robot-frame beams) taken at (x, y, yaw) into the grid ``ev``.
+               miss: int, top: int, cos_b: np.ndarray, sin_b: np.ndarray,
+               inner: float) -> None:
+    """Enter one scan (metres, robot-frame beams) taken at (x, y, yaw) into the grid ``ev``
+    (``inner``: half the width, in cells, of the central square a beam must cross to clear
+    a cell).
 
     The returns go in first and mark their cells in ``stamp`` with ``scan_id``; a beam then
     clears only cells that no return of the same scan fell in, so beams grazing a wall that
@@ -172,7 +175,10 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: f
             stamp[i, j] = scan_id  # a person's cell is not cleared by this scan either
             if not on_person:
                 ev[i, j] = min(ev[i, j] + hit, top)
-    step = 0.75 * cell  # a beam may skip a cell corner; the next scans clear it
+    # A beam clears a cell only where it passes through the cell's inner part: beams that
+    # skim along a wall at a shallow angle cross the free sliver of the cells holding the
+    # wall's face, and would erase the wall the robot drives along.
+    step = 0.4 * cell
     for b in range(nb):
         r = ranges[b]
         c = cos_b[b] * cy - sin_b[b] * sy
@@ -181,9 +187,12 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: f
         last = -1
         t = 0.0
         while t < free_to:
-            j = int(math.floor((x + c * t - ox) / cell))
-            i = int(math.floor((y + s * t - oy) / cell))
-            if 0 <= i < h and 0 <= j < w:
+            fx = (x + c * t - ox) / cell
+            fy = (y + s * t - oy) / cell
+            j = int(math.floor(fx))
+            i = int(math.floor(fy))
+            if (0 <= i < h and 0 <= j < w and abs(fx - j - 0.5) < inner
+                    and abs(fy - i - 0.5) < inner):
                 k = i * w + j
                 if k != last and stamp[i, j] != scan_id:
                     ev[i, j] = max(ev[i, j] - miss, 0)
@@ -469,7 +478,7 @@ class WaypointPlanner:
         mp.scans += 1
         _integrate(mp.ev, mp.stamp, mp.scans, float(mp.origin[0]), float(mp.origin[1]), c.cell,
                    float(pose[0]), float(pose[1]), float(pose[2]), ranges, self.lidar_range,
-                   people, n_people, c.person_radius, c.hit, c.miss, c.top, _COS, _SIN)
+                   people, n_people, c.person_radius, c.hit, c.miss, c.top, _COS, _SIN, 0.3)
 
     def _search(self, mp: _Map, pose: np.ndarray) -> None:
         c = self.config
