@@ -179,3 +179,19 @@ def test_steer_checks_the_batch_sizes():
     planner = WaypointPlanner(2, WaypointConfig(), 10.0)
     with pytest.raises(ValueError, match="needs 2 observations"):
         planner.steer(np.zeros((1, 388), np.float32), np.zeros((1, 3)), np.zeros((1, 2)))
+
+
+def test_a_goal_in_sight_beyond_reach_is_brought_to_reach():
+    """Open floor, goal 35 m ahead: the policy is handed the point 20 m towards it."""
+    from sesn.observation import make_observation
+    from sesn.world.lidar import N_BEAMS
+
+    obs = make_observation(np.full(N_BEAMS, 10.0), None, 0.0, 0.0, 0.0, 0.0, 0.0, (35.0, 0.0),
+                           np.array(W), max_range=10.0)[None]
+    planner = WaypointPlanner(1, WaypointConfig(), 10.0)
+    steered = planner.steer(obs, np.zeros((1, 3)), np.array([[35.0, 0.0]]))
+    assert steered[0, GOAL_DIST_INDEX] * GOAL_DIST_SCALE == pytest.approx(20.0, abs=1e-4)
+    assert steered[0, GOAL_ANGLE_INDEX] == pytest.approx(0.0, abs=1e-6)
+    unlimited = WaypointPlanner(1, WaypointConfig(reach=0.0), 10.0)
+    np.testing.assert_array_equal(
+        unlimited.steer(obs, np.zeros((1, 3)), np.array([[35.0, 0.0]])), obs)

@@ -16,7 +16,8 @@ of navigation in unknown terrain, as in D* Lite), cells within ``inflate`` of an
 are closed (except right around the robot, which may stand closer to a wall, and the goal)
 and cells within ``soft`` pay a surcharge that keeps the path in
 the middle of an aisle. While the straight line to the goal crosses no mapped obstacle the
-policy gets the goal itself; otherwise it is handed the furthest point of that path within
+policy gets the goal itself (or, beyond ``reach``, the point ``reach`` metres towards it);
+otherwise it is handed the furthest point of that path within
 ``lookahead`` metres that it sees in a straight line, as its goal: the GOAL block of its
 observation is rewritten, nothing else. Once the robot has looked into a closed aisle, the
 path leads out of it and round the row.
@@ -93,6 +94,10 @@ class WaypointConfig:
     """Evidence from which a cell is an obstacle."""
     top: int = 9
     """Evidence ceiling (a wall seen for a while takes top / miss passes to clear)."""
+    reach: float = 20.0
+    """Where the goal is in sight but farther than this, the point this far towards it is
+    handed instead (0: no limit), m: policies trained on rooms of 10-30 m stop short of a
+    goal 50 m down a long haul."""
     person_radius: float = 0.5
     """Returns within this of a tracked person's centre are not entered, m."""
 
@@ -101,7 +106,7 @@ class WaypointConfig:
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value > 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number > 0, got {value!r}")
-        for name in ("margin", "soft_cost"):
+        for name in ("margin", "soft_cost", "reach"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number >= 0, got "
@@ -513,7 +518,14 @@ class WaypointPlanner:
         mp.along, end = _ahead_index(mp.path, mp.along, track, x, y, c.lookahead,
                                      c.sight and track, mp.clear, float(mp.origin[0]),
                                      float(mp.origin[1]), c.cell, c.inflate, c.near)
-        return None if end < 0 else mp.path[end]
+        if end >= 0:
+            return mp.path[end]
+        if pose is None or c.reach <= 0.0:
+            return None
+        d = math.hypot(mp.goal[0] - x, mp.goal[1] - y)
+        if d <= c.reach:
+            return None
+        return np.array([x + (mp.goal[0] - x) * c.reach / d, y + (mp.goal[1] - y) * c.reach / d])
 
 
 @njit(cache=True)
