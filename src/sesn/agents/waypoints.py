@@ -98,6 +98,9 @@ class WaypointConfig:
     """Where the goal is in sight but farther than this, the point this far towards it is
     handed instead (0: no limit), m: policies trained on rooms of 10-30 m stop short of a
     goal 50 m down a long haul."""
+    fill: float = 0.0
+    """Cells between neighbouring returns at most this far apart are entered too (0: off),
+    m; keep it below the narrowest opening the robot must find (1.0 m in the family)."""
     person_radius: float = 0.5
     """Returns within this of a tracked person's centre are not entered, m."""
 
@@ -106,7 +109,7 @@ class WaypointConfig:
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value > 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number > 0, got {value!r}")
-        for name in ("margin", "soft_cost", "reach"):
+        for name in ("margin", "soft_cost", "reach", "fill"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number >= 0, got "
@@ -151,7 +154,7 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: f
                cell: float, x: float, y: float, yaw: float, ranges: np.ndarray,
                max_range: float, people: np.ndarray, n_people: int, person_r: float, hit: int,
                miss: int, top: int, cos_b: np.ndarray, sin_b: np.ndarray,
-               inner: float) -> None:
+               inner: float, fill: float) -> None:
     """Enter one scan (metres, robot-frame beams) taken at (x, y, yaw) into the grid ``ev``
     (``inner``: half the width, in cells, of the central square a beam must cross to clear
     a cell).
@@ -162,6 +165,10 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: f
     h, w = ev.shape
     cy, sy = math.cos(yaw), math.sin(yaw)
     nb = len(ranges)
+    hxs = np.empty(nb)
+    hys = np.empty(nb)
+    solid = np.zeros(nb, dtype=np.bool_)
+    """Beams whose return is entered (a hit, not on a tracked person)."""
     for b in range(nb):
         r = ranges[b]
         if r >= max_range - 1e-3:
@@ -170,16 +177,39 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: f
         s = sin_b[b] * cy + cos_b[b] * sy
         hx = x + c * r
         hy = y + s * r
+        hxs[b] = hx
+        hys[b] = hy
         on_person = False
         for p in range(n_people):
             if (hx - people[p, 0]) ** 2 + (hy - people[p, 1]) ** 2 < person_r * person_r:
                 on_person = True
+        solid[b] = not on_person
         j = int(math.floor((hx - ox) / cell))
         i = int(math.floor((hy - oy) / cell))
         if 0 <= i < h and 0 <= j < w:
             stamp[i, j] = scan_id  # a person's cell is not cleared by this scan either
             if not on_person:
                 ev[i, j] = min(ev[i, j] + hit, top)
+    # Neighbouring returns closer together than ``fill`` lie on one surface (every opening of
+    # the family is wider, 1.0 m at least): the cells between them are entered too, so a
+    # wall seen at a shallow angle, whose returns are a metre apart, has no holes that a
+    # path would be planned through.
+    if fill > 0.0:
+        for b in range(nb):
+            a = (b + 1) % nb
+            if not (solid[b] and solid[a]):
+                continue
+            gap = math.hypot(hxs[a] - hxs[b], hys[a] - hys[b])
+            if gap <= cell or gap > fill:
+                continue
+            n = int(gap / (0.5 * cell)) + 1
+            for k in range(1, n):
+                t = k / n
+                j = int(math.floor((hxs[b] + t * (hxs[a] - hxs[b]) - ox) / cell))
+                i = int(math.floor((hys[b] + t * (hys[a] - hys[b]) - oy) / cell))
+                if 0 <= i < h and 0 <= j < w and stamp[i, j] != scan_id:
+                    stamp[i, j] = scan_id
+                    ev[i, j] = min(ev[i, j] + hit, top)
     # A beam clears a cell only where it passes through the cell's inner part: beams that
     # skim along a wall at a shallow angle cross the free sliver of the cells holding the
     # wall's face, and would erase the wall the robot drives along.
@@ -483,7 +513,8 @@ class WaypointPlanner:
         mp.scans += 1
         _integrate(mp.ev, mp.stamp, mp.scans, float(mp.origin[0]), float(mp.origin[1]), c.cell,
                    float(pose[0]), float(pose[1]), float(pose[2]), ranges, self.lidar_range,
-                   people, n_people, c.person_radius, c.hit, c.miss, c.top, _COS, _SIN, 0.3)
+                   people, n_people, c.person_radius, c.hit, c.miss, c.top, _COS, _SIN, 0.3,
+                   c.fill)
 
     def _search(self, mp: _Map, pose: np.ndarray) -> None:
         c = self.config

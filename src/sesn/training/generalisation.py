@@ -90,6 +90,14 @@ def _tag(shield: bool | None, waypoints: bool | None = None) -> str:
                    for name, on in (("shield", shield), ("waypoints", waypoints)))
 
 
+def _planner_key(waypoints: bool | None) -> dict[str, Any]:
+    """The cache-key entry of ``waypoints`` on: the planner's settings, so that results made
+    with other defaults are not reused (auto: the files' own settings, in their bytes)."""
+    from sesn.agents.waypoints import WaypointConfig
+
+    return {"waypoints": WaypointConfig().as_dict()} if waypoints else {}
+
+
 def validation_result(weights: Path, episodes: int, shield: bool | None = None,
                       waypoints: bool | None = None) -> dict[str, Any]:
     """The validation suite's rows for one policy file, cached beside it (keyed by its bytes),
@@ -100,7 +108,8 @@ def validation_result(weights: Path, episodes: int, shield: bool | None = None,
     cache = weights.with_name(
         f"{weights.stem}.validation-{episodes}{_tag(shield, waypoints)}.json")
     maps = [m.scenario.name for m in load_suite("validation")]  # a changed suite is re-scored
-    return cached(cache, {"sha256": file_digest(weights), "episodes": episodes, "maps": maps},
+    return cached(cache, {"sha256": file_digest(weights), "episodes": episodes, "maps": maps,
+                          **_planner_key(waypoints)},
                    lambda: _suite(weights, "validation", episodes, seed=2024, shield=shield,
                                   waypoints=waypoints))
 
@@ -111,7 +120,7 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
     """Selection and test results of one run (cached in RUN/generalisation.json)."""
     candidates = _candidates(run, last)
     key = {"episodes": episodes, "validation_episodes": val_episodes, "snapshots": last,
-           "candidates": [str(p) for p in candidates]}
+           "candidates": [str(p) for p in candidates], **_planner_key(waypoints)}
     if not candidates:
         raise FileNotFoundError(f"{run}: no snapshots/policy_*.pt and no policy.pt")
 

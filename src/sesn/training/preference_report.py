@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 
 from sesn.agents.shield import shield_choice
-from sesn.agents.waypoints import add_waypoints_argument
+from sesn.agents.waypoints import WaypointConfig, add_waypoints_argument
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 from sesn.training.result_cache import file_digest
@@ -348,7 +348,7 @@ def main(argv: list[str] | None = None) -> int:
         key = {"policy": str(path), "sha256": _digest(path), "seed": args.seed,
                "episodes": args.episodes, "edge_episodes": args.edge_episodes,
                "grid_episodes": args.grid_episodes, "grid_step": args.grid_step,
-               "waypoints": args.waypoints}
+               "waypoints": (WaypointConfig().as_dict() if waypoints else args.waypoints)}
         res = json.loads(cache.read_text()) if cache.exists() else None
         if res is None or any(res.get(k) != v for k, v in key.items()):
             res = {**evaluate_policy(path, args.episodes, args.edge_episodes,
