@@ -41,7 +41,8 @@ def test_bench_shield_prints_each_part_and_the_share_replaced(capsys) -> None:
                  "--repeat", "1"]) == 0
     out = capsys.readouterr().out
     parts = {line.rsplit(None, 2)[0].strip(): line.split()[-1] for line in out.splitlines()
-             if line.strip().startswith(("env step", "actor forward", "filter ("))}
-    assert set(parts) == {"env step", "actor forward", "filter (circle)", "filter (box)"}, out
+             if line.strip().startswith(("env step", "actor forward", "filter (", "waypoint"))}
+    assert set(parts) == {"env step", "actor forward", "filter (circle)", "filter (box)",
+                          "waypoint planner"}, out
     assert float(parts["actor forward"]) == 1.0  # the ratios' reference
     assert "actions the filter replaced: circle" in out

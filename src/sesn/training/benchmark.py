@@ -197,11 +197,12 @@ def eval_threads_report(episodes: int, policy_path: str,
 def shield_report(policy_path: str, scenario: str, worlds: int, steps: int,
                   repeat: int = 3) -> dict[str, Any]:
     """Milliseconds per batch step of ``worlds`` worlds: the env step, the actor's forward
-    pass, and the safety filter of each shape (``sesn.agents.shield``), measured on the
-    observations and actions of one recorded rollout of the policy (unfiltered) so that every
-    part sees the same states; medians of ``repeat`` passes. The filter's cost depends on
-    how many returns are near and how many people are tracked, hence a rollout, not one
-    observation."""
+    pass, the safety filter of each shape (``sesn.agents.shield``) and the waypoint planner
+    (``sesn.agents.waypoints``, default settings, replayed from a fresh map over the rollout
+    with its episode ends), measured on the observations, actions and poses of one recorded
+    rollout of the policy (unfiltered, without the planner) so that every part sees the same
+    states; medians of ``repeat`` passes. Their cost depends on how many returns are near and
+    how many people are tracked, hence a rollout, not one observation."""
     import dataclasses
 
     from sesn.agents import load_policy
@@ -212,15 +213,17 @@ def shield_report(policy_path: str, scenario: str, worlds: int, steps: int,
     venv = VectorFactoryNav(worlds, scenario, seed=0, world_options=policy.world_options,
                             record_trajectory=False)
     obs, _ = venv.reset(seed=0)
-    observations, actions = [], []
+    observations, actions, odometry, ends = [], [], [], []
     t_env = 0.0
     for _ in range(steps):
         a = policy.act(obs)
         observations.append(obs.copy())
         actions.append(a)
+        odometry.append(venv.odometry())
         t0 = time.perf_counter()
-        obs, *_ = venv.step(a)
+        obs, _, _, _, info = venv.step(a)
         t_env += time.perf_counter() - t0
+        ends.append([i for i, ep in enumerate(info["episodes"]) if ep is not None])
 
     def per_step(fn: Any) -> float:
         fn(observations[0], actions[0])  # compile / warm up outside the clock
@@ -238,8 +241,29 @@ def shield_report(policy_path: str, scenario: str, worlds: int, steps: int,
             "actor forward": per_step(lambda o, a: policy.act(o))}
     for shape, shield in shields.items():
         rows[f"filter ({shape})"] = per_step(shield.filter)
+    rows["waypoint planner"] = _planner_ms(observations, odometry, ends, policy.lidar_range,
+                                           repeat)
     changed = {shape: sh.changed / max(sh.steps, 1) for shape, sh in shields.items()}
     return {"ms_per_step": rows, "changed": changed, "worlds": worlds, "steps": steps}
+
+
+def _planner_ms(observations: list[np.ndarray], odometry: list[Any], ends: list[list[int]],
+                lidar_range: float, repeat: int) -> float:
+    """Milliseconds per batch step of ``WaypointPlanner.steer`` replayed over a rollout, each
+    pass from fresh maps (the first pass also compiles)."""
+    from sesn.agents.waypoints import WaypointConfig, WaypointPlanner
+
+    def replay() -> float:
+        planner = WaypointPlanner(len(observations[0]), WaypointConfig(), lidar_range)
+        t0 = time.perf_counter()
+        for o, (poses, goals), ended in zip(observations, odometry, ends, strict=True):
+            planner.steer(o, poses, goals)
+            for i in ended:
+                planner.reset(i)
+        return (time.perf_counter() - t0) / len(observations) * 1e3
+
+    replay()  # compile / warm up
+    return float(np.median([replay() for _ in range(repeat)]))
 
 
 def bench_trainer(cfg: TrainConfig, steps: int) -> dict[str, float]:
