@@ -13,8 +13,7 @@ return. The ``shield`` parameter puts the safety filter (``sesn.agents.shield``)
 actor and /cmd_vel: ``auto`` (default) as the policy file was trained, ``on`` or ``off``.
 ``waypoints`` hands the policy waypoints from a map it builds of its own scans and odometry
 (``sesn.agents.waypoints``) instead of the goal: ``auto`` (default) as the policy file says,
-``on`` or ``off``. Logic lives in
-``sesn_policy.controller``.
+``on`` or ``off``. Logic lives in ``sesn_policy.controller``.
 """
 
 from __future__ import annotations

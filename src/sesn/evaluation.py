@@ -99,10 +99,9 @@ def run_tasks(
                    else cast(ActFn, act)(obs))
         obs, _, _, _, info = venv.step(actions)
         if planner is not None:
-            for i, ep in enumerate(info["episodes"]):
-                if ep is not None:
-                    planner.reset(i)
-            obs = planner.steer(obs, *venv.odometry())
+            ended = [i for i, ep in enumerate(info["episodes"]) if ep is not None]
+            poses, goals = venv.odometry()
+            obs = planner.steer(obs, poses, goals, restarted=ended)
         for i, ep in enumerate(info["episodes"]):
             if ep is None or running[i] is None:
                 continue

@@ -30,12 +30,14 @@ the robot is outside it, or no path is found, the true goal is passed through.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, fields
 from typing import Any
 
 import numpy as np
 from numba import njit
 
+from sesn.agents.shield import SHIELD_CHOICES
 from sesn.observation import (
     GOAL_ANGLE_INDEX,
     GOAL_DIST_INDEX,
@@ -47,7 +49,7 @@ from sesn.observation import (
 )
 from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
 
-WAYPOINTS_CHOICES = ("auto", "on", "off")
+WAYPOINTS_CHOICES = tuple(SHIELD_CHOICES)
 """``--waypoints`` and the policy node's parameter: ``load_policy``'s ``waypoints`` through
 ``sesn.agents.shield.shield_choice`` (auto: as the policy file says)."""
 
@@ -167,8 +169,7 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: f
     nb = len(ranges)
     hxs = np.empty(nb)
     hys = np.empty(nb)
-    solid = np.zeros(nb, dtype=np.bool_)
-    """Beams whose return is entered (a hit, not on a tracked person)."""
+    solid = np.zeros(nb, dtype=np.bool_)  # beams whose return is entered: a hit, no person
     for b in range(nb):
         r = ranges[b]
         if r >= max_range - 1e-3:
@@ -461,9 +462,13 @@ class WaypointPlanner:
             return None
         return self._ahead(mp)
 
-    def steer(self, obs: np.ndarray, poses: np.ndarray, goals: np.ndarray) -> np.ndarray:
+    def steer(self, obs: np.ndarray, poses: np.ndarray, goals: np.ndarray,
+              restarted: Sequence[int] = ()) -> np.ndarray:
         """Observations (N, OBS_DIM) -> a copy with GOAL aimed at the waypoints; ``poses``
-        (N, 3) the robots' odometry (x, y, yaw), ``goals`` (N, 2) their goals (map frame)."""
+        (N, 3) the robots' odometry (x, y, yaw), ``goals`` (N, 2) their goals (map frame);
+        the robots in ``restarted`` began a new episode (their maps are forgotten first)."""
+        for i in restarted:
+            self.reset(i)
         x = np.array(obs, dtype=np.float32, copy=True)
         batch = x.reshape(-1, x.shape[-1])
         poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)

@@ -256,10 +256,10 @@ def _planner_ms(observations: list[np.ndarray], odometry: list[Any], ends: list[
     def replay() -> float:
         planner = WaypointPlanner(len(observations[0]), WaypointConfig(), lidar_range)
         t0 = time.perf_counter()
+        restarted: list[int] = []
         for o, (poses, goals), ended in zip(observations, odometry, ends, strict=True):
-            planner.steer(o, poses, goals)
-            for i in ended:
-                planner.reset(i)
+            planner.steer(o, poses, goals, restarted=restarted)
+            restarted = ended
         return (time.perf_counter() - t0) / len(observations) * 1e3
 
     replay()  # compile / warm up
