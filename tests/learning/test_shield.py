@@ -108,9 +108,84 @@ def test_a_robot_already_too_close_may_move_away():
     assert v == 0.0  # no speed towards the wall is safe; turning on the spot is
 
 
+def styled(ranges: np.ndarray, w: tuple[float, float, float], people: np.ndarray | None = None,
+           v: float = 0.0, phi: float = 0.0) -> np.ndarray:
+    return make_observation(ranges, None, 0.0, 0.0, 0.0, v, phi, (5.0, 0.0), np.array(w),
+                            max_range=10.0, people=people, people_radius=0.25)[None]
+
+
+def closest_approach(cfg: ShieldConfig, action: np.ndarray, person: tuple[float, ...]) -> float:
+    """Least distance from the robot centre to the body of a person (x, y, vx, vy) walking
+    on, along the rollout of ``action`` over the people horizon."""
+    v, phi = action_to_command(action)
+    x = y = th = 0.0
+    least = math.inf
+    for k in range(1, cfg.people_horizon + 1):
+        mid = th + 0.5 * phi * DT
+        x, y, th = x + v * DT * math.cos(mid), y + v * DT * math.sin(mid), th + phi * DT
+        px, py = person[0] + person[2] * DT * k, person[1] + person[3] * DT * k
+        least = min(least, math.hypot(x - px, y - py) - cfg.person_radius)
+    return least
+
+
+def test_a_safety_heavy_w_keeps_further_from_people():
+    """A person standing 2.2 m ahead and 0.8 m to the left, the policy driving straight at
+    full speed: with no style margin the command passes; with 0.5 m per unit of safety weight
+    a safety-heavy w is steered or slowed so that the person's body keeps the larger margin,
+    and an efficiency-heavy w (margin 0.05 m) still passes."""
+    person = (2.2, 0.8, 0.0, 0.0)
+    free = np.full(N_BEAMS, 10.0)
+    plain = ShieldConfig()
+    styled_cfg = ShieldConfig(people_clearance_per_safety=0.5)
+    assert closest_approach(plain, FULL_AHEAD[0], person) >= plain.people_clearance
+    for w, margin, kept in (((0.8, 0.1, 0.1), 0.4, False), ((0.1, 0.8, 0.1), 0.05, True)):
+        shield = Shield(styled_cfg, 10.0)
+        out = shield.filter(styled(free, w, np.array([person])), FULL_AHEAD)
+        assert (shield.changed == 0) == kept, w
+        assert closest_approach(styled_cfg, out[0], person) >= (
+            styled_cfg.people_clearance + margin - 1e-6), w
+
+
+def test_the_style_margin_never_buys_distance_from_a_person_with_a_wall_hit():
+    """A wall 0.55 m ahead and a person 0.9 m behind walking after the robot at 0.5 m/s,
+    already inside a 1 m style margin: only outrunning the person (0.5 m/s or more) keeps
+    that margin, and that breaches the wall clearance within the static horizon. Breaching
+    the style margin ranks after any hard breach, so the command chosen keeps the wall
+    clearance (ranked by first breach alone, 0.5 m/s would win)."""
+    ranges = wall_ahead(0.55)
+    cfg = ShieldConfig(people_clearance_per_safety=1.0)
+    person = (-0.9, 0.0, 0.5, 0.0)
+    out = Shield(cfg, 10.0).filter(styled(ranges, (1.0, 0.0, 0.0), np.array([person])),
+                                   FULL_AHEAD)
+    v, phi = action_to_command(out[0])
+    x = y = th = 0.0
+    for _ in range(cfg.horizon):
+        mid = th + 0.5 * phi * DT
+        x, y, th = x + v * DT * math.cos(mid), y + v * DT * math.sin(mid), th + phi * DT
+        assert 0.55 - x >= cfg.clearance - 1e-6
+
+
+def test_a_smoothness_heavy_w_blends_the_command_with_the_last_one():
+    """Last command: stopped, straight. The policy asks for full speed and a hard left turn;
+    with 0.5 per unit of smoothness weight, w's smoothness 0.8 keeps 40 % of the last command
+    and 0.0 none; with no style setting the command passes whatever w is."""
+    free = np.full(N_BEAMS, 10.0)
+    ask = np.array([[1.0, 1.0]], np.float32)
+    cfg = ShieldConfig(smoothing_per_smoothness=0.5)
+    smooth = Shield(cfg, 10.0).filter(styled(free, (0.1, 0.1, 0.8)), ask)
+    np.testing.assert_allclose(smooth, [[0.6 * 1.0 + 0.4 * -1.0, 0.6 * 1.0]], atol=1e-6)
+    np.testing.assert_array_equal(Shield(cfg, 10.0).filter(styled(free, (0.5, 0.5, 0.0)), ask),
+                                  ask)
+    np.testing.assert_array_equal(
+        Shield(ShieldConfig(), 10.0).filter(styled(free, (0.1, 0.1, 0.8)), ask), ask)
+
+
 @pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),
                                          ("horizon", 0), ("speeds", 1), ("turns", 2.5),
-                                         ("people_horizon", True)])
+                                         ("people_horizon", True),
+                                         ("people_clearance_per_safety", -0.5),
+                                         ("smoothing_per_smoothness", 1.0),
+                                         ("smoothing_per_smoothness", math.inf)])
 def test_bad_settings_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"shield.{field}"):
         ShieldConfig(**{field: value})

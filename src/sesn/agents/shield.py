@@ -47,7 +47,10 @@ from sesn.observation import (
     PEOPLE_SLOTS,
     PEOPLE_SPEED_SCALE,
     PEOPLE_START,
+    PHI_INDEX,
+    PREF_START,
     SCAN_START,
+    V_INDEX,
 )
 from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
 from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF, PHI_MAX, V_MAX
@@ -82,15 +85,27 @@ class ShieldConfig:
     """Speeds of the candidate grid, 0 to V_MAX."""
     turns: int = 11
     """Turn rates of the candidate grid, -PHI_MAX to PHI_MAX."""
+    people_clearance_per_safety: float = 0.0
+    """Style: metres added to ``people_clearance`` per unit of w's safety weight (the
+    observation's PREF block), so a safety-heavy w keeps further from people."""
+    smoothing_per_smoothness: float = 0.0
+    """Style: before the safety check the policy's command is blended with the last applied
+    one (VEL), ``(1 - b) a + b a_last`` with ``b`` = this x w's smoothness weight; < 1."""
 
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
             raise ValueError(f"shield.shape must be one of {', '.join(SHAPES)}, got "
                              f"{self.shape!r}")
-        for name in ("clearance", "people_clearance", "person_radius", "box_margin"):
+        for name in ("clearance", "people_clearance", "person_radius", "box_margin",
+                     "people_clearance_per_safety", "smoothing_per_smoothness"):
             value = getattr(self, name)
-            if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
+            if not (isinstance(value, int | float) and not isinstance(value, bool)
+                    and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"shield.{name} must be a finite number >= 0, got {value!r}")
+        if self.smoothing_per_smoothness >= 1.0:
+            raise ValueError("shield.smoothing_per_smoothness must be < 1 (at 1 a smoothness-"
+                             f"only w would never change the command), got "
+                             f"{self.smoothing_per_smoothness!r}")
         for name, low in (("horizon", 1), ("people_horizon", 0), ("speeds", 2), ("turns", 3)):
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool) or value < low:
@@ -136,8 +151,9 @@ def _gap(x: float, y: float, th: float, qx: float, qy: float, box: bool, hx: flo
 
 @njit(cache=True)
 def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
-            clearance: float, people_clearance: float, person_radius: float, horizon: int,
-            people_horizon: int, box: bool, hx: float, hy: float,
+            clearance: float, people_clearance: float, style_extra: np.ndarray,
+            person_radius: float, horizon: int, people_horizon: int, box: bool, hx: float,
+            hy: float,
             speeds: np.ndarray, turns: np.ndarray, cos_b: np.ndarray,
             sin_b: np.ndarray, dt: float, v_max: float, phi_max: float,
             out_v: np.ndarray, out_p: np.ndarray, changed: np.ndarray) -> None:
@@ -184,6 +200,10 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             now = min(now, _gap(0.0, 0.0, 0.0, x, y, box, hx, hy))
         limit = min(clearance, now - 0.01)
         limit_people = min(people_clearance, now_people - 0.02)
+        # the style margin (a safety-heavy w) is soft: breaching it ranks after any breach
+        # of the hard clearances, so keeping it never drives the robot into something
+        limit_style = min(people_clearance + style_extra[i],
+                          max(now_people - 0.02, limit_people))
         best_k = 0
         best_cost = np.inf
         best_v = v0[i]
@@ -200,6 +220,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             y = 0.0
             th = 0.0
             first = steps
+            first_style = steps
             for s in range(steps):
                 mid = th + 0.5 * p * dt
                 x += v * dt * math.cos(mid)
@@ -219,13 +240,17 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                         if d < limit_people:
                             hit = True
                             break
+                        if d < limit_style and first_style == steps:
+                            first_style = s
                 if hit:
                     first = s
                     break
             cost = ((v - v0[i]) / v_max) ** 2 + ((p - p0[i]) / phi_max) ** 2
             if first < steps:
-                cost += 100.0 + 10.0 * (steps - first)
-            if k == 0 and first == steps:
+                cost += 1000.0 + 10.0 * (steps - first)
+            elif first_style < steps:
+                cost += 100.0 + 10.0 * (steps - first_style)
+            if k == 0 and first == steps and first_style == steps:
                 best_k = 0
                 break
             if cost < best_cost:
@@ -259,9 +284,17 @@ class Shield:
         out_v, out_p = np.empty(n), np.empty(n)
         changed = np.zeros(n, dtype=np.bool_)
         c = self.config
+        w = obs2[:, PREF_START:PREF_START + 3]
+        if c.smoothing_per_smoothness > 0.0:
+            b = (c.smoothing_per_smoothness * np.clip(w[:, 2], 0.0, 1.0))[:, None]
+            last = np.stack([2.0 * obs2[:, V_INDEX] - 1.0, obs2[:, PHI_INDEX]], axis=-1)
+            a = (1.0 - b) * a + b * np.clip(last, -1.0, 1.0)
+            v0 = np.ascontiguousarray((a[:, 0] + 1.0) * 0.5 * V_MAX)
+            p0 = np.ascontiguousarray(a[:, 1] * PHI_MAX)
+        extra = np.ascontiguousarray(c.people_clearance_per_safety * np.clip(w[:, 0], 0.0, 1.0))
         box = c.shape == "box"
         _filter(obs2, v0, p0, self.lidar_range,
-                float(c.box_margin if box else c.clearance), float(c.people_clearance),
+                float(c.box_margin if box else c.clearance), float(c.people_clearance), extra,
                 float(c.person_radius), int(c.horizon), int(c.people_horizon), box,
                 FOOTPRINT_HALF[0], FOOTPRINT_HALF[1], self._speeds,
                 self._turns, _COS, _SIN, DT, V_MAX, PHI_MAX, out_v, out_p, changed)
