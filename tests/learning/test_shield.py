@@ -12,9 +12,10 @@ from test_training import tiny_config
 
 from sesn.agents import load_policy
 from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
-from sesn.agents.shield import Shield, ShieldConfig
+from sesn.agents.shield import Shield, ShieldConfig, style_excess
 from sesn.env import VectorFactoryNav, action_to_command
 from sesn.observation import make_observation
+from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
 from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF
 from sesn.world.sim import WorldOptions
@@ -114,6 +115,19 @@ def styled(ranges: np.ndarray, w: tuple[float, float, float], people: np.ndarray
                             max_range=10.0, people=people, people_radius=0.25)[None]
 
 
+def test_the_style_is_neutral_at_the_default_preference_and_full_at_the_corners():
+    np.testing.assert_allclose(style_excess(np.array(DEFAULT_PREFERENCE)), 0.0)
+    np.testing.assert_allclose(style_excess(np.eye(3)), np.eye(3))
+    np.testing.assert_allclose(style_excess(np.array([0.8, 0.1, 0.1])), [5 / 9, 0.0, 0.0])
+    free = np.full(N_BEAMS, 10.0)
+    person = np.array([(1.5, 0.45, -0.3, 0.0)])
+    ask = np.array([[0.7, 0.4]], np.float32)
+    plain = Shield(ShieldConfig(), 10.0).filter(styled(free, DEFAULT_PREFERENCE, person), ask)
+    style = Shield(ShieldConfig(style_people_margin=1.0, style_smoothing=0.9), 10.0)
+    np.testing.assert_array_equal(style.filter(styled(free, DEFAULT_PREFERENCE, person), ask),
+                                  plain)
+
+
 def closest_approach(cfg: ShieldConfig, action: np.ndarray, person: tuple[float, ...]) -> float:
     """Least distance from the robot centre to the body of a person (x, y, vx, vy) walking
     on, along the rollout of ``action`` over the people horizon."""
@@ -130,15 +144,16 @@ def closest_approach(cfg: ShieldConfig, action: np.ndarray, person: tuple[float,
 
 def test_a_safety_heavy_w_keeps_further_from_people():
     """A person standing 2.2 m ahead and 0.8 m to the left, the policy driving straight at
-    full speed: with no style margin the command passes; with 0.5 m per unit of safety weight
-    a safety-heavy w is steered or slowed so that the person's body keeps the larger margin,
-    and an efficiency-heavy w (margin 0.05 m) still passes."""
+    full speed: with no style margin the command passes; with a style margin of 0.8 m a
+    safety-heavy w (0.8: 5/9 of the way from the default's 0.55 to 1, so 0.44 m) is steered
+    or slowed so that the person's body keeps the larger margin, and an efficiency-heavy w
+    (below the default: no margin) still passes."""
     person = (2.2, 0.8, 0.0, 0.0)
     free = np.full(N_BEAMS, 10.0)
     plain = ShieldConfig()
-    styled_cfg = ShieldConfig(people_clearance_per_safety=0.5)
+    styled_cfg = ShieldConfig(style_people_margin=0.8)
     assert closest_approach(plain, FULL_AHEAD[0], person) >= plain.people_clearance
-    for w, margin, kept in (((0.8, 0.1, 0.1), 0.4, False), ((0.1, 0.8, 0.1), 0.05, True)):
+    for w, margin, kept in (((0.8, 0.1, 0.1), 0.8 * 5 / 9, False), ((0.1, 0.8, 0.1), 0.0, True)):
         shield = Shield(styled_cfg, 10.0)
         out = shield.filter(styled(free, w, np.array([person])), FULL_AHEAD)
         assert (shield.changed == 0) == kept, w
@@ -153,7 +168,7 @@ def test_the_style_margin_never_buys_distance_from_a_person_with_a_wall_hit():
     the style margin ranks after any hard breach, so the command chosen keeps the wall
     clearance (ranked by first breach alone, 0.5 m/s would win)."""
     ranges = wall_ahead(0.55)
-    cfg = ShieldConfig(people_clearance_per_safety=1.0)
+    cfg = ShieldConfig(style_people_margin=1.0)
     person = (-0.9, 0.0, 0.5, 0.0)
     out = Shield(cfg, 10.0).filter(styled(ranges, (1.0, 0.0, 0.0), np.array([person])),
                                    FULL_AHEAD)
@@ -167,13 +182,15 @@ def test_the_style_margin_never_buys_distance_from_a_person_with_a_wall_hit():
 
 def test_a_smoothness_heavy_w_blends_the_command_with_the_last_one():
     """Last command: stopped, straight. The policy asks for full speed and a hard left turn;
-    with 0.5 per unit of smoothness weight, w's smoothness 0.8 keeps 40 % of the last command
-    and 0.0 none; with no style setting the command passes whatever w is."""
+    with a style smoothing of 0.5, w's smoothness 0.8 (7/9 of the way from the default's 0.1
+    to 1) keeps 0.5 x 7/9 of the last command and 0.0 none; with no style setting the command
+    passes whatever w is."""
     free = np.full(N_BEAMS, 10.0)
     ask = np.array([[1.0, 1.0]], np.float32)
-    cfg = ShieldConfig(smoothing_per_smoothness=0.5)
+    cfg = ShieldConfig(style_smoothing=0.5)
     smooth = Shield(cfg, 10.0).filter(styled(free, (0.1, 0.1, 0.8)), ask)
-    np.testing.assert_allclose(smooth, [[0.6 * 1.0 + 0.4 * -1.0, 0.6 * 1.0]], atol=1e-6)
+    b = 0.5 * 7 / 9
+    np.testing.assert_allclose(smooth, [[(1 - b) * 1.0 + b * -1.0, (1 - b) * 1.0]], atol=1e-6)
     np.testing.assert_array_equal(Shield(cfg, 10.0).filter(styled(free, (0.5, 0.5, 0.0)), ask),
                                   ask)
     np.testing.assert_array_equal(
@@ -183,9 +200,9 @@ def test_a_smoothness_heavy_w_blends_the_command_with_the_last_one():
 @pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),
                                          ("horizon", 0), ("speeds", 1), ("turns", 2.5),
                                          ("people_horizon", True),
-                                         ("people_clearance_per_safety", -0.5),
-                                         ("smoothing_per_smoothness", 1.0),
-                                         ("smoothing_per_smoothness", math.inf)])
+                                         ("style_people_margin", -0.5),
+                                         ("style_smoothing", 1.0),
+                                         ("style_smoothing", math.inf)])
 def test_bad_settings_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"shield.{field}"):
         ShieldConfig(**{field: value})

@@ -52,6 +52,7 @@ from sesn.observation import (
     SCAN_START,
     V_INDEX,
 )
+from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
 from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF, PHI_MAX, V_MAX
 
@@ -85,27 +86,27 @@ class ShieldConfig:
     """Speeds of the candidate grid, 0 to V_MAX."""
     turns: int = 11
     """Turn rates of the candidate grid, -PHI_MAX to PHI_MAX."""
-    people_clearance_per_safety: float = 0.0
-    """Style: metres added to ``people_clearance`` per unit of w's safety weight (the
-    observation's PREF block), so a safety-heavy w keeps further from people."""
-    smoothing_per_smoothness: float = 0.0
+    style_people_margin: float = 0.0
+    """Style: metres added to ``people_clearance`` at w's safety weight 1, as a soft margin
+    (see ``style_excess``), so a safety-heavy w keeps further from people."""
+    style_smoothing: float = 0.0
     """Style: before the safety check the policy's command is blended with the last applied
-    one (VEL), ``(1 - b) a + b a_last`` with ``b`` = this x w's smoothness weight; < 1."""
+    one (VEL), ``(1 - b) a + b a_last``, ``b`` = this x ``style_excess`` of w's smoothness
+    weight; < 1."""
 
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
             raise ValueError(f"shield.shape must be one of {', '.join(SHAPES)}, got "
                              f"{self.shape!r}")
         for name in ("clearance", "people_clearance", "person_radius", "box_margin",
-                     "people_clearance_per_safety", "smoothing_per_smoothness"):
+                     "style_people_margin", "style_smoothing"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and not isinstance(value, bool)
                     and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"shield.{name} must be a finite number >= 0, got {value!r}")
-        if self.smoothing_per_smoothness >= 1.0:
-            raise ValueError("shield.smoothing_per_smoothness must be < 1 (at 1 a smoothness-"
-                             f"only w would never change the command), got "
-                             f"{self.smoothing_per_smoothness!r}")
+        if self.style_smoothing >= 1.0:
+            raise ValueError("shield.style_smoothing must be < 1 (at 1 a smoothness-only w "
+                             f"would never change the command), got {self.style_smoothing!r}")
         for name, low in (("horizon", 1), ("people_horizon", 0), ("speeds", 2), ("turns", 3)):
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool) or value < low:
@@ -131,6 +132,16 @@ class ShieldConfig:
 
 _COS = np.cos(BEAM_ANGLES)
 _SIN = np.sin(BEAM_ANGLES)
+_DEFAULT_W = np.asarray(DEFAULT_PREFERENCE, dtype=np.float64)
+
+
+def style_excess(w: np.ndarray) -> np.ndarray:
+    """How far each weight of w (..., 3) lies above the default preference's, as a fraction
+    of the way to 1: 0 at the default and below it, 1 at a corner. The style settings scale
+    with it, so the filter drives the default w exactly as without them (the runs are
+    trained and selected there) and no w is ever handled less carefully than the default."""
+    w = np.clip(np.asarray(w, dtype=np.float64), 0.0, 1.0)
+    return np.clip((w - _DEFAULT_W) / (1.0 - _DEFAULT_W), 0.0, 1.0)
 
 
 @njit(cache=True)
@@ -284,14 +295,14 @@ class Shield:
         out_v, out_p = np.empty(n), np.empty(n)
         changed = np.zeros(n, dtype=np.bool_)
         c = self.config
-        w = obs2[:, PREF_START:PREF_START + 3]
-        if c.smoothing_per_smoothness > 0.0:
-            b = (c.smoothing_per_smoothness * np.clip(w[:, 2], 0.0, 1.0))[:, None]
+        excess = style_excess(obs2[:, PREF_START:PREF_START + 3])
+        if c.style_smoothing > 0.0:
+            b = (c.style_smoothing * excess[:, 2])[:, None]
             last = np.stack([2.0 * obs2[:, V_INDEX] - 1.0, obs2[:, PHI_INDEX]], axis=-1)
             a = (1.0 - b) * a + b * np.clip(last, -1.0, 1.0)
             v0 = np.ascontiguousarray((a[:, 0] + 1.0) * 0.5 * V_MAX)
             p0 = np.ascontiguousarray(a[:, 1] * PHI_MAX)
-        extra = np.ascontiguousarray(c.people_clearance_per_safety * np.clip(w[:, 0], 0.0, 1.0))
+        extra = np.ascontiguousarray(c.style_people_margin * excess[:, 0])
         box = c.shape == "box"
         _filter(obs2, v0, p0, self.lidar_range,
                 float(c.box_margin if box else c.clearance), float(c.people_clearance), extra,

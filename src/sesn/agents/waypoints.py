@@ -105,13 +105,16 @@ class WaypointConfig:
     m; keep it below the narrowest opening the robot must find (1.0 m in the family)."""
     person_radius: float = 0.5
     """Returns within this of a tracked person's centre are not entered, m."""
+    unknown_cost: float = 0.0
+    """Extra cost factor of a cell no scan has told anything of: above 0 the search prefers
+    floor it has seen free to an unseen shortcut (0: the plain free-space assumption)."""
 
     def __post_init__(self) -> None:
         for name in ("cell", "lookahead", "inflate", "near", "soft", "person_radius"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value > 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number > 0, got {value!r}")
-        for name in ("margin", "soft_cost", "reach", "fill"):
+        for name in ("margin", "soft_cost", "reach", "fill", "unknown_cost"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number >= 0, got "
@@ -152,14 +155,15 @@ _SQRT2 = math.sqrt(2.0)
 
 
 @njit(cache=True)
-def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: float,
+def _integrate(ev: np.ndarray, stamp: np.ndarray, seen: np.ndarray, scan_id: int, ox: float,
+               oy: float,
                cell: float, x: float, y: float, yaw: float, ranges: np.ndarray,
                max_range: float, people: np.ndarray, n_people: int, person_r: float, hit: int,
                miss: int, top: int, cos_b: np.ndarray, sin_b: np.ndarray,
                inner: float, fill: float) -> None:
     """Enter one scan (metres, robot-frame beams) taken at (x, y, yaw) into the grid ``ev``
     (``inner``: half the width, in cells, of the central square a beam must cross to clear
-    a cell).
+    a cell; ``seen`` marks every cell a return fell in or a beam cleared).
 
     The returns go in first and mark their cells in ``stamp`` with ``scan_id``; a beam then
     clears only cells that no return of the same scan fell in, so beams grazing a wall that
@@ -189,6 +193,7 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: f
         i = int(math.floor((hy - oy) / cell))
         if 0 <= i < h and 0 <= j < w:
             stamp[i, j] = scan_id  # a person's cell is not cleared by this scan either
+            seen[i, j] = True
             if not on_person:
                 ev[i, j] = min(ev[i, j] + hit, top)
     # Neighbouring returns closer together than ``fill`` lie on one surface (every opening of
@@ -232,6 +237,7 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, scan_id: int, ox: float, oy: f
                 k = i * w + j
                 if k != last and stamp[i, j] != scan_id:
                     ev[i, j] = max(ev[i, j] - miss, 0)
+                    seen[i, j] = True
                 last = k
             t += step
 
@@ -312,7 +318,8 @@ def _heap_pop(keys: np.ndarray, items: np.ndarray, size: int) -> int:
 
 @njit(cache=True)
 def _astar(clear: np.ndarray, cell: float, start: int, goal: int, inflate: float,
-           near: float, soft: float, soft_cost: float) -> np.ndarray:
+           near: float, soft: float, soft_cost: float, seen: np.ndarray,
+           unknown_cost: float) -> np.ndarray:
     """Cell indices of the cheapest 8-connected path start -> goal (empty when none).
 
     Cells within ``inflate`` of an obstacle are closed, except within ``near`` of the start
@@ -363,6 +370,8 @@ def _astar(clear: np.ndarray, cell: float, start: int, goal: int, inflate: float
                 factor = 1.0 + soft_cost * (soft - c) / (soft - inflate)
             else:
                 factor = 1.0
+            if not seen[vi, vj]:
+                factor += unknown_cost
             length = cell * (_SQRT2 if di[k] != 0 and dj[k] != 0 else 1.0)
             cand = g[u] + length * factor
             if cand < g[v] and size < cap:
@@ -416,6 +425,8 @@ class _Map:
         shape = np.maximum(np.ceil((hi - lo) / config.cell).astype(np.int64), 1)
         self.ev = np.zeros((int(shape[1]), int(shape[0])), dtype=np.int64)
         self.stamp = np.zeros(self.ev.shape, dtype=np.int64)
+        self.seen = np.zeros(self.ev.shape, dtype=np.bool_)
+        """Cells some scan has told something of (a return or a beam through them)."""
         self.scans = 0
         self.goal = np.array(goal, dtype=np.float64)
         self.path = np.empty((0, 2))
@@ -516,7 +527,8 @@ class WaypointPlanner:
             people[n_people] = (pose[0] + cy * fwd - sy * left, pose[1] + sy * fwd + cy * left)
             n_people += 1
         mp.scans += 1
-        _integrate(mp.ev, mp.stamp, mp.scans, float(mp.origin[0]), float(mp.origin[1]), c.cell,
+        _integrate(mp.ev, mp.stamp, mp.seen, mp.scans, float(mp.origin[0]),
+                   float(mp.origin[1]), c.cell,
                    float(pose[0]), float(pose[1]), float(pose[2]), ranges, self.lidar_range,
                    people, n_people, c.person_radius, c.hit, c.miss, c.top, _COS, _SIN, 0.3,
                    c.fill)
@@ -530,7 +542,8 @@ class WaypointPlanner:
             mp.path = np.empty((0, 2))
             return
         clear = mp.clear = _clearance(mp.ev, c.occupied, c.cell, c.soft + c.cell)
-        cells = _astar(clear, c.cell, start, goal, c.inflate, c.near, c.soft, c.soft_cost)
+        cells = _astar(clear, c.cell, start, goal, c.inflate, c.near, c.soft, c.soft_cost,
+                       mp.seen, c.unknown_cost)
         self.searches += 1
         if len(cells) == 0:
             mp.path = np.empty((0, 2))

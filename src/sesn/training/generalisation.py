@@ -90,12 +90,16 @@ def _tag(shield: bool | None, waypoints: bool | None = None) -> str:
                    for name, on in (("shield", shield), ("waypoints", waypoints)))
 
 
-def _planner_key(waypoints: bool | None) -> dict[str, Any]:
-    """The cache-key entry of ``waypoints`` on: the planner's settings, so that results made
-    with other defaults are not reused (auto: the files' own settings, in their bytes)."""
+def _defaults_key(waypoints: bool | None, shield: bool | None = None) -> dict[str, Any]:
+    """The cache-key entries of the defaults a policy may run with: the planner's settings
+    (``waypoints`` on) and the filter's (unless ``shield`` is off: a file that records the
+    filter takes the defaults of settings it does not name, such as the style), so that
+    results made with other defaults are not reused."""
+    from sesn.agents.shield import ShieldConfig
     from sesn.agents.waypoints import WaypointConfig
 
-    return {"waypoints": WaypointConfig().as_dict()} if waypoints else {}
+    return ({"waypoints": WaypointConfig().as_dict()} if waypoints else {}) | (
+        {} if shield is False else {"shield_defaults": ShieldConfig().as_dict()})
 
 
 def validation_result(weights: Path, episodes: int, shield: bool | None = None,
@@ -109,7 +113,7 @@ def validation_result(weights: Path, episodes: int, shield: bool | None = None,
         f"{weights.stem}.validation-{episodes}{_tag(shield, waypoints)}.json")
     maps = [m.scenario.name for m in load_suite("validation")]  # a changed suite is re-scored
     return cached(cache, {"sha256": file_digest(weights), "episodes": episodes, "maps": maps,
-                          **_planner_key(waypoints)},
+                          **_defaults_key(waypoints, shield)},
                    lambda: _suite(weights, "validation", episodes, seed=2024, shield=shield,
                                   waypoints=waypoints))
 
@@ -120,7 +124,7 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
     """Selection and test results of one run (cached in RUN/generalisation.json)."""
     candidates = _candidates(run, last)
     key = {"episodes": episodes, "validation_episodes": val_episodes, "snapshots": last,
-           "candidates": [str(p) for p in candidates], **_planner_key(waypoints)}
+           "candidates": [str(p) for p in candidates], **_defaults_key(waypoints, shield)}
     if not candidates:
         raise FileNotFoundError(f"{run}: no snapshots/policy_*.pt and no policy.pt")
 

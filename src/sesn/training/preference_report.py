@@ -36,7 +36,7 @@ from typing import Any
 
 import numpy as np
 
-from sesn.agents.shield import shield_choice
+from sesn.agents.shield import ShieldConfig, shield_choice
 from sesn.agents.waypoints import WaypointConfig, add_waypoints_argument
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
@@ -348,7 +348,8 @@ def main(argv: list[str] | None = None) -> int:
         key = {"policy": str(path), "sha256": _digest(path), "seed": args.seed,
                "episodes": args.episodes, "edge_episodes": args.edge_episodes,
                "grid_episodes": args.grid_episodes, "grid_step": args.grid_step,
-               "waypoints": (WaypointConfig().as_dict() if waypoints else args.waypoints)}
+               "waypoints": (WaypointConfig().as_dict() if waypoints else args.waypoints),
+               "shield_defaults": ShieldConfig().as_dict()}
         res = json.loads(cache.read_text()) if cache.exists() else None
         if res is None or any(res.get(k) != v for k, v in key.items()):
             res = {**evaluate_policy(path, args.episodes, args.edge_episodes,
