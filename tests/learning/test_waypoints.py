@@ -167,7 +167,7 @@ def test_waypoints_take_a_goal_seeking_driver_round_the_wall_in_a_real_env(tmp_p
 @pytest.mark.parametrize("field, value", [("cell", 0.0), ("lookahead", -1.0),
                                           ("replan_every", 0), ("hit", 1.5),
                                           ("inflate", float("nan")), ("soft", 0.1),
-                                          ("occupied", 20)])
+                                          ("occupied", 20), ("unknown_cost", -1.0)])
 def test_bad_settings_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"waypoints.{field}"):
         WaypointConfig(**{field: value})
@@ -195,3 +195,22 @@ def test_a_goal_in_sight_beyond_reach_is_brought_to_reach():
     unlimited = WaypointPlanner(1, WaypointConfig(reach=0.0), 10.0)
     np.testing.assert_array_equal(
         unlimited.steer(obs, np.zeros((1, 3)), np.array([[35.0, 0.0]])), obs)
+
+
+def test_an_unknown_cost_prefers_floor_seen_free_to_an_unseen_shortcut():
+    """An open 30 x 30 cell grid, start and goal on one row: the straight row is unseen, a
+    detour two rows below has been seen free. With the plain free-space assumption the
+    search takes the straight row; with ``unknown_cost`` 1 it pays the detour's extra length
+    (about 2 x 0.2 x 2 sqrt 2 m) to stay on seen floor."""
+    from sesn.agents.waypoints import _astar
+
+    h = w = 30
+    clear = np.full((h, w), 5.0)
+    seen = np.zeros((h, w), dtype=np.bool_)
+    seen[13, :] = True
+    seen[12:16, 2] = seen[12:16, 27] = True
+    start, goal = 15 * w + 2, 15 * w + 27
+    for cost, rows in ((0.0, {15}), (1.0, {13, 14, 15})):
+        path = _astar(clear, 0.2, start, goal, 0.25, 0.6, 0.8, 2.0, seen, cost)
+        assert path[0] == start and path[-1] == goal
+        assert set((path // w).tolist()) == rows, cost
