@@ -122,7 +122,8 @@ def test_the_style_is_neutral_at_the_default_preference_and_full_at_the_corners(
     free = np.full(N_BEAMS, 10.0)
     person = np.array([(1.5, 0.45, -0.3, 0.0)])
     ask = np.array([[0.7, 0.4]], np.float32)
-    plain = Shield(ShieldConfig(), 10.0).filter(styled(free, DEFAULT_PREFERENCE, person), ask)
+    off = ShieldConfig(style_people_margin=0.0, style_smoothing=0.0)
+    plain = Shield(off, 10.0).filter(styled(free, DEFAULT_PREFERENCE, person), ask)
     style = Shield(ShieldConfig(style_people_margin=1.0, style_smoothing=0.9), 10.0)
     np.testing.assert_array_equal(style.filter(styled(free, DEFAULT_PREFERENCE, person), ask),
                                   plain)
@@ -150,7 +151,7 @@ def test_a_safety_heavy_w_keeps_further_from_people():
     (below the default: no margin) still passes."""
     person = (2.2, 0.8, 0.0, 0.0)
     free = np.full(N_BEAMS, 10.0)
-    plain = ShieldConfig()
+    plain = ShieldConfig(style_people_margin=0.0)
     styled_cfg = ShieldConfig(style_people_margin=0.8)
     assert closest_approach(plain, FULL_AHEAD[0], person) >= plain.people_clearance
     for w, margin, kept in (((0.8, 0.1, 0.1), 0.8 * 5 / 9, False), ((0.1, 0.8, 0.1), 0.0, True)):
@@ -193,8 +194,9 @@ def test_a_smoothness_heavy_w_blends_the_command_with_the_last_one():
     np.testing.assert_allclose(smooth, [[(1 - b) * 1.0 + b * -1.0, (1 - b) * 1.0]], atol=1e-6)
     np.testing.assert_array_equal(Shield(cfg, 10.0).filter(styled(free, (0.5, 0.5, 0.0)), ask),
                                   ask)
-    np.testing.assert_array_equal(
-        Shield(ShieldConfig(), 10.0).filter(styled(free, (0.1, 0.1, 0.8)), ask), ask)
+    off = ShieldConfig(style_people_margin=0.0, style_smoothing=0.0)
+    np.testing.assert_array_equal(Shield(off, 10.0).filter(styled(free, (0.1, 0.1, 0.8)), ask),
+                                  ask)
 
 
 @pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),
@@ -228,6 +230,17 @@ def test_a_run_trained_through_the_filter_records_it_and_its_policy_loads_with_i
     save_checkpoint(tmp_path / "bare.pt", bare)
     assert load_policy(tmp_path / "bare.pt").shield is None
     assert load_policy(tmp_path / "bare.pt", shield=True).shield.config == ShieldConfig()
+    # a file recorded before the style settings takes their defaults; one that names them
+    # keeps its own
+    old = load_checkpoint(tmp_path / "policy.pt")
+    for name in ("style_people_margin", "style_smoothing"):
+        old["shield"].pop(name)
+    save_checkpoint(tmp_path / "old.pt", old)
+    assert load_policy(tmp_path / "old.pt").shield.config == ShieldConfig()
+    old["shield"].update(style_people_margin=0.0, style_smoothing=0.0)
+    save_checkpoint(tmp_path / "off.pt", old)
+    off = load_policy(tmp_path / "off.pt").shield.config
+    assert (off.style_people_margin, off.style_smoothing) == (0.0, 0.0)
     # the filter runs inside act: a full-speed actor stops short of a near wall
     policy = load_policy(tmp_path / "policy.pt")
     with torch.no_grad():

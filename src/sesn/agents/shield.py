@@ -26,9 +26,16 @@ unchanged when it is safe. Otherwise the safe command nearest to it (squared dif
 comes last. Stopping is always possible within one 0.1 s step (the robot has no acceleration
 limits), so a static return never comes closer than the clearance.
 
-It reads the observation only (the scan, in metres via the policy's LiDAR range, and PEOPLE),
-so the env, the evaluation and the ROS policy node filter alike (``Policy.act``), and a run
-with ``run.shield`` trains through it (the replay buffer holds the actions that were
+Style: the filter also carries the part of w's driving style that the policies did not learn
+(docs/learning.md, What was tried 27). Scaled by ``style_excess`` (how far a weight lies above
+the default preference's: 0 there and below, 1 at a corner), a safety-heavy w keeps people a
+soft ``style_people_margin`` further away (a breach of it ranks after every hard breach), and a
+smoothness-heavy w blends the policy's command with the last applied one first
+(``style_smoothing``). At the default w the filter is the same as without them.
+
+It reads the observation only (the scan, in metres via the policy's LiDAR range, PREF, VEL
+and PEOPLE), so the env, the evaluation and the ROS policy node filter alike (``Policy.act``),
+and a run with ``run.shield`` trains through it (the replay buffer holds the actions that were
 executed). Compiled with numba: about 0.01 ms per robot and step, a third of the actor's
 forward pass (``sesn bench shield``).
 """
@@ -86,13 +93,14 @@ class ShieldConfig:
     """Speeds of the candidate grid, 0 to V_MAX."""
     turns: int = 11
     """Turn rates of the candidate grid, -PHI_MAX to PHI_MAX."""
-    style_people_margin: float = 0.0
+    style_people_margin: float = 1.0
     """Style: metres added to ``people_clearance`` at w's safety weight 1, as a soft margin
-    (see ``style_excess``), so a safety-heavy w keeps further from people."""
-    style_smoothing: float = 0.0
+    (see ``style_excess``), so a safety-heavy w keeps further from people (0: off)."""
+    style_smoothing: float = 0.5
     """Style: before the safety check the policy's command is blended with the last applied
     one (VEL), ``(1 - b) a + b a_last``, ``b`` = this x ``style_excess`` of w's smoothness
-    weight; < 1."""
+    weight; < 1 (0: off). Both values were chosen on the validation suite (docs/learning.md,
+    What was tried 27)."""
 
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
