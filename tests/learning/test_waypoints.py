@@ -214,3 +214,32 @@ def test_an_unknown_cost_prefers_floor_seen_free_to_an_unseen_shortcut():
         path = _astar(clear, 0.2, start, goal, 0.25, 0.6, 0.8, 2.0, seen, cost)
         assert path[0] == start and path[-1] == goal
         assert set((path // w).tolist()) == rows, cost
+
+
+def test_hysteresis_keeps_a_clear_path_until_a_new_one_is_much_shorter_or_it_is_blocked():
+    """An empty map, robot at (2, 5), goal (12, 5), and a last path that detours 1 m north
+    (about 10.2 m against the straight 10 m): with hysteresis 0.2 the search keeps it; with
+    none it takes the straight one; and a wall mapped across the old detour replaces it
+    whatever the hysteresis."""
+    from sesn.agents.waypoints import _Map
+
+    pose, goal = np.array([2.0, 5.0, 0.0]), np.array([12.0, 5.0])
+    detour = np.array([[2.0, 5.0], [7.0, 6.0], [12.0, 5.0]])
+    for hysteresis, kept in ((0.2, True), (0.0, False)):
+        cfg = WaypointConfig(hysteresis=hysteresis)
+        planner = WaypointPlanner(1, cfg, 10.0)
+        mp = _Map(cfg, pose, goal)
+        mp.path = detour.copy()
+        planner._search(mp, pose)
+        assert np.array_equal(mp.path, detour) == kept, hysteresis
+        assert np.all(np.abs(mp.path[:, 1] - 5.0) < 1.05)
+    cfg = WaypointConfig(hysteresis=0.2)
+    planner = WaypointPlanner(1, cfg, 10.0)
+    mp = _Map(cfg, pose, goal)
+    mp.path = detour.copy()
+    j = int((7.0 - mp.origin[0]) / cfg.cell)
+    i0, i1 = int((5.6 - mp.origin[1]) / cfg.cell), int((6.6 - mp.origin[1]) / cfg.cell)
+    mp.ev[i0:i1, j] = cfg.top  # a wall across the detour, clear of the straight line
+    planner._search(mp, pose)
+    assert not np.array_equal(mp.path, detour)
+    assert np.all(np.abs(mp.path[1:-1, 1] - 5.0) < 0.5)

@@ -105,6 +105,11 @@ class WaypointConfig:
     m; keep it below the narrowest opening the robot must find (1.0 m in the family)."""
     person_radius: float = 0.5
     """Returns within this of a tracked person's centre are not entered, m."""
+    hysteresis: float = 0.0
+    """A search keeps the last path while it stays clear of every mapped obstacle unless the
+    new one is shorter by more than this fraction of the old one's remaining length (0:
+    always the new one): without it a robot between two routes of about equal length can
+    turn back and forth between them as each turn shows it a little more."""
     unknown_cost: float = 0.0
     """Extra cost factor of a cell no scan has told anything of: above 0 the search prefers
     floor it has seen free to an unseen shortcut (0: the plain free-space assumption)."""
@@ -114,7 +119,7 @@ class WaypointConfig:
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value > 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number > 0, got {value!r}")
-        for name in ("margin", "soft_cost", "reach", "fill", "unknown_cost"):
+        for name in ("margin", "soft_cost", "reach", "fill", "unknown_cost", "hysteresis"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number >= 0, got "
@@ -553,8 +558,29 @@ class WaypointPlanner:
                         mp.origin[1] + (cells // w + 0.5) * c.cell], axis=-1)
         pts[0] = pose[:2]
         pts[-1] = mp.goal
+        if c.hysteresis > 0.0 and len(mp.path) > 1 and self._still_clear(mp, pose):
+            rest = mp.path[mp.along:]
+            old = float(np.sum(np.hypot(*np.diff(rest, axis=0).T)))
+            old += float(math.hypot(rest[0, 0] - pose[0], rest[0, 1] - pose[1]))
+            new = float(np.sum(np.hypot(*np.diff(pts, axis=0).T)))
+            if new >= (1.0 - c.hysteresis) * old:
+                return  # the last path stays
         mp.path = pts
         mp.along = 0
+
+    def _still_clear(self, mp: _Map, pose: np.ndarray) -> bool:
+        """The last path, from the point nearest the robot on, keeps ``inflate`` from every
+        obstacle cell of the map now (except near the robot and the goal)."""
+        c = self.config
+        rest = mp.path[mp.along:]
+        h, w = mp.clear.shape
+        j = np.floor((rest[:, 0] - mp.origin[0]) / c.cell).astype(np.int64)
+        i = np.floor((rest[:, 1] - mp.origin[1]) / c.cell).astype(np.int64)
+        if np.any((i < 0) | (i >= h) | (j < 0) | (j >= w)):
+            return False
+        near = np.minimum(np.hypot(rest[:, 0] - pose[0], rest[:, 1] - pose[1]),
+                          np.hypot(rest[:, 0] - mp.goal[0], rest[:, 1] - mp.goal[1])) <= c.near
+        return bool(np.all(near | (mp.clear[i, j] >= c.inflate)))
 
     def _ahead(self, mp: _Map, pose: np.ndarray | None = None) -> np.ndarray | None:
         """The path point ``lookahead`` beyond the one nearest the robot, or (``sight``) the
