@@ -116,7 +116,9 @@ def styled(ranges: np.ndarray, w: tuple[float, float, float], people: np.ndarray
 
 
 def test_the_style_is_neutral_at_the_default_preference_and_full_at_the_corners():
-    np.testing.assert_allclose(style_excess(np.array(DEFAULT_PREFERENCE)), 0.0)
+    np.testing.assert_array_equal(style_excess(np.array(DEFAULT_PREFERENCE)), 0.0)
+    np.testing.assert_array_equal(
+        style_excess(np.array(DEFAULT_PREFERENCE, dtype=np.float32)), 0.0)  # as in obs
     np.testing.assert_allclose(style_excess(np.eye(3)), np.eye(3))
     np.testing.assert_allclose(style_excess(np.array([0.8, 0.1, 0.1])), [5 / 9, 0.0, 0.0])
     free = np.full(N_BEAMS, 10.0)
