@@ -222,8 +222,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
         limit_people = min(people_clearance, now_people - 0.02)
         # the style margin (a safety-heavy w) is soft: breaching it ranks after any breach
         # of the hard clearances, so keeping it never drives the robot into something
-        limit_style = min(people_clearance + style_extra[i],
-                          max(now_people - 0.02, limit_people))
+        limit_style = min(people_clearance + style_extra[i], now_people - 0.02)
         best_k = 0
         best_cost = np.inf
         best_v = v0[i]
@@ -298,19 +297,17 @@ class Shield:
         x = np.asarray(obs, dtype=np.float64)
         obs2 = np.ascontiguousarray(x.reshape(-1, x.shape[-1]))
         a = np.clip(np.asarray(actions, dtype=np.float64).reshape(-1, 2), -1.0, 1.0)
-        v0 = np.ascontiguousarray((a[:, 0] + 1.0) * 0.5 * V_MAX)
-        p0 = np.ascontiguousarray(a[:, 1] * PHI_MAX)
-        n = len(obs2)
-        out_v, out_p = np.empty(n), np.empty(n)
-        changed = np.zeros(n, dtype=np.bool_)
         c = self.config
         excess = style_excess(obs2[:, PREF_START:PREF_START + 3])
         if c.style_smoothing > 0.0:
             b = (c.style_smoothing * excess[:, 2])[:, None]
             last = np.stack([2.0 * obs2[:, V_INDEX] - 1.0, obs2[:, PHI_INDEX]], axis=-1)
             a = (1.0 - b) * a + b * np.clip(last, -1.0, 1.0)
-            v0 = np.ascontiguousarray((a[:, 0] + 1.0) * 0.5 * V_MAX)
-            p0 = np.ascontiguousarray(a[:, 1] * PHI_MAX)
+        v0 = np.ascontiguousarray((a[:, 0] + 1.0) * 0.5 * V_MAX)
+        p0 = np.ascontiguousarray(a[:, 1] * PHI_MAX)
+        n = len(obs2)
+        out_v, out_p = np.empty(n), np.empty(n)
+        changed = np.zeros(n, dtype=np.bool_)
         extra = np.ascontiguousarray(c.style_people_margin * excess[:, 0])
         box = c.shape == "box"
         _filter(obs2, v0, p0, self.lidar_range,
