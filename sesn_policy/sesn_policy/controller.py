@@ -170,6 +170,9 @@ class Controller:
         self.positions.clear()
         if self.planner is not None:
             self.planner.reset(0)
+        reset_rows = getattr(self.policy, "reset_rows", None)
+        if callable(reset_rows):
+            reset_rows()
 
     def command(self, ranges: Sequence[float] | np.ndarray, pose: Pose2D) -> tuple[float, float]:
         """(v, phi) for this step; (0, 0) without a goal or a policy. Raises on bad input."""

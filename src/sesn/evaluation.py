@@ -93,13 +93,20 @@ def run_tasks(
 
         planner = WaypointPlanner(n, waypoints, venv.world.options.lidar_range)
         obs = planner.steer(obs, *venv.odometry())
+    # a driver with per-robot state (``Policy.reset_rows``: the stall recovery) hears of
+    # every robot's new episode
+    reset_rows = getattr(getattr(act, "__self__", None), "reset_rows", None)
+    if callable(reset_rows):
+        reset_rows(None)
     remaining = len(tasks)
     while remaining:
         actions = (cast(PrivilegedActFn, act)(obs, venv) if privileged
                    else cast(ActFn, act)(obs))
         obs, _, _, _, info = venv.step(actions)
+        ended = [i for i, ep in enumerate(info["episodes"]) if ep is not None]
+        if callable(reset_rows) and ended:
+            reset_rows(ended)
         if planner is not None:
-            ended = [i for i, ep in enumerate(info["episodes"]) if ep is not None]
             poses, goals = venv.odometry()
             obs = planner.steer(obs, poses, goals, restarted=ended)
         for i, ep in enumerate(info["episodes"]):

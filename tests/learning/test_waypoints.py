@@ -167,7 +167,8 @@ def test_waypoints_take_a_goal_seeking_driver_round_the_wall_in_a_real_env(tmp_p
 @pytest.mark.parametrize("field, value", [("cell", 0.0), ("lookahead", -1.0),
                                           ("replan_every", 0), ("hit", 1.5),
                                           ("inflate", float("nan")), ("soft", 0.1),
-                                          ("occupied", 20), ("unknown_cost", -1.0)])
+                                          ("occupied", 20), ("unknown_cost", -1.0),
+                                          ("wall_extend", -1.0), ("wall_min", float("inf"))])
 def test_bad_settings_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"waypoints.{field}"):
         WaypointConfig(**{field: value})
@@ -243,3 +244,67 @@ def test_hysteresis_keeps_a_clear_path_until_a_new_one_is_much_shorter_or_it_is_
     planner._search(mp, pose)
     assert not np.array_equal(mp.path, detour)
     assert np.all(np.abs(mp.path[1:-1, 1] - 5.0) < 0.5)
+
+
+def test_a_mapped_straight_wall_goes_on_through_unseen_cells_until_a_seen_free_one():
+    """Row 10 holds a mapped run of 12 obstacle cells (with a one-cell hole) from column 5:
+    it is assumed to go on through the unseen cells on both sides, up to the limit, and stops
+    at a cell a beam has seen free; a run shorter than ``min_cells`` stays as it is; a
+    column works the same."""
+    from sesn.agents.waypoints import _straight_walls
+
+    ev = np.zeros((20, 40), dtype=np.int64)
+    seen = np.zeros(ev.shape, dtype=np.bool_)
+    ev[10, 5:17] = 9
+    ev[10, 9] = 0  # a hole in the face, as at a shallow angle
+    seen[10, 5:17] = True
+    seen[10, 25] = True  # floor seen free east of the run
+    ev[3, 30:34] = 9  # a short run
+    seen[3, 30:34] = True
+    ev[12:19, 38] = 9  # a column run
+    seen[12:19, 38] = True
+    out = _straight_walls(ev, seen, 3, 6, 30, 2)
+    assert np.all(out[10, 0:5] >= 3)  # west, to the grid's edge
+    assert np.all(out[10, 17:25] >= 3) and out[10, 25] == 0  # east, up to the seen cell
+    assert out[10, 9] == 0  # a hole inside the mapped run is left to the map
+    assert out[3, 29] == 0 and out[3, 34] == 0
+    assert np.all(out[0:12, 38] >= 3) and out[19, 38] >= 3
+    limited = _straight_walls(ev, seen, 3, 6, 3, 2)
+    assert np.all(limited[10, 17:20] >= 3) and limited[10, 20] == 0
+
+
+def test_straight_walls_plan_round_the_hidden_stretch_and_give_way_when_it_is_the_only_way():
+    """A wall along y = 5 from x = 3 to 10, seen from x = 3 to 6, with x = 6 to 10
+    unseen, and the floor seen free on its line west of x = 3 and east of x = 10; robot
+    south of it at (8, 3), goal north at (8, 7). The free-space assumption goes straight
+    through the unseen stretch; the straight-walls prior goes round the wall's east end.
+    Where the wall reaches the grid's edges, so that the hidden stretch is the only way,
+    the search falls back to the plain map and still finds it."""
+    from sesn.agents.waypoints import _Map
+
+    pose, goal = np.array([8.0, 3.0, 0.0]), np.array([8.0, 7.0])
+    for extend, crosses in ((0.0, True), (20.0, False)):
+        cfg = WaypointConfig(wall_extend=extend, margin=6.0)
+        planner = WaypointPlanner(1, cfg, 10.0)
+        mp = _Map(cfg, pose, goal)
+        i = int((5.0 - mp.origin[1]) / cfg.cell)
+        j0, j1, j2 = (int((x - mp.origin[0]) / cfg.cell) for x in (3.0, 6.0, 10.0))
+        mp.ev[i, j0:j1] = cfg.top
+        mp.seen[i, :j1] = True
+        mp.seen[i, j2 + 1:] = True
+        planner._search(mp, pose)
+        assert len(mp.path) > 0
+        between = (mp.path[:, 0] > 6.0) & (mp.path[:, 0] < 10.0) & (
+            np.abs(mp.path[:, 1] - 5.0) < 0.3)
+        assert bool(between.any()) == crosses, extend
+    cfg = WaypointConfig(wall_extend=20.0, margin=4.0)
+    planner = WaypointPlanner(1, cfg, 10.0)
+    mp = _Map(cfg, pose, goal)
+    i = int((5.0 - mp.origin[1]) / cfg.cell)
+    mp.ev[i, :] = cfg.top
+    mp.seen[i, :] = True
+    j = int((8.0 - mp.origin[0]) / cfg.cell)
+    mp.ev[i, j - 4:j + 5] = 0  # a 1.8 m stretch nobody has seen
+    mp.seen[i, j - 4:j + 5] = False
+    planner._search(mp, pose)
+    assert len(mp.path) > 0 and np.all(np.abs(mp.path[:, 0] - 8.0) < 1.0)

@@ -12,6 +12,7 @@ ignore the preference slice of the observation.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +26,7 @@ from sesn.agents.checkpoint import (
     load_module_state,
 )
 from sesn.agents.networks import Actor, NetworkConfig
+from sesn.agents.recovery import StallRecovery
 from sesn.agents.shield import Shield, ShieldConfig
 from sesn.agents.waypoints import WaypointConfig
 from sesn.observation import LEGACY_OBS_DIM, LIDAR_RANGE, OBS_DIM, PRE_PEOPLE_OBS_DIM
@@ -48,10 +50,30 @@ class Policy:
         self.shield = Shield(shield, self.lidar_range) if shield is not None else None
         """The safety filter ``act`` passes its actions through (``sesn.agents.shield``), or
         None."""
+        self.recovery: StallRecovery | None = None
+        """The stall recovery ``act`` applies before the filter (``sesn.agents.recovery``),
+        there with the waypoint planner unless its ``stall_patience`` is 0."""
         self.waypoints = waypoints
+
+    @property
+    def waypoints(self) -> WaypointConfig | None:
         """Settings of the waypoint planner that the evaluation runs in front of ``act``
         (``sesn.agents.waypoints``: it needs the robot's odometry, which ``act`` does not
-        see), or None: the policy drives to the goal itself."""
+        see), or None: the policy drives to the goal itself. Setting it sets the stall
+        recovery too."""
+        return self._waypoints
+
+    @waypoints.setter
+    def waypoints(self, config: WaypointConfig | None) -> None:
+        self._waypoints = config
+        self.recovery = (StallRecovery(config) if config is not None
+                         and config.stall_patience > 0 else None)
+
+    def reset_rows(self, rows: Sequence[int] | None = None) -> None:
+        """Robots (rows of the batches ``act`` gets) whose episodes ended, or None for all:
+        their stall counters start afresh (``run_tasks`` and the policy node call it)."""
+        if self.recovery is not None:
+            self.recovery.reset(rows)
 
     @property
     def world_options(self) -> Any:
@@ -70,6 +92,8 @@ class Policy:
         batch = x.reshape(-1, OBS_DIM)
         with torch.no_grad():
             a = self.actor(torch.from_numpy(batch)).numpy()
+        if self.recovery is not None:
+            a = self.recovery.apply(batch, a)
         if self.shield is not None:
             a = self.shield.filter(batch, a)
         return a[0] if single else a

@@ -22,7 +22,10 @@ otherwise it is handed the furthest point of that path within
 observation is rewritten, nothing else. Once the robot has looked into a closed aisle, the
 path leads out of it and round the row.
 
-The policy itself is unchanged (trained with the true goal); only its goal input moves. The
+The policy itself is unchanged (trained with the true goal); only its goal input moves.
+Where the policy holds the robot still on the way, the stall recovery of
+``sesn.agents.recovery`` (settings ``stall_*`` here, applied by ``Policy.act``) pursues the
+waypoint for a moment. The
 grid covers the box around the start and the goal with ``margin`` metres on each side; where
 the robot is outside it, or no path is found, the true goal is passed through.
 """
@@ -48,6 +51,7 @@ from sesn.observation import (
     goal_features,
 )
 from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
+from sesn.world.robot import V_MAX
 
 WAYPOINTS_CHOICES = tuple(SHIELD_CHOICES)
 """``--waypoints`` and the policy node's parameter: ``load_policy``'s ``waypoints`` through
@@ -113,21 +117,51 @@ class WaypointConfig:
     unknown_cost: float = 0.0
     """Extra cost factor of a cell no scan has told anything of: above 0 the search prefers
     floor it has seen free to an unseen shortcut (0: the plain free-space assumption)."""
+    wall_extend: float = 20.0
+    """Walls are straight: a mapped straight run of obstacle cells along a grid row or
+    column, at least ``wall_min`` long, is assumed to go on through the cells no scan has
+    told anything of, up to this far beyond each end (0: off), m. The search plans round
+    these assumed stretches, and ignores them only where no path exists otherwise; a
+    stretch ends at the first cell a beam has seen free, so an opening, once seen, is
+    used."""
+    wall_min: float = 2.0
+    """The shortest mapped run that ``wall_extend`` takes for a wall, m."""
+    stall_patience: int = 30
+    """The stall recovery (``sesn.agents.recovery``, applied by ``Policy.act``): steps in a
+    row below ``stall_slow`` after which the robot pursues its waypoint for ``stall_steps``
+    steps (0: no recovery)."""
+    stall_slow: float = 0.05
+    """Applied speed below which a step counts towards a stall, m/s."""
+    stall_steps: int = 20
+    """Steps of one pursuit."""
+    stall_speed: float = 0.5
+    """The pursuit's speed once it faces the waypoint, m/s."""
 
     def __post_init__(self) -> None:
         for name in ("cell", "lookahead", "inflate", "near", "soft", "person_radius"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value > 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number > 0, got {value!r}")
-        for name in ("margin", "soft_cost", "reach", "fill", "unknown_cost", "hysteresis"):
+        for name in ("margin", "soft_cost", "reach", "fill", "unknown_cost", "hysteresis",
+                     "wall_extend", "wall_min"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number >= 0, got "
                                  f"{value!r}")
-        for name in ("replan_every", "hit", "miss", "occupied", "top"):
+        for name in ("replan_every", "hit", "miss", "occupied", "top", "stall_steps"):
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool) or value < 1:
                 raise ValueError(f"waypoints.{name} must be an integer >= 1, got {value!r}")
+        if (not isinstance(self.stall_patience, int) or isinstance(self.stall_patience, bool)
+                or self.stall_patience < 0):
+            raise ValueError(f"waypoints.stall_patience must be an integer >= 0, got "
+                             f"{self.stall_patience!r}")
+        for name in ("stall_slow", "stall_speed"):
+            value = getattr(self, name)
+            if not (isinstance(value, int | float) and math.isfinite(value)
+                    and 0.0 < value <= V_MAX):
+                raise ValueError(f"waypoints.{name} must be a speed in (0, {V_MAX}] m/s, got "
+                                 f"{value!r}")
         if not isinstance(self.sight, bool):
             raise ValueError(f"waypoints.sight must be true or false, got {self.sight!r}")
         if self.occupied > self.top:
@@ -245,6 +279,50 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, seen: np.ndarray, scan_id: int
                     seen[i, j] = True
                 last = k
             t += step
+
+
+@njit(cache=True)
+def _straight_walls(ev: np.ndarray, seen: np.ndarray, occupied: int, min_cells: int,
+                    max_cells: int, gap: int) -> np.ndarray:
+    """``ev`` with the assumed continuations of the straight walls entered as obstacles
+    (``WaypointConfig.wall_extend``): along every grid row and column, a run of obstacle
+    cells at least ``min_cells`` long (holes of up to ``gap`` cells allowed, as in a face
+    seen at a shallow angle) is extended through unseen cells, up to ``max_cells`` beyond
+    each end."""
+    h, w = ev.shape
+    out = ev.copy()
+    for axis in range(2):
+        lines = h if axis == 0 else w
+        length = w if axis == 0 else h
+        for a in range(lines):
+            k = 0
+            while k < length:
+                i, j = (a, k) if axis == 0 else (k, a)
+                if ev[i, j] < occupied:
+                    k += 1
+                    continue
+                first = k
+                last = k
+                m = k + 1
+                while m < length and m - last <= gap + 1:
+                    i, j = (a, m) if axis == 0 else (m, a)
+                    if ev[i, j] >= occupied:
+                        last = m
+                    m += 1
+                k = last + 1
+                if last - first + 1 < min_cells:
+                    continue
+                for direction in (-1, 1):
+                    m = first - 1 if direction < 0 else last + 1
+                    steps = 0
+                    while 0 <= m < length and steps < max_cells:
+                        i, j = (a, m) if axis == 0 else (m, a)
+                        if seen[i, j]:
+                            break
+                        out[i, j] = occupied
+                        m += direction
+                        steps += 1
+    return out
 
 
 @njit(cache=True)
@@ -546,10 +624,20 @@ class WaypointPlanner:
         if start < 0 or goal < 0:
             mp.path = np.empty((0, 2))
             return
-        clear = mp.clear = _clearance(mp.ev, c.occupied, c.cell, c.soft + c.cell)
-        cells = _astar(clear, c.cell, start, goal, c.inflate, c.near, c.soft, c.soft_cost,
-                       mp.seen, c.unknown_cost)
-        self.searches += 1
+        cells = np.empty(0, dtype=np.int64)
+        if c.wall_extend > 0.0:
+            walls = _straight_walls(mp.ev, mp.seen, c.occupied,
+                                    max(int(round(c.wall_min / c.cell)), 1),
+                                    int(round(c.wall_extend / c.cell)), 2)
+            clear = mp.clear = _clearance(walls, c.occupied, c.cell, c.soft + c.cell)
+            cells = _astar(clear, c.cell, start, goal, c.inflate, c.near, c.soft,
+                           c.soft_cost, mp.seen, c.unknown_cost)
+            self.searches += 1
+        if len(cells) == 0:  # the plain map: no assumed walls, or no way past them
+            clear = mp.clear = _clearance(mp.ev, c.occupied, c.cell, c.soft + c.cell)
+            cells = _astar(clear, c.cell, start, goal, c.inflate, c.near, c.soft,
+                           c.soft_cost, mp.seen, c.unknown_cost)
+            self.searches += 1
         if len(cells) == 0:
             mp.path = np.empty((0, 2))
             return
