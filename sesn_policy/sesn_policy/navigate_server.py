@@ -14,7 +14,9 @@ policy node and under its single-threaded spin:
   puts its preference in force (set in the controller at once, and published latched on
   /preference as an operator would, so the sim's episodes and late nodes report it; it stays in
   force after the goal), sets the policy's goal and publishes it on /goal_pose in the map frame
-  so the sim follows.
+  so the sim follows. Until the first /odom after that (a lockstep sim waiting for a goal
+  sends none) the goal goes out again every second: a volatile message published before the
+  sim's subscription has matched is lost, and the sim would wait for ever.
 - Feedback at 5 Hz on the steady clock (sim time may run fast or stop): distance from the latest
   /odom to the goal, speed, the preference in force.
 - A goal that reaches the policy on /goal_pose meanwhile (an operator, RViz, the curriculum
@@ -60,6 +62,8 @@ ACTION_NAME = "/navigate_to_goal"
 FEEDBACK_PERIOD = 0.2
 """Seconds between feedback messages (steady clock)."""
 SAME_GOAL = 1e-6
+RESEND_EVERY = 5
+"""Feedback periods (1 s) between two publications of a goal no /odom has answered yet."""
 """An /episode whose goal is this close to the running goal's (m) reports that goal."""
 
 
@@ -75,6 +79,8 @@ class _Run:
     """Sim time [s] of the first odometry seen for this goal."""
     last_xy: tuple[float, float] | None = None
     path_length: float = 0.0
+    unanswered: int = 0
+    """Feedback periods since the goal went out with no /odom since (``RESEND_EVERY``)."""
 
 
 class NavigateServer:
@@ -156,16 +162,19 @@ class NavigateServer:
         if w is not None:
             controller.set_preference(w)
             self.preference_pub.publish(Preference(safety=w[0], efficiency=w[1], smoothness=w[2]))
+        self._publish_goal(xy)
+        self.node.get_logger().info(
+            f"{ACTION_NAME}: goal ({xy[0]:.2f}, {xy[1]:.2f}) accepted"
+            + (f" with preference {[round(x, 4) for x in w]}" if w is not None else ""))
+        handle.execute()
+
+    def _publish_goal(self, xy: tuple[float, float]) -> None:
         msg = PoseStamped()
         msg.header.frame_id = "map"
         msg.header.stamp = self.node.get_clock().now().to_msg()
         msg.pose.position.x, msg.pose.position.y = xy
         msg.pose.orientation.w = 1.0
         self.goal_pub.publish(msg)
-        self.node.get_logger().info(
-            f"{ACTION_NAME}: goal ({xy[0]:.2f}, {xy[1]:.2f}) accepted"
-            + (f" with preference {[round(x, 4) for x in w]}" if w is not None else ""))
-        handle.execute()
 
     async def _execute(self, handle: ServerGoalHandle) -> NavigateToGoal.Result:
         run = self._runs[bytes(handle.goal_id.uuid)]
@@ -266,6 +275,10 @@ class NavigateServer:
 
     def _publish_feedback(self) -> None:
         run = self.active
+        if run is not None and run.start_stamp is None and self._in_force(run):
+            run.unanswered += 1
+            if run.unanswered % RESEND_EVERY == 0:
+                self._publish_goal(run.goal)
         if run is None or self.pose is None or not run.handle.is_active \
                 or not self._in_force(run):
             return

@@ -45,9 +45,26 @@ def untrained_checkpoint(path: Path, **network) -> Path:
     return path
 
 
+def graph_lidar_range() -> float:
+    """The LiDAR range of the policy ``policy_checkpoint`` gives (the paper's 3.5 m for the
+    untrained actor): the simulator of a graph test scans as far as the policy was trained
+    to see, as ``sesn up`` and the demo start it."""
+    import os
+
+    from sesn.agents import DEFAULT_WEIGHTS
+    from sesn.agents.policy import trained_lidar_range
+    from sesn.observation import LIDAR_RANGE
+
+    if os.environ.get("SESN_GRAPH_TEST_CHECKPOINT"):
+        return trained_lidar_range(os.environ["SESN_GRAPH_TEST_CHECKPOINT"])
+    return trained_lidar_range(DEFAULT_WEIGHTS) if DEFAULT_WEIGHTS.is_file() else LIDAR_RANGE
+
+
 def sim_node(context, **params):
+    """A sim node; its ``lidar_range`` defaults to ``graph_lidar_range()``."""
     from sesn_sim.sim_node import SimNode
 
+    params.setdefault("lidar_range", graph_lidar_range())
     return SimNode(context=context, parameter_overrides=[
         Parameter(k, value=v) for k, v in params.items()])
 

@@ -9,6 +9,7 @@ from rclpy.parameter import Parameter
 from sesn_bringup.recorder_node import RecorderNode
 
 from sesn.agents import load_policy
+from sesn.agents.waypoints import WaypointPlanner
 from sesn.env import FactoryNavEnv
 from sesn.metrics import aggregate
 from sesn.ros_bag import BagError, metrics_from_bag, recorded_episodes
@@ -20,10 +21,17 @@ TASKS = [(21, (6.0, 8.0)), (22, (12.0, 10.0))]  # (seed, goal) on "simple"
 
 
 def in_process(checkpoint, seed: int, goal) -> object:
+    """The episode driven in process as the policy node drives it: the policy's LiDAR, and
+    its waypoint planner where the file carries one (fed the world's pose, as /odom)."""
     policy = load_policy(checkpoint)
-    env = FactoryNavEnv("simple", preference=W)
+    env = FactoryNavEnv("simple", preference=W, world_options=policy.world_options)
+    planner = (WaypointPlanner(1, policy.waypoints, policy.lidar_range)
+               if policy.waypoints is not None else None)
     obs, _ = env.reset(seed=seed, options={"goal": goal})
+    policy.reset_rows()
     while True:
+        if planner is not None:
+            obs = planner.steer(obs[None], env.world.pose[:1], np.array([goal]))[0]
         obs, _, term, trunc, info = env.step(policy.act(obs))
         if term or trunc:
             return info["episode"]

@@ -13,7 +13,7 @@ import time
 import pytest
 from action_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped, Twist
-from nodes_helpers import policy_checkpoint, policy_node, sim_node
+from nodes_helpers import graph_lidar_range, policy_checkpoint, policy_node, sim_node
 from sesn_bringup.commander import Navigator
 
 from sesn_msgs.msg import EpisodeOutcome
@@ -179,7 +179,7 @@ def test_navigator_in_a_plain_script_spins_itself(tmp_path, checkpoint):
     from sesn_bringup.up import Stack
 
     stack = Stack(log_dir=tmp_path / "logs", echo=False)
-    stack.start("sim", {"scenario": "empty", "seed": 1})
+    stack.start("sim", {"scenario": "empty", "seed": 1, "lidar_range": graph_lidar_range()})
     stack.start("policy", {"checkpoint": str(checkpoint), "scenario": "empty",
                            "use_sim_time": True})
     try:

@@ -307,9 +307,10 @@ def test_policy_rejects_missing_or_corrupt_checkpoint_and_bad_parameters(
     np.testing.assert_allclose(policy.controller.preference, [0.5, 0.25, 0.25])
 
 
-def test_the_shield_parameter_puts_the_safety_filter_in_and_takes_it_out(ros_graph, checkpoint):
-    """The test checkpoint was trained without the filter: on (at start) puts it in, off and
-    auto (as trained) take it out, on puts it back (the same actor weights, reloaded)."""
+def test_the_shield_parameter_puts_the_safety_filter_in_and_takes_it_out(ros_graph, tmp_path):
+    """The untrained checkpoint was trained without the filter: on (at start) puts it in, off
+    and auto (as trained) take it out, on puts it back (the same actor weights, reloaded)."""
+    checkpoint = untrained_checkpoint(tmp_path / "untrained.pt")
     policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint, shield="on"))
     assert policy.controller.policy.shield is not None
     for value, on in (("off", False), ("on", True), ("auto", False)):
@@ -356,13 +357,13 @@ def test_with_the_shield_on_a_robot_driven_at_a_wall_stops_short_of_it(ros_graph
     assert min(c.linear.x for c in probe.cmds) == 0.0  # the filter held it
 
 
-def test_the_waypoints_parameter_aims_the_policy_round_a_wall_across_the_way(ros_graph, tmp_path,
-                                                                             checkpoint):
+def test_the_waypoints_parameter_aims_the_policy_round_a_wall_across_the_way(ros_graph, tmp_path):
     """The sim runs a room with a wall across the way from the start (2, 5) to the goal
-    (12, 5), 2.5 m ahead (within the test policy's 3.5 m LiDAR). With ``waypoints`` on, the
-    goal the actor reads is the planner's waypoint at most 3.3 m off, beside the wall (the
-    planner's map is made of /scan and /odom); back on auto (the test file records no
-    planner), the actor reads the goal itself, about 10 m ahead."""
+    (12, 5), 2.5 m ahead (within the untrained policy's 3.5 m LiDAR). With ``waypoints`` on,
+    the goal the actor reads is the planner's waypoint at most 3.3 m off, beside the wall (the
+    planner's map is made of /scan and /odom); back on auto (the file records no planner),
+    the actor reads the goal itself, about 10 m ahead."""
+    checkpoint = untrained_checkpoint(tmp_path / "untrained.pt")
     import yaml
 
     from sesn.observation import GOAL_DIST_INDEX, GOAL_DIST_SCALE

@@ -221,7 +221,7 @@ def test_every_channel_reaches_a_websocket_client_and_decodes(ros_graph, view):
 
     scan = client.last("/scan")
     assert len(scan.ranges) == N_BEAMS and scan.frame_id == "map"
-    assert all(0.0 < r <= 3.5 for r in scan.ranges)
+    assert all(0.0 < r <= sim.session.lidar_range for r in scan.ranges)
     assert scan.start_angle == pytest.approx(-math.pi)
     assert scan.end_angle == pytest.approx(-math.pi + (N_BEAMS - 1) * 2 * math.pi / N_BEAMS)
 
