@@ -141,8 +141,12 @@ def test_shipped_default_policy_and_sidecar():
     side = yaml.safe_load(DEFAULT_WEIGHTS.with_suffix(".yaml").read_text())
     for key in ("command", "seed", "wall_time_s", "git_commit", "evaluation"):
         assert side[key] not in (None, "")
-    assert side["command"].startswith("sesn train --method sesn --config fast")
+    assert side["command"].startswith("sesn train --config factory-teacher-people")
     assert set(side["evaluation"]["results"]) == {"simple", "difficult"}
+    # the file drives as it was trained and shipped: through its filter, with the planner
+    assert policy.shield is not None and policy.waypoints is not None
+    assert side["waypoints"] == policy.waypoints.as_dict()
+    assert side["suites"]["test"] and side["suites"]["selection"]
     assert DEFAULT_WEIGHTS.stat().st_size < 5_000_000
 
 

@@ -97,7 +97,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.waypoints:
         record_waypoints(args.out, WaypointConfig())
 
-    from sesn.commands.evaluate import format_row
+    from sesn.commands.evaluate import HEADER, format_row
 
     rows, table = {}, []
     for scenario in ("simple", "difficult"):
@@ -134,9 +134,7 @@ def main(argv: list[str] | None = None) -> int:
             "git_commit": git_commit(),
             "preference": [float(x) for x in args.preference.split(",")],
             "results": rows,
-            "table": "\n".join(
-                ["| map | preference | SR | CR | TR | AT s (std) | AP m (std) | AC rad/m (std) |",
-                 "|---|---|---|---|---|---|---|---|", *table]),
+            "table": "\n".join([HEADER, *table]),
         },
         "config": run.get("config"),
     }
