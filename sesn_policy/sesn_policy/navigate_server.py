@@ -14,9 +14,10 @@ policy node and under its single-threaded spin:
   puts its preference in force (set in the controller at once, and published latched on
   /preference as an operator would, so the sim's episodes and late nodes report it; it stays in
   force after the goal), sets the policy's goal and publishes it on /goal_pose in the map frame
-  so the sim follows. Until the first /odom after that (a lockstep sim waiting for a goal
-  sends none) the goal goes out again every second: a volatile message published before the
-  sim's subscription has matched is lost, and the sim would wait for ever.
+  so the sim follows. Until the sim's latched echo of it comes back, the goal goes out again
+  every second, at most ``RESENDS`` times (a robot without a sim echoes nothing): a volatile
+  message published before the sim's subscription has matched is lost, and a lockstep sim
+  waiting for a goal would wait for ever.
 - Feedback at 5 Hz on the steady clock (sim time may run fast or stop): distance from the latest
   /odom to the goal, speed, the preference in force.
 - A goal that reaches the policy on /goal_pose meanwhile (an operator, RViz, the curriculum
@@ -63,7 +64,9 @@ FEEDBACK_PERIOD = 0.2
 """Seconds between feedback messages (steady clock)."""
 SAME_GOAL = 1e-6
 RESEND_EVERY = 5
-"""Feedback periods (1 s) between two publications of a goal no /odom has answered yet."""
+"""Feedback periods (1 s) between two publications of a goal the sim has not echoed yet."""
+RESENDS = 10
+"""Publications of one goal after the first, at most."""
 """An /episode whose goal is this close to the running goal's (m) reports that goal."""
 
 
@@ -80,7 +83,9 @@ class _Run:
     last_xy: tuple[float, float] | None = None
     path_length: float = 0.0
     unanswered: int = 0
-    """Feedback periods since the goal went out with no /odom since (``RESEND_EVERY``)."""
+    """Feedback periods since the goal went out, while no echo came back (``RESEND_EVERY``)."""
+    echoed: bool = False
+    """Whether the sim's latched /goal_pose has shown this goal."""
 
 
 class NavigateServer:
@@ -167,6 +172,12 @@ class NavigateServer:
             f"{ACTION_NAME}: goal ({xy[0]:.2f}, {xy[1]:.2f}) accepted"
             + (f" with preference {[round(x, 4) for x in w]}" if w is not None else ""))
         handle.execute()
+
+    def on_latched_goal(self, xy: tuple[float, float]) -> None:
+        """The policy node heard a latched /goal_pose (the sim's echo of the goal it took)."""
+        run = self.active
+        if run is not None and math.dist(xy, run.goal) <= SAME_GOAL:
+            run.echoed = True
 
     def _publish_goal(self, xy: tuple[float, float]) -> None:
         msg = PoseStamped()
@@ -275,7 +286,8 @@ class NavigateServer:
 
     def _publish_feedback(self) -> None:
         run = self.active
-        if run is not None and run.start_stamp is None and self._in_force(run):
+        if (run is not None and not run.echoed and run.unanswered < RESEND_EVERY * RESENDS
+                and self._in_force(run)):
             run.unanswered += 1
             if run.unanswered % RESEND_EVERY == 0:
                 self._publish_goal(run.goal)

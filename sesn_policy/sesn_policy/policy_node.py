@@ -150,7 +150,7 @@ class PolicyNode(Node):
         self.create_subscription(PoseStamped, "/goal_pose", self._on_goal, STREAM)
         # (volatile publishers cannot serve it: that mismatch is expected, so no warning)
         self.create_subscription(
-            PoseStamped, "/goal_pose", self._on_goal, LATCHED,
+            PoseStamped, "/goal_pose", self._on_latched_goal, LATCHED,
             event_callbacks=SubscriptionEventCallbacks(incompatible_qos=lambda event: None))
         self.create_subscription(EpisodeOutcome, "/episode", self._on_episode, STREAM)
         self.create_subscription(Odometry, "/odom", self._on_odom, STREAM)
@@ -235,6 +235,12 @@ class PolicyNode(Node):
         if changed:
             self.get_logger().info(f"preference now [safety, efficiency, smoothness] = "
                                    f"{[round(x, 4) for x in w]} (from the next step)")
+
+    def _on_latched_goal(self, msg: PoseStamped) -> None:
+        """A goal from a latched publisher: the sim's echo of the goal it took (which tells
+        /navigate_to_goal that its goal arrived), or another node's latched goal."""
+        self.navigate_server.on_latched_goal(conv.goal_point(msg))
+        self._on_goal(msg)
 
     def _on_goal(self, msg: PoseStamped) -> None:
         frame, point = conv.goal_frame(msg), conv.goal_point(msg)

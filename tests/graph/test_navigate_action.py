@@ -217,3 +217,23 @@ def test_a_goal_on_goal_pose_pre_empts_the_action_goal(ros_graph, checkpoint):
         assert "pre-empted" in nav.result().message and "(4.00, 2.00)" in nav.result().message
     finally:
         nav.close()
+
+
+def test_a_goal_accepted_before_the_sim_is_up_still_reaches_it(ros_graph, checkpoint):
+    """The policy node alone accepts a goal (its /goal_pose message has no sim to reach); a
+    lockstep sim that waits for a goal starts 1.5 s later. The goal goes out again until
+    /odom answers, so the sim starts the episode and the robot arrives."""
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint,
+                                       scenario="empty"))
+    nav = navigator(ros_graph)
+    try:
+        assert nav.go_to(4.0, 2.0)
+        assert policy.controller.goal == (4.0, 2.0)
+        ros_graph.spin_until(lambda: False, timeout=1.5)
+        sim = ros_graph.add(sim_node(ros_graph.context, scenario="empty", seed=1,
+                                     markers_every=0))
+        assert nav.wait(timeout=60.0)
+        assert nav.status() == GoalStatus.STATUS_SUCCEEDED
+        assert tuple(sim.session.goal) == pytest.approx((4.0, 2.0))
+    finally:
+        nav.close()
