@@ -67,8 +67,32 @@ def load_checkpoint_policy(path: str, shield: str = "auto", waypoints: str = "au
     target = Path(path) if path else DEFAULT_WEIGHTS
     policy = load_policy(target, shield=shield_choice(shield),
                          waypoints=shield_choice(waypoints))
+    warm_up(policy)
     return policy, (f"{target} (safety filter {'on' if policy.shield else 'off'}, waypoints "
                     f"{'on' if policy.waypoints else 'off'})")
+
+
+def warm_up(policy) -> None:
+    """Run the policy (and its planner) once on a made-up open-floor observation, so that the
+    numba kernels of the filter and the planner compile now (seconds on a cold cache) and not
+    on the first /scan: a first step that long would let the scan watchdog send a zero
+    command in between, which a lockstep sim then drives."""
+    import numpy as np
+
+    from sesn.agents.waypoints import WaypointPlanner
+    from sesn.observation import make_observation
+    from sesn.preferences import DEFAULT_PREFERENCE
+    from sesn.world.lidar import N_BEAMS
+
+    r = policy.lidar_range
+    goal = (3.0, 0.0)
+    obs = make_observation(np.full(N_BEAMS, r), None, 0.0, 0.0, 0.0, 0.0, 0.0, goal,
+                           np.asarray(DEFAULT_PREFERENCE), max_range=r)
+    if policy.waypoints is not None:
+        planner = WaypointPlanner(1, policy.waypoints, r)
+        obs = planner.steer(obs[None], np.zeros((1, 3)), np.array([goal]))[0]
+    policy.act(obs)
+    policy.reset_rows()
 
 
 def checkpoint_problem(path: str, exc: Exception) -> str:
