@@ -8,21 +8,25 @@ from pathlib import Path
 from rclpy.parameter import Parameter
 
 
-def policy_checkpoint(tmp_dir: Path) -> Path:
-    """The shipped default policy if present, else an untrained actor in the real format.
-
-    The untrained actor (fixed torch seed) drives forward at about half speed, enough to reach
-    a goal straight ahead; the tests that need a trained policy say so and skip without one.
-    """
+def trained_checkpoint() -> Path | None:
+    """$SESN_GRAPH_TEST_CHECKPOINT (e.g. a run's checkpoint, by hand), else the shipped
+    default policy if present, else None."""
     import os
 
     from sesn.agents import DEFAULT_WEIGHTS
 
-    if os.environ.get("SESN_GRAPH_TEST_CHECKPOINT"):  # e.g. a run's checkpoint, by hand
+    if os.environ.get("SESN_GRAPH_TEST_CHECKPOINT"):
         return Path(os.environ["SESN_GRAPH_TEST_CHECKPOINT"])
-    if DEFAULT_WEIGHTS.is_file():
-        return DEFAULT_WEIGHTS
-    return untrained_checkpoint(tmp_dir / "untrained.pt")
+    return DEFAULT_WEIGHTS if DEFAULT_WEIGHTS.is_file() else None
+
+
+def policy_checkpoint(tmp_dir: Path) -> Path:
+    """``trained_checkpoint()``, else an untrained actor in the real format.
+
+    The untrained actor (fixed torch seed) drives forward at about half speed, enough to reach
+    a goal straight ahead; the tests that need a trained policy say so and skip without one.
+    """
+    return trained_checkpoint() or untrained_checkpoint(tmp_dir / "untrained.pt")
 
 
 def untrained_checkpoint(path: Path, **network) -> Path:
@@ -49,15 +53,11 @@ def graph_lidar_range() -> float:
     """The LiDAR range of the policy ``policy_checkpoint`` gives (the paper's 3.5 m for the
     untrained actor): the simulator of a graph test scans as far as the policy was trained
     to see, as ``sesn up`` and the demo start it."""
-    import os
-
-    from sesn.agents import DEFAULT_WEIGHTS
     from sesn.agents.policy import trained_lidar_range
     from sesn.observation import LIDAR_RANGE
 
-    if os.environ.get("SESN_GRAPH_TEST_CHECKPOINT"):
-        return trained_lidar_range(os.environ["SESN_GRAPH_TEST_CHECKPOINT"])
-    return trained_lidar_range(DEFAULT_WEIGHTS) if DEFAULT_WEIGHTS.is_file() else LIDAR_RANGE
+    path = trained_checkpoint()
+    return trained_lidar_range(path) if path is not None else LIDAR_RANGE
 
 
 def sim_node(context, **params):

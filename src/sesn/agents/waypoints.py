@@ -624,20 +624,19 @@ class WaypointPlanner:
         if start < 0 or goal < 0:
             mp.path = np.empty((0, 2))
             return
-        cells = np.empty(0, dtype=np.int64)
+        # with the assumed walls first; the plain map where they leave no way
+        grids = [mp.ev]
         if c.wall_extend > 0.0:
-            walls = _straight_walls(mp.ev, mp.seen, c.occupied,
-                                    max(int(round(c.wall_min / c.cell)), 1),
-                                    int(round(c.wall_extend / c.cell)), 2)
-            clear = mp.clear = _clearance(walls, c.occupied, c.cell, c.soft + c.cell)
+            grids.insert(0, _straight_walls(mp.ev, mp.seen, c.occupied,
+                                            max(int(round(c.wall_min / c.cell)), 1),
+                                            int(round(c.wall_extend / c.cell)), 2))
+        for grid in grids:
+            clear = mp.clear = _clearance(grid, c.occupied, c.cell, c.soft + c.cell)
             cells = _astar(clear, c.cell, start, goal, c.inflate, c.near, c.soft,
                            c.soft_cost, mp.seen, c.unknown_cost)
             self.searches += 1
-        if len(cells) == 0:  # the plain map: no assumed walls, or no way past them
-            clear = mp.clear = _clearance(mp.ev, c.occupied, c.cell, c.soft + c.cell)
-            cells = _astar(clear, c.cell, start, goal, c.inflate, c.near, c.soft,
-                           c.soft_cost, mp.seen, c.unknown_cost)
-            self.searches += 1
+            if len(cells) > 0:
+                break
         if len(cells) == 0:
             mp.path = np.empty((0, 2))
             return
