@@ -190,15 +190,30 @@ def test_a_smoothness_heavy_w_blends_the_command_with_the_last_one():
     passes whatever w is."""
     free = np.full(N_BEAMS, 10.0)
     ask = np.array([[1.0, 1.0]], np.float32)
-    cfg = ShieldConfig(style_smoothing=0.5)
+    cfg = ShieldConfig(style_smoothing=0.5, style_deadband=0.0)
     smooth = Shield(cfg, 10.0).filter(styled(free, (0.1, 0.1, 0.8)), ask)
     b = 0.5 * 7 / 9
     np.testing.assert_allclose(smooth, [[(1 - b) * 1.0 + b * -1.0, (1 - b) * 1.0]], atol=1e-6)
     np.testing.assert_array_equal(Shield(cfg, 10.0).filter(styled(free, (0.5, 0.5, 0.0)), ask),
                                   ask)
-    off = ShieldConfig(style_people_margin=0.0, style_smoothing=0.0)
+    off = ShieldConfig(style_people_margin=0.0, style_smoothing=0.0, style_deadband=0.0)
     np.testing.assert_array_equal(Shield(off, 10.0).filter(styled(free, (0.1, 0.1, 0.8)), ask),
                                   ask)
+
+
+def test_a_smoothness_heavy_w_drives_straight_through_small_turn_commands():
+    """A deadband of 0.3 at w's smoothness 0.8 (7/9 of the way from the default's 0.1 to 1)
+    takes 0.3 x 7/9 off the size of the turn command: a small correction becomes straight
+    driving, a hard turn stays a turn (less the band), and at the default w both pass."""
+    free = np.full(N_BEAMS, 10.0)
+    cfg = ShieldConfig(style_smoothing=0.0, style_deadband=0.3)
+    d = 0.3 * 7 / 9
+    ask = np.array([[0.5, 0.2], [0.5, -0.9]], np.float32)
+    obs = np.repeat(styled(free, (0.1, 0.1, 0.8)), 2, axis=0)
+    np.testing.assert_allclose(Shield(cfg, 10.0).filter(obs, ask), [[0.5, 0.0], [0.5, -0.9 + d]],
+                               atol=1e-6)
+    default = np.repeat(styled(free, (0.55, 0.35, 0.1)), 2, axis=0)
+    np.testing.assert_array_equal(Shield(cfg, 10.0).filter(default, ask), ask)
 
 
 @pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),
@@ -206,7 +221,9 @@ def test_a_smoothness_heavy_w_blends_the_command_with_the_last_one():
                                          ("people_horizon", True),
                                          ("style_people_margin", -0.5),
                                          ("style_smoothing", 1.0),
-                                         ("style_smoothing", math.inf)])
+                                         ("style_smoothing", math.inf),
+                                         ("style_deadband", 1.0),
+                                         ("style_deadband", -0.1)])
 def test_bad_settings_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"shield.{field}"):
         ShieldConfig(**{field: value})
@@ -235,14 +252,14 @@ def test_a_run_trained_through_the_filter_records_it_and_its_policy_loads_with_i
     # a file recorded before the style settings takes their defaults; one that names them
     # keeps its own
     old = load_checkpoint(tmp_path / "policy.pt")
-    for name in ("style_people_margin", "style_smoothing"):
+    for name in ("style_people_margin", "style_smoothing", "style_deadband"):
         old["shield"].pop(name)
     save_checkpoint(tmp_path / "old.pt", old)
     assert load_policy(tmp_path / "old.pt").shield.config == ShieldConfig()
-    old["shield"].update(style_people_margin=0.0, style_smoothing=0.0)
+    old["shield"].update(style_people_margin=0.0, style_smoothing=0.0, style_deadband=0.0)
     save_checkpoint(tmp_path / "off.pt", old)
     off = load_policy(tmp_path / "off.pt").shield.config
-    assert (off.style_people_margin, off.style_smoothing) == (0.0, 0.0)
+    assert (off.style_people_margin, off.style_smoothing, off.style_deadband) == (0.0, 0.0, 0.0)
     # the filter runs inside act: a full-speed actor stops short of a near wall
     policy = load_policy(tmp_path / "policy.pt")
     with torch.no_grad():

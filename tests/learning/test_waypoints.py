@@ -168,7 +168,8 @@ def test_waypoints_take_a_goal_seeking_driver_round_the_wall_in_a_real_env(tmp_p
                                           ("replan_every", 0), ("hit", 1.5),
                                           ("inflate", float("nan")), ("soft", 0.1),
                                           ("occupied", 20), ("unknown_cost", -1.0),
-                                          ("wall_extend", -1.0), ("wall_min", float("inf"))])
+                                          ("wall_extend", -1.0), ("wall_min", float("inf")),
+                                          ("wall_hole", -0.2)])
 def test_bad_settings_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"waypoints.{field}"):
         WaypointConfig(**{field: value})
@@ -249,8 +250,8 @@ def test_hysteresis_keeps_a_clear_path_until_a_new_one_is_much_shorter_or_it_is_
 def test_a_mapped_straight_wall_goes_on_through_unseen_cells_until_a_seen_free_one():
     """Row 10 holds a mapped run of 12 obstacle cells (with a one-cell hole) from column 5:
     it is assumed to go on through the unseen cells on both sides, up to the limit, and stops
-    at a cell a beam has seen free; a run shorter than ``min_cells`` stays as it is; a
-    column works the same."""
+    at a cell a beam has seen free; its hole is closed; a run shorter than ``min_cells``
+    stays as it is; a column works the same."""
     from sesn.agents.waypoints import _straight_walls
 
     ev = np.zeros((20, 40), dtype=np.int64)
@@ -263,13 +264,13 @@ def test_a_mapped_straight_wall_goes_on_through_unseen_cells_until_a_seen_free_o
     seen[3, 30:34] = True
     ev[12:19, 38] = 9  # a column run
     seen[12:19, 38] = True
-    out = _straight_walls(ev, seen, 3, 6, 30, 2)
+    out = _straight_walls(ev, ev, seen, 3, 9, 6, 30, 2)
     assert np.all(out[10, 0:5] >= 3)  # west, to the grid's edge
     assert np.all(out[10, 17:25] >= 3) and out[10, 25] == 0  # east, up to the seen cell
-    assert out[10, 9] == 0  # a hole inside the mapped run is left to the map
+    assert out[10, 9] >= 3  # a hole inside the mapped run is closed
     assert out[3, 29] == 0 and out[3, 34] == 0
     assert np.all(out[0:12, 38] >= 3) and out[19, 38] >= 3
-    limited = _straight_walls(ev, seen, 3, 6, 3, 2)
+    limited = _straight_walls(ev, ev, seen, 3, 9, 6, 3, 2)
     assert np.all(limited[10, 17:20] >= 3) and limited[10, 20] == 0
 
 
@@ -308,3 +309,78 @@ def test_straight_walls_plan_round_the_hidden_stretch_and_give_way_when_it_is_th
     mp.seen[i, j - 4:j + 5] = False
     planner._search(mp, pose)
     assert len(mp.path) > 0 and np.all(np.abs(mp.path[:, 0] - 8.0) < 1.0)
+
+
+def test_a_hole_narrower_than_wall_hole_in_a_mapped_wall_is_closed_and_a_door_is_not():
+    """A wall along y = 5 across the whole map, mapped (seen) everywhere but for a hole of
+    3 cells (0.6 m: beams grazing the face) at x = 8 or an opening of 5 cells (1.0 m, the
+    narrowest door of the layout family) at x = 4; robot south at (8, 3), goal north at
+    (8, 7). The search goes through the door, not the hole; with the hole left open
+    (``wall_hole`` 0.4) it goes straight through the hole."""
+    from sesn.agents.waypoints import _Map
+
+    pose, goal = np.array([8.0, 3.0, 0.0]), np.array([8.0, 7.0])
+    for hole, through_hole in ((0.6, False), (0.4, True)):
+        cfg = WaypointConfig(wall_extend=20.0, wall_hole=hole, margin=6.0)
+        planner = WaypointPlanner(1, cfg, 10.0)
+        mp = _Map(cfg, pose, goal)
+        i = int((5.0 - mp.origin[1]) / cfg.cell)
+        mp.ev[i, :] = cfg.top
+        mp.seen[i - 1:i + 2, :] = True
+        jh = int((8.0 - mp.origin[0]) / cfg.cell)
+        jd = int((4.0 - mp.origin[0]) / cfg.cell)
+        mp.ev[i, jh - 1:jh + 2] = 0
+        mp.ev[i, jd - 2:jd + 3] = 0
+        planner._search(mp, pose)
+        assert len(mp.path) > 0
+        crossing = mp.path[np.argmin(np.abs(mp.path[:, 1] - 5.0)), 0]
+        assert abs(crossing - (8.0 if through_hole else 4.0)) < 0.5, (hole, crossing)
+
+
+def test_a_wall_face_worn_down_by_grazing_beams_stays_a_wall_for_the_walls_prior():
+    """Row 10: a run of 15 cells once seen solid (peak at the ceiling) whose evidence beams
+    have since worn down to 0-2 along most of it, as they do to a shelf row's face seen from
+    inside the aisle: the walls prior keeps it a wall; a run that only ever had faint
+    evidence (a person's trail, say) is not one."""
+    from sesn.agents.waypoints import _straight_walls
+
+    ev = np.zeros((20, 40), dtype=np.int64)
+    seen = np.zeros(ev.shape, dtype=np.bool_)
+    seen[:, :] = True
+    ev[10, 5:20] = [9, 1, 0, 2, 0, 0, 1, 9, 0, 0, 2, 1, 0, 0, 9]
+    peak = ev.copy()
+    peak[10, 5:20] = 9
+    ev[15, 5:20] = 2  # faint all along, never solid
+    peak[15, 5:20] = 2
+    out = _straight_walls(ev, peak, seen, 3, 9, 6, 30, 3)
+    assert np.all(out[10, 5:20] >= 3)
+    assert np.all(out[15, 5:20] < 3)
+    plain = _straight_walls(ev, ev, seen, 3, 9, 6, 30, 3)  # without the memory
+    assert np.any(plain[10, 5:20] < 3)
+
+
+def test_the_planner_remembers_the_most_evidence_a_cell_has_held():
+    """A wall 2 m ahead is seen (its cell reaches the ceiling); then the robot looks through
+    where it was (the scan returns nothing there): the evidence wears down, the peak stays."""
+    from sesn.agents.waypoints import _Map
+    from sesn.observation import make_observation
+    from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
+
+    cfg = WaypointConfig()
+    planner = WaypointPlanner(1, cfg, 10.0)
+    pose = np.array([0.0, 0.0, 0.0])
+    mp = _Map(cfg, pose, np.array([6.0, 0.0]))
+
+    def scan(ranges: np.ndarray) -> np.ndarray:
+        return make_observation(ranges, None, 0.0, 0.0, 0.0, 0.0, 0.0, (6.0, 0.0),
+                                np.array([0.55, 0.35, 0.1]), max_range=10.0)
+
+    ranges = np.full(N_BEAMS, 10.0)
+    ranges[np.abs(BEAM_ANGLES) < 0.05] = 2.0
+    for _ in range(5):
+        planner._enter_scan(mp, scan(ranges), pose)
+    cell = mp.cell_of(np.array([2.01, 0.0]), cfg.cell)
+    assert mp.ev.flat[cell] == cfg.top and mp.peak.flat[cell] == cfg.top
+    for _ in range(12):
+        planner._enter_scan(mp, scan(np.full(N_BEAMS, 10.0)), pose)
+    assert mp.ev.flat[cell] < cfg.occupied and mp.peak.flat[cell] == cfg.top

@@ -30,8 +30,9 @@ Style: the filter also carries the part of w's driving style that the policies d
 (docs/learning.md, What was tried 27). Scaled by ``style_excess`` (how far a weight lies above
 the default preference's: 0 there and below, 1 at a corner), a safety-heavy w keeps people a
 soft ``style_people_margin`` further away (a breach of it ranks after every hard breach), and a
-smoothness-heavy w blends the policy's command with the last applied one first
-(``style_smoothing``). At the default w the filter is the same as without them.
+smoothness-heavy w first drops small turn commands (``style_deadband``) and blends the policy's
+command with the last applied one (``style_smoothing``). At the default w the filter is the
+same as without them.
 
 It reads the observation only (the scan, in metres via the policy's LiDAR range, PREF, VEL
 and PEOPLE), so the env, the evaluation and the ROS policy node filter alike (``Policy.act``),
@@ -93,25 +94,36 @@ class ShieldConfig:
     """Speeds of the candidate grid, 0 to V_MAX."""
     turns: int = 11
     """Turn rates of the candidate grid, -PHI_MAX to PHI_MAX."""
-    style_people_margin: float = 1.0
+    style_people_margin: float = 1.4
     """Style: metres added to ``people_clearance`` at w's safety weight 1, as a soft margin
-    (see ``style_excess``), so a safety-heavy w keeps further from people (0: off)."""
+    (see ``style_excess``), so a safety-heavy w keeps further from people (0: off). 1.0
+    until What was tried 30 (docs/learning.md), which chose 1.4 on fresh validation-stream
+    crowds."""
     style_smoothing: float = 0.5
     """Style: before the safety check the policy's command is blended with the last applied
     one (VEL), ``(1 - b) a + b a_last``, ``b`` = this x ``style_excess`` of w's smoothness
     weight; < 1 (0: off). Both values were chosen on the validation suite (docs/learning.md,
     What was tried 27)."""
+    style_deadband: float = 0.2
+    """Style: before the blend, ``d`` = this x ``style_excess`` of w's smoothness weight is
+    taken off the size of the policy's turn command (a fraction of PHI_MAX; turns smaller
+    than ``d`` become straight driving), < 1 (0: off). Why: the blend halves the step-to-step
+    wobble, but most of a path's heading change is the weaving of small corrections over
+    seconds (docs/learning.md, What was tried 30); chosen on fresh validation-stream worlds."""
 
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
             raise ValueError(f"shield.shape must be one of {', '.join(SHAPES)}, got "
                              f"{self.shape!r}")
         for name in ("clearance", "people_clearance", "person_radius", "box_margin",
-                     "style_people_margin", "style_smoothing"):
+                     "style_people_margin", "style_smoothing", "style_deadband"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and not isinstance(value, bool)
                     and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"shield.{name} must be a finite number >= 0, got {value!r}")
+        if self.style_deadband >= 1.0:
+            raise ValueError("shield.style_deadband must be < 1 (at 1 a smoothness-only w "
+                             f"could never turn), got {self.style_deadband!r}")
         if self.style_smoothing >= 1.0:
             raise ValueError("shield.style_smoothing must be < 1 (at 1 a smoothness-only w "
                              f"would never change the command), got {self.style_smoothing!r}")
@@ -299,6 +311,9 @@ class Shield:
         a = np.clip(np.asarray(actions, dtype=np.float64).reshape(-1, 2), -1.0, 1.0)
         c = self.config
         excess = style_excess(obs2[:, PREF_START:PREF_START + 3])
+        if c.style_deadband > 0.0:
+            d = c.style_deadband * excess[:, 2]
+            a[:, 1] = np.sign(a[:, 1]) * np.maximum(np.abs(a[:, 1]) - d, 0.0)
         if c.style_smoothing > 0.0:
             b = (c.style_smoothing * excess[:, 2])[:, None]
             last = np.stack([2.0 * obs2[:, V_INDEX] - 1.0, obs2[:, PHI_INDEX]], axis=-1)

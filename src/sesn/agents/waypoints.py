@@ -126,6 +126,12 @@ class WaypointConfig:
     used."""
     wall_min: float = 2.0
     """The shortest mapped run that ``wall_extend`` takes for a wall, m."""
+    wall_hole: float = 0.6
+    """A wall's mapped run may have holes up to this wide (cells seen free there by beams
+    grazing its face at a shallow angle); with ``wall_extend`` on they are closed, m. Why:
+    a path was planned through such a hole in a shelf row's face and the robot drove back
+    and forth along the aisle (docs/learning.md, What was tried 31). A 1.0 m opening, the
+    narrowest of the layout family, shows at least 4 free cells of 0.2 m, so it stays open."""
     stall_patience: int = 30
     """The stall recovery (``sesn.agents.recovery``, applied by ``Policy.act``): steps in a
     row below ``stall_slow`` after which the robot pursues its waypoint for ``stall_steps``
@@ -143,7 +149,7 @@ class WaypointConfig:
             if not (isinstance(value, int | float) and math.isfinite(value) and value > 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number > 0, got {value!r}")
         for name in ("margin", "soft_cost", "reach", "fill", "unknown_cost", "hysteresis",
-                     "wall_extend", "wall_min"):
+                     "wall_extend", "wall_min", "wall_hole"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"waypoints.{name} must be a finite number >= 0, got "
@@ -282,13 +288,17 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, seen: np.ndarray, scan_id: int
 
 
 @njit(cache=True)
-def _straight_walls(ev: np.ndarray, seen: np.ndarray, occupied: int, min_cells: int,
-                    max_cells: int, gap: int) -> np.ndarray:
+def _straight_walls(ev: np.ndarray, peak: np.ndarray, seen: np.ndarray, occupied: int,
+                    solid: int, min_cells: int, max_cells: int, gap: int) -> np.ndarray:
     """``ev`` with the assumed continuations of the straight walls entered as obstacles
-    (``WaypointConfig.wall_extend``): along every grid row and column, a run of obstacle
-    cells at least ``min_cells`` long (holes of up to ``gap`` cells allowed, as in a face
-    seen at a shallow angle) is extended through unseen cells, up to ``max_cells`` beyond
-    each end."""
+    (``WaypointConfig.wall_extend``): along every grid row and column, a run of wall cells
+    at least ``min_cells`` long (holes of up to ``gap`` cells allowed, as in a face seen at
+    a shallow angle) is extended through unseen cells, up to ``max_cells`` beyond each end,
+    and its holes are closed (beams grazing the face, not doors: a path planned through one
+    turns into the wall). A wall cell is an obstacle now (``ev`` >= ``occupied``) or one
+    whose evidence once reached ``solid`` (``peak``): beams grazing a shelf row's face from
+    inside the aisle wear its far cells down faster than its sparse returns build them up,
+    and a face that comes and goes made the path flip between the aisle's two ends."""
     h, w = ev.shape
     out = ev.copy()
     for axis in range(2):
@@ -298,7 +308,7 @@ def _straight_walls(ev: np.ndarray, seen: np.ndarray, occupied: int, min_cells: 
             k = 0
             while k < length:
                 i, j = (a, k) if axis == 0 else (k, a)
-                if ev[i, j] < occupied:
+                if ev[i, j] < occupied and peak[i, j] < solid:
                     k += 1
                     continue
                 first = k
@@ -306,12 +316,15 @@ def _straight_walls(ev: np.ndarray, seen: np.ndarray, occupied: int, min_cells: 
                 m = k + 1
                 while m < length and m - last <= gap + 1:
                     i, j = (a, m) if axis == 0 else (m, a)
-                    if ev[i, j] >= occupied:
+                    if ev[i, j] >= occupied or peak[i, j] >= solid:
                         last = m
                     m += 1
                 k = last + 1
                 if last - first + 1 < min_cells:
                     continue
+                for m in range(first + 1, last):
+                    i, j = (a, m) if axis == 0 else (m, a)
+                    out[i, j] = max(out[i, j], occupied)
                 for direction in (-1, 1):
                     m = first - 1 if direction < 0 else last + 1
                     steps = 0
@@ -510,6 +523,8 @@ class _Map:
         self.stamp = np.zeros(self.ev.shape, dtype=np.int64)
         self.seen = np.zeros(self.ev.shape, dtype=np.bool_)
         """Cells some scan has told something of (a return or a beam through them)."""
+        self.peak = np.zeros(self.ev.shape, dtype=np.int64)
+        """The most evidence each cell has held (``_straight_walls``)."""
         self.scans = 0
         self.goal = np.array(goal, dtype=np.float64)
         self.path = np.empty((0, 2))
@@ -615,6 +630,7 @@ class WaypointPlanner:
                    float(pose[0]), float(pose[1]), float(pose[2]), ranges, self.lidar_range,
                    people, n_people, c.person_radius, c.hit, c.miss, c.top, _COS, _SIN, 0.3,
                    c.fill)
+        np.maximum(mp.peak, mp.ev, out=mp.peak)
 
     def _search(self, mp: _Map, pose: np.ndarray) -> None:
         c = self.config
@@ -627,9 +643,11 @@ class WaypointPlanner:
         # with the assumed walls first; the plain map where they leave no way
         grids = [mp.ev]
         if c.wall_extend > 0.0:
-            grids.insert(0, _straight_walls(mp.ev, mp.seen, c.occupied,
+            grids.insert(0, _straight_walls(mp.ev, mp.peak, mp.seen, c.occupied,
+                                            c.top,
                                             max(int(round(c.wall_min / c.cell)), 1),
-                                            int(round(c.wall_extend / c.cell)), 2))
+                                            int(round(c.wall_extend / c.cell)),
+                                            int(c.wall_hole / c.cell + 1e-9)))
         for grid in grids:
             clear = mp.clear = _clearance(grid, c.occupied, c.cell, c.soft + c.cell)
             cells = _astar(clear, c.cell, start, goal, c.inflate, c.near, c.soft,
