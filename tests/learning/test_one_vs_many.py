@@ -51,6 +51,13 @@ def test_report_compares_the_fronts_on_the_same_reference(tmp_path: Path) -> Non
                  "--map", "empty", "--episodes", "2", "--grid-step", "0.5"]) == 0
     assert json.loads((out / "results.json").read_text()) == res
     assert sorted(p.name for p in (out / "cache").iterdir()) == cached
+    # --waypoints off keeps its own caches (the shipped file drives with the planner)
+    assert main(["--sesn", str(WEIGHTS), "--fixed", str(fixed), "--out", str(out),
+                 "--map", "empty", "--episodes", "2", "--grid-step", "0.5",
+                 "--waypoints", "off"]) == 0
+    assert len(list((out / "cache").iterdir())) == 2 * len(cached)
+    assert "waypoint planner off" in (out / "README.md").read_text()
+    assert "waypoint planner as each file says" in text
 
 
 def test_missing_policy_is_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -2,7 +2,7 @@
 of fixed-w baselines (the preference issue, item 4), by hypervolume and expected utility.
 
     python -m sesn.training.one_vs_many --sesn POLICY --fixed POLICY [POLICY ...] --out DIR
-        [--map difficult] [--episodes 20] [--grid-step 0.1]
+        [--map difficult] [--episodes 20] [--grid-step 0.1] [--waypoints auto|on|off]
 
 SESN runs every w of the simplex grid (``--grid-step``) and contributes one point (its mean
 undiscounted vector return [safety, efficiency, smoothness]) per w. A fixed-w policy (``sesn
@@ -13,6 +13,10 @@ weights (the grid): EU = mean over the grid's w of the best w . v that the set o
 (``sesn.mo_metrics``). The env steps that trained each policy are read from its run directory
 (the snapshot's name, else the run's final summary), so the table shows whether the totals are
 equal.
+
+``--waypoints`` runs every policy with or without the waypoint planner (default auto: as each
+file says), so both sets drive with the same stack; the safety filter is as each file was
+trained.
 
 Writes OUT/README.md (the comparison, every point), OUT/results.json and OUT/img/front.png (pairs
 of objectives); evaluations are cached per policy file in OUT/cache/ (keyed by its bytes).
@@ -29,6 +33,8 @@ from typing import Any
 
 import numpy as np
 
+from sesn.agents.shield import shield_choice
+from sesn.agents.waypoints import WaypointConfig, add_waypoints_argument
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 from sesn.training.result_cache import cached, file_digest
 
@@ -56,20 +62,20 @@ def training_preference(policy: Path) -> list[float] | None:
     return None
 
 
-def _points(policy: Path, scenario: Any, prefs: np.ndarray, episodes: int, seed: int
-            ) -> dict[str, Any]:
+def _points(policy: Path, scenario: Any, prefs: np.ndarray, episodes: int, seed: int,
+            waypoints: bool | None = None) -> dict[str, Any]:
     from sesn.agents import load_policy
     from sesn.evaluation import preference_rows
 
-    pol = load_policy(policy)
+    pol = load_policy(policy, waypoints=waypoints)
     rows, _ = preference_rows(pol.act, scenario, [tuple(w) for w in prefs], episodes, seed=seed,
-                              world_options=pol.world_options)
+                              world_options=pol.world_options, waypoints=pol.waypoints)
     return {"rows": rows}
 
 
 def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
                   grid_step: float, out: Path, seed: int = 5150,
-                  log: Any = print) -> dict[str, Any]:
+                  log: Any = print, waypoints: bool | None = None) -> dict[str, Any]:
     """Both fronts and their quality (see the module docstring)."""
     from sesn.evaluation import default_ref_point
     from sesn.mo_metrics import front_quality, hypervolume, simplex_grid
@@ -83,8 +89,12 @@ def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
         digest = file_digest(policy)
         key = {"policy": str(policy), "sha256": digest, "map": map_name,
                "episodes": episodes, "preferences": prefs.round(6).tolist(), "seed": seed}
-        res = cached(out / "cache" / f"{digest[:16]}-{map_name}.json", key,
-                     lambda: _points(policy, scenario, prefs, episodes, seed))
+        suffix = ""
+        if waypoints is not None:
+            key["waypoints"] = WaypointConfig().as_dict() if waypoints else False
+            suffix = f"-waypoints-{'on' if waypoints else 'off'}"
+        res = cached(out / "cache" / f"{digest[:16]}-{map_name}{suffix}.json", key,
+                     lambda: _points(policy, scenario, prefs, episodes, seed, waypoints))
         log(f"{policy}: {len(res['rows'])} point(s) on {map_name}")
         return res
 
@@ -113,6 +123,7 @@ def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
         s["hypervolume_nadir"] = hypervolume(np.array([r["vector_return"] for r in s["points"]]),
                                              nadir)
     return {"map": map_name, "episodes": episodes, "grid_step": grid_step,
+            "waypoints": waypoints,
             "ref_point": [float(x) for x in ref], "nadir_ref_point": nadir.tolist(),
             "sets": sets}
 
@@ -133,7 +144,9 @@ def render(res: dict[str, Any]) -> str:
              f"measured). Map `{res['map']}`, {res['episodes']} episodes per point, simplex grid "
              f"spacing {res['grid_step']}; reference point [{ref}] (the worst returns the "
              f"step limit allows); nadir reference point [{nadir}] (1 below the worst return of "
-             "any point of either set).", "",
+             "any point of either set); waypoint planner "
+             f"{ {True: 'on', False: 'off'}.get(res.get('waypoints'), 'as each file says') }.",
+             "",
              "| set | policies | env steps in all | hypervolume | hypervolume (nadir ref.) | "
              "expected utility | front size |", "|---|---|---|---|---|---|---|"]
     for name, s in res["sets"].items():
@@ -208,6 +221,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--episodes", type=int, default=20)
     ap.add_argument("--grid-step", type=float, default=0.1)
     add_torch_threads_argument(ap)
+    add_waypoints_argument(ap)
     args = ap.parse_args(argv)
     set_torch_threads(args.torch_threads)
     for p in (args.sesn, *args.fixed):
@@ -217,7 +231,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.episodes < 1:
         print("one_vs_many: --episodes must be at least 1", file=sys.stderr)
         return 2
-    res = evaluate_sets(args.sesn, args.fixed, args.map, args.episodes, args.grid_step, args.out)
+    res = evaluate_sets(args.sesn, args.fixed, args.map, args.episodes, args.grid_step, args.out,
+                        waypoints=shield_choice(args.waypoints))
     draw(res, args.out / "img" / "front.png")
     (args.out / "README.md").write_text(render(res))
     (args.out / "results.json").write_text(json.dumps(strict_json(res), indent=1,
