@@ -6,12 +6,12 @@ seed: 1
 resumes: 0
 git_commit: 8ac92f997fff086b8b006eaa1ade9c8186c84c29
 sesn_version: 0.1.0
-wall_time_s: 6564.6
-env_steps: 1000000
-episodes: 2312
-updates: 123751
-train_sr100: 0.81
-checkpoint_shipped: snapshots/policy_001000000.pt
+wall_time_s: 6053.5
+env_steps: 900000
+episodes: 2087
+updates: 111251
+train_sr100: 0.71
+checkpoint_shipped: snapshots/policy_000900000.pt
 waypoints:
   cell: 0.2
   margin: 8.0
@@ -33,15 +33,16 @@ waypoints:
   unknown_cost: 0.0
   wall_extend: 20.0
   wall_min: 2.0
+  wall_hole: 0.6
   stall_patience: 30
   stall_slow: 0.05
   stall_steps: 20
   stall_speed: 0.5
 note: 'Seed 1 of three runs of the same command (seeds 0, 1, 2) trained side by side on the 2 shared cores;
-  the snapshot (the last three of each run) and the seed were chosen on the validation suite (validation
-  SR 99.8 %, the highest of the three seeds'' selected snapshots), not on the test maps. Driven through
-  the box safety filter it was trained through and with the waypoint planner (recorded in the file). Suite
-  results: docs/generalisation/README.md.'
+  the snapshot (the last three of each run) and the seed were chosen on the validation suite with the
+  planner of What was tried 31 (validation SR 100 %, the highest of the three seeds'' selected snapshots),
+  not on the test maps. Driven through the box safety filter it was trained through and with the waypoint
+  planner (recorded in the file). Suite results: docs/generalisation/README.md.'
 wall_time_note: wall_time_s, env_steps, episodes and updates are the run's counters when the shipped checkpoint
   was written
 full_run:
@@ -53,16 +54,16 @@ full_run:
 selection: null
 suites:
   rule: max validation-suite mean SR, then min mean CR, then the later snapshot
-  selected: /work/runs/scratch-box-s1/snapshots/policy_001000000.pt
+  selected: /work/runs/scratch-box-s1/snapshots/policy_000900000.pt
   episodes_per_map: 100
   validation_episodes_per_map: 10
   selection:
   - path: /work/runs/scratch-box-s1/snapshots/policy_000800000.pt
-    val_sr: 0.995
-    val_cr: 0.005
+    val_sr: 0.9875
+    val_cr: 0.0125
   - path: /work/runs/scratch-box-s1/snapshots/policy_000900000.pt
-    val_sr: 0.995
-    val_cr: 0.005
+    val_sr: 1.0
+    val_cr: 0.0
   - path: /work/runs/scratch-box-s1/snapshots/policy_001000000.pt
     val_sr: 0.9975
     val_cr: 0.0025
@@ -71,126 +72,126 @@ suites:
       sr: 1.0
       cr: 0.0
       tr: 0.0
-      at: 40.693400000000004
-      ap: 28.798670865500036
-      ac: 0.1593065126706252
-      path_ratio: 0.971501706207858
+      at: 39.80460000000001
+      ap: 28.741826785083678
+      ac: 0.15253832196521164
+      path_ratio: 0.9691811643530018
       n: 500
     shelving:
-      sr: 0.746
-      cr: 0.118
-      tr: 0.136
-      at: 63.58364611260054
-      ap: 33.00091913426348
-      ac: 0.4009592276804584
-      path_ratio: 1.241216424788082
+      sr: 0.666
+      cr: 0.14
+      tr: 0.194
+      at: 62.73873873873874
+      ap: 34.50485481707716
+      ac: 0.3732914686315539
+      path_ratio: 1.300158619932653
       n: 500
     doorways:
       sr: 0.8
-      cr: 0.002
-      tr: 0.198
-      at: 53.35925
-      ap: 36.67117380443414
-      ac: 0.18892111542399795
-      path_ratio: 0.9733666807987809
+      cr: 0.026
+      tr: 0.174
+      at: 51.857000000000006
+      ap: 36.608900188765745
+      ac: 0.18399663085103202
+      path_ratio: 0.9717731133884502
       n: 500
     gap:
-      sr: 1.0
+      sr: 0.88
       cr: 0.0
-      tr: 0.0
-      at: 33.450399999999995
-      ap: 22.867278405695256
-      ac: 0.26165343812742037
-      path_ratio: 0.9683497451958781
+      tr: 0.12
+      at: 32.59318181818182
+      ap: 22.888631471873804
+      ac: 0.2488243077658589
+      path_ratio: 0.9609589476233003
       n: 500
     pocket:
-      sr: 1.0
+      sr: 0.952
       cr: 0.0
-      tr: 0.0
-      at: 31.9848
-      ap: 21.840836080147973
-      ac: 0.318794562430969
-      path_ratio: 1.0580767422722341
+      tr: 0.048
+      at: 31.67415966386555
+      ap: 21.834615440914494
+      ac: 0.3239082588595279
+      path_ratio: 1.0555811215634707
       n: 500
     long_haul:
       sr: 1.0
       cr: 0.0
       tr: 0.0
-      at: 93.7274
-      ap: 68.24852697944013
-      ac: 0.11889282678740963
-      path_ratio: 0.9848205676834132
+      at: 93.5736
+      ap: 68.06849856655009
+      ac: 0.1108921026190116
+      path_ratio: 0.9822410624645906
       n: 500
     crowd:
-      sr: 0.97
-      cr: 0.03
+      sr: 0.968
+      cr: 0.032
       tr: 0.0
-      at: 37.01546391752577
-      ap: 23.92700757250334
-      ac: 0.31084668513722663
-      path_ratio: 0.9780155107592979
+      at: 36.58884297520661
+      ap: 24.424973048069344
+      ac: 0.29334010241979525
+      path_ratio: 0.9983690591178378
       n: 500
     mean:
-      sr: 0.9308571428571428
-      cr: 0.02142857142857143
-      tr: 0.047714285714285716
-      at: 50.544908575732336
-      ap: 33.622058977426335
-      ac: 0.25133919546544387
-      path_ratio: 1.0250496253865062
+      sr: 0.8951428571428571
+      cr: 0.028285714285714286
+      tr: 0.07657142857142858
+      at: 49.83287474228467
+      ap: 33.86747147404776
+      ac: 0.24097017044457014
+      path_ratio: 1.0340375840633294
       n: 3500
-      min_group_sr: 0.746
+      min_group_sr: 0.666
   paper:
     simple:
       sr: 1.0
       cr: 0.0
       tr: 0.0
-      at: 58.956
-      ap: 42.230527840536716
-      ac: 0.14117087068287776
-      path_ratio: 0.9526692300491736
+      at: 58.599000000000004
+      ap: 42.149695272924326
+      ac: 0.12936484327223283
+      path_ratio: 0.950845745856862
       n: 100
     simple (random tasks):
       sr: 1.0
       cr: 0.0
       tr: 0.0
-      at: 25.844
-      ap: 18.466317283733954
-      ac: 0.2038775647460662
-      path_ratio: 0.9780493055089216
+      at: 25.527
+      ap: 18.47038307689317
+      ac: 0.19246616185145057
+      path_ratio: 0.979027953313776
       n: 100
     difficult:
       sr: 1.0
       cr: 0.0
       tr: 0.0
-      at: 67.283
-      ap: 42.62368525999792
-      ac: 0.23722172566528824
-      path_ratio: 0.9615383821824475
+      at: 65.543
+      ap: 42.65831167923702
+      ac: 0.22258890799715528
+      path_ratio: 0.9623195119916798
       n: 100
     difficult (random tasks):
       sr: 0.99
       cr: 0.01
       tr: 0.0
-      at: 29.95454545454546
-      ap: 19.778178060487985
-      ac: 0.25649597290364945
-      path_ratio: 0.9879599851651997
+      at: 29.357575757575763
+      ap: 19.726635353050618
+      ac: 0.24983825759418354
+      path_ratio: 0.9852824417293378
       n: 100
     mean:
       sr: 0.9975
       cr: 0.0025
       tr: 0.0
-      at: 45.509386363636374
-      ap: 30.774677111189142
-      ac: 0.2096915334994704
-      path_ratio: 0.9700542257264356
+      at: 44.756643939393946
+      ap: 30.751256345526286
+      ac: 0.19856454267875556
+      path_ratio: 0.9693689132229139
       n: 400
       min_group_sr: 0.99
 evaluation:
   command: sesn evaluate sesn_default.pt --map MAP --episodes 100 --preference 0.55,0.35,0.1
   episodes: 100
-  git_commit: a860109cc386dff31e6b6a0629c8c3122285f99f
+  git_commit: be0fd3eb5cabd4e4393f4609b139c943f94364a1
   preference:
   - 0.55
   - 0.35
@@ -200,32 +201,32 @@ evaluation:
       sr: 1.0
       cr: 0.0
       tr: 0.0
-      at: 59.18900000000001
-      at_std: 1.8192798025592436
-      ap: 42.229086901031934
-      ap_std: 0.1274029423894399
-      ac: 0.14375996632935226
-      ac_std: 0.026330574518082506
+      at: 58.861000000000004
+      at_std: 1.4899593954198886
+      ap: 42.14426219909758
+      ap_std: 0.12415568845317261
+      ac: 0.12732231062351795
+      ac_std: 0.020700087937303387
     difficult:
       sr: 1.0
       cr: 0.0
       tr: 0.0
-      at: 67.58800000000001
-      at_std: 3.5842232073351683
-      ap: 42.69406098987871
-      ap_std: 0.5332314199786292
-      ac: 0.24029533394938088
-      ac_std: 0.032706140529992295
+      at: 65.298
+      at_std: 3.293781413512439
+      ap: 42.62653202182864
+      ap_std: 0.4411598783276649
+      ac: 0.21902143571020058
+      ac_std: 0.0371107348257944
   table: '| map | preference | SR | CR | TR | AT s (std) | AP m (std) | AC rad/m (std) | clearance people
     m | clearance obstacles m | comfort time % | speed m/s | zone violations % | jerk |
 
     |---|---|---|---|---|---|---|---|---|---|---|---|---|---|
 
-    | simple | [0.55, 0.35, 0.10] | 100% | 0% | 0% | 59.19 (1.82) | 42.23 (0.13) | 0.14 (0.03) | 0.67
-    (0.40) | 0.35 (0.04) | 2.7 (3.2) | 0.71 (0.02) | 10.8 (1.1) | 0.061 (0.007) |
+    | simple | [0.55, 0.35, 0.10] | 100% | 0% | 0% | 58.86 (1.49) | 42.14 (0.12) | 0.13 (0.02) | 0.66
+    (0.42) | 0.32 (0.03) | 3.3 (4.7) | 0.72 (0.02) | 11.0 (1.1) | 0.057 (0.005) |
 
-    | difficult | [0.55, 0.35, 0.10] | 100% | 0% | 0% | 67.59 (3.58) | 42.69 (0.53) | 0.24 (0.03) | 0.40
-    (0.13) | 0.31 (0.06) | 6.6 (3.8) | 0.63 (0.03) | 16.2 (2.1) | 0.089 (0.006) |'
+    | difficult | [0.55, 0.35, 0.10] | 100% | 0% | 0% | 65.30 (3.29) | 42.63 (0.44) | 0.22 (0.04) | 0.41
+    (0.15) | 0.22 (0.05) | 6.3 (4.4) | 0.65 (0.03) | 16.8 (2.3) | 0.086 (0.008) |'
 config:
   env:
     scenario: training
