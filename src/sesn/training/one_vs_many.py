@@ -136,6 +136,10 @@ def _num(x: float | None, digits: int = 2) -> str:
     return "-" if x is None or not np.isfinite(x) else f"{x:.{digits}f}"
 
 
+def _planner(waypoints: bool | None) -> str:
+    return "as each file says" if waypoints is None else ("on" if waypoints else "off")
+
+
 def render(res: dict[str, Any]) -> str:
     ref = ", ".join(f"{x:.0f}" for x in res["ref_point"])
     nadir = ", ".join(f"{x:.0f}" for x in res["nadir_ref_point"])
@@ -144,8 +148,7 @@ def render(res: dict[str, Any]) -> str:
              f"measured). Map `{res['map']}`, {res['episodes']} episodes per point, simplex grid "
              f"spacing {res['grid_step']}; reference point [{ref}] (the worst returns the "
              f"step limit allows); nadir reference point [{nadir}] (1 below the worst return of "
-             "any point of either set); waypoint planner "
-             f"{ {True: 'on', False: 'off'}.get(res.get('waypoints'), 'as each file says') }.",
+             f"any point of either set); waypoint planner {_planner(res.get('waypoints'))}.",
              "",
              "| set | policies | env steps in all | hypervolume | hypervolume (nadir ref.) | "
              "expected utility | front size |", "|---|---|---|---|---|---|---|"]
