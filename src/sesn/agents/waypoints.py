@@ -118,12 +118,12 @@ class WaypointConfig:
     """Extra cost factor of a cell no scan has told anything of: above 0 the search prefers
     floor it has seen free to an unseen shortcut (0: the plain free-space assumption)."""
     wall_extend: float = 20.0
-    """Walls are straight: a mapped straight run of obstacle cells along a grid row or
-    column, at least ``wall_min`` long, is assumed to go on through the cells no scan has
-    told anything of, up to this far beyond each end (0: off), m. The search plans round
-    these assumed stretches, and ignores them only where no path exists otherwise; a
-    stretch ends at the first cell a beam has seen free, so an opening, once seen, is
-    used."""
+    """Walls are straight: a mapped straight run of wall cells (obstacles now, or cells
+    whose evidence once reached ``top``) along a grid row or column, at least ``wall_min``
+    long, is assumed to go on through the cells no scan has told anything of, up to this far
+    beyond each end (0: off), m. The search plans round these assumed stretches, and
+    ignores them only where no path exists otherwise; a stretch ends at the first cell a
+    beam has seen free, so an opening, once seen, is used."""
     wall_min: float = 2.0
     """The shortest mapped run that ``wall_extend`` takes for a wall, m."""
     wall_hole: float = 0.6
