@@ -63,11 +63,11 @@ ACTION_NAME = "/navigate_to_goal"
 FEEDBACK_PERIOD = 0.2
 """Seconds between feedback messages (steady clock)."""
 SAME_GOAL = 1e-6
+"""An /episode whose goal is this close to the running goal's (m) reports that goal."""
 RESEND_EVERY = 5
 """Feedback periods (1 s) between two publications of a goal the sim has not echoed yet."""
 RESENDS = 10
 """Publications of one goal after the first, at most."""
-"""An /episode whose goal is this close to the running goal's (m) reports that goal."""
 
 
 @dataclass

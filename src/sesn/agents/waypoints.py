@@ -200,15 +200,16 @@ _SQRT2 = math.sqrt(2.0)
 
 
 @njit(cache=True)
-def _integrate(ev: np.ndarray, stamp: np.ndarray, seen: np.ndarray, scan_id: int, ox: float,
-               oy: float,
-               cell: float, x: float, y: float, yaw: float, ranges: np.ndarray,
-               max_range: float, people: np.ndarray, n_people: int, person_r: float, hit: int,
-               miss: int, top: int, cos_b: np.ndarray, sin_b: np.ndarray,
+def _integrate(ev: np.ndarray, peak: np.ndarray, stamp: np.ndarray, seen: np.ndarray,
+               scan_id: int, ox: float, oy: float, cell: float, x: float, y: float,
+               yaw: float, ranges: np.ndarray, max_range: float, people: np.ndarray,
+               n_people: int, person_r: float, hit: int, miss: int, top: int,
+               cos_b: np.ndarray, sin_b: np.ndarray,
                inner: float, fill: float) -> None:
     """Enter one scan (metres, robot-frame beams) taken at (x, y, yaw) into the grid ``ev``
     (``inner``: half the width, in cells, of the central square a beam must cross to clear
-    a cell; ``seen`` marks every cell a return fell in or a beam cleared).
+    a cell; ``seen`` marks every cell a return fell in or a beam cleared; ``peak`` keeps the
+    most evidence each cell has held: evidence only rises where a return is entered).
 
     The returns go in first and mark their cells in ``stamp`` with ``scan_id``; a beam then
     clears only cells that no return of the same scan fell in, so beams grazing a wall that
@@ -241,6 +242,7 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, seen: np.ndarray, scan_id: int
             seen[i, j] = True
             if not on_person:
                 ev[i, j] = min(ev[i, j] + hit, top)
+                peak[i, j] = max(peak[i, j], ev[i, j])
     # Neighbouring returns closer together than ``fill`` lie on one surface (every opening of
     # the family is wider, 1.0 m at least): the cells between them are entered too, so a
     # wall seen at a shallow angle, whose returns are a metre apart, has no holes that a
@@ -261,6 +263,7 @@ def _integrate(ev: np.ndarray, stamp: np.ndarray, seen: np.ndarray, scan_id: int
                 if 0 <= i < h and 0 <= j < w and stamp[i, j] != scan_id:
                     stamp[i, j] = scan_id
                     ev[i, j] = min(ev[i, j] + hit, top)
+                    peak[i, j] = max(peak[i, j], ev[i, j])
     # A beam clears a cell only where it passes through the cell's inner part: beams that
     # skim along a wall at a shallow angle cross the free sliver of the cells holding the
     # wall's face, and would erase the wall the robot drives along.
@@ -625,12 +628,11 @@ class WaypointPlanner:
             people[n_people] = (pose[0] + cy * fwd - sy * left, pose[1] + sy * fwd + cy * left)
             n_people += 1
         mp.scans += 1
-        _integrate(mp.ev, mp.stamp, mp.seen, mp.scans, float(mp.origin[0]),
+        _integrate(mp.ev, mp.peak, mp.stamp, mp.seen, mp.scans, float(mp.origin[0]),
                    float(mp.origin[1]), c.cell,
                    float(pose[0]), float(pose[1]), float(pose[2]), ranges, self.lidar_range,
                    people, n_people, c.person_radius, c.hit, c.miss, c.top, _COS, _SIN, 0.3,
                    c.fill)
-        np.maximum(mp.peak, mp.ev, out=mp.peak)
 
     def _search(self, mp: _Map, pose: np.ndarray) -> None:
         c = self.config

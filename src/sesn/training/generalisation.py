@@ -37,7 +37,7 @@ from sesn.agents.shield import add_shield_argument, shield_choice
 from sesn.agents.waypoints import add_waypoints_argument
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
-from sesn.training.result_cache import cached, file_digest
+from sesn.training.result_cache import cached, choice_tag, defaults_key, file_digest
 
 RULE = "max validation-suite mean SR, then min mean CR, then the later snapshot"
 TARGETS = {
@@ -83,25 +83,6 @@ def _summary(run: Path) -> dict[str, Any]:
     return max(found, key=lambda d: d.get("env_steps", 0), default={})
 
 
-def _tag(shield: bool | None, waypoints: bool | None = None) -> str:
-    """The cache-file suffix of the ``--shield`` and ``--waypoints`` choices ('' for auto,
-    the files' own setting)."""
-    return "".join("" if on is None else f"-{name}-{'on' if on else 'off'}"
-                   for name, on in (("shield", shield), ("waypoints", waypoints)))
-
-
-def _defaults_key(waypoints: bool | None, shield: bool | None = None) -> dict[str, Any]:
-    """The cache-key entries of the defaults a policy may run with: the planner's settings
-    (``waypoints`` on) and the filter's (unless ``shield`` is off: a file that records the
-    filter takes the defaults of settings it does not name, such as the style), so that
-    results made with other defaults are not reused."""
-    from sesn.agents.shield import ShieldConfig
-    from sesn.agents.waypoints import WaypointConfig
-
-    return ({"waypoints": WaypointConfig().as_dict()} if waypoints else {}) | (
-        {} if shield is False else {"shield_defaults": ShieldConfig().as_dict()})
-
-
 def validation_result(weights: Path, episodes: int, shield: bool | None = None,
                       waypoints: bool | None = None) -> dict[str, Any]:
     """The validation suite's rows for one policy file, cached beside it (keyed by its bytes),
@@ -110,10 +91,10 @@ def validation_result(weights: Path, episodes: int, shield: bool | None = None,
     from sesn.world.suites import load_suite
 
     cache = weights.with_name(
-        f"{weights.stem}.validation-{episodes}{_tag(shield, waypoints)}.json")
+        f"{weights.stem}.validation-{episodes}{choice_tag(shield, waypoints)}.json")
     maps = [m.scenario.name for m in load_suite("validation")]  # a changed suite is re-scored
     return cached(cache, {"sha256": file_digest(weights), "episodes": episodes, "maps": maps,
-                          **_defaults_key(waypoints, shield)},
+                          **defaults_key(waypoints, shield)},
                    lambda: _suite(weights, "validation", episodes, seed=2024, shield=shield,
                                   waypoints=waypoints))
 
@@ -124,7 +105,7 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
     """Selection and test results of one run (cached in RUN/generalisation.json)."""
     candidates = _candidates(run, last)
     key = {"episodes": episodes, "validation_episodes": val_episodes, "snapshots": last,
-           "candidates": [str(p) for p in candidates], **_defaults_key(waypoints, shield)}
+           "candidates": [str(p) for p in candidates], **defaults_key(waypoints, shield)}
     if not candidates:
         raise FileNotFoundError(f"{run}: no snapshots/policy_*.pt and no policy.pt")
 
@@ -148,7 +129,7 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
                 "run": json.loads((run / "run.json").read_text())
                 if (run / "run.json").exists() else {}}
 
-    return cached(run / f"generalisation{_tag(shield, waypoints)}.json", key, select_and_test)
+    return cached(run / f"generalisation{choice_tag(shield, waypoints)}.json", key, select_and_test)
 
 
 def evaluate_weights(weights: Path, episodes: int, cache: Path) -> dict[str, Any]:

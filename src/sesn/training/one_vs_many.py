@@ -34,9 +34,9 @@ from typing import Any
 import numpy as np
 
 from sesn.agents.shield import shield_choice
-from sesn.agents.waypoints import WaypointConfig, add_waypoints_argument
+from sesn.agents.waypoints import add_waypoints_argument
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
-from sesn.training.result_cache import cached, file_digest
+from sesn.training.result_cache import cached, choice_tag, defaults_key, file_digest
 
 
 def training_steps(policy: Path) -> int | None:
@@ -88,13 +88,10 @@ def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
     def points(policy: Path, prefs: np.ndarray) -> dict[str, Any]:
         digest = file_digest(policy)
         key = {"policy": str(policy), "sha256": digest, "map": map_name,
-               "episodes": episodes, "preferences": prefs.round(6).tolist(), "seed": seed}
-        suffix = ""
-        if waypoints is not None:
-            key["waypoints"] = WaypointConfig().as_dict() if waypoints else False
-            suffix = f"-waypoints-{'on' if waypoints else 'off'}"
-        res = cached(out / "cache" / f"{digest[:16]}-{map_name}{suffix}.json", key,
-                     lambda: _points(policy, scenario, prefs, episodes, seed, waypoints))
+               "episodes": episodes, "preferences": prefs.round(6).tolist(), "seed": seed,
+               **defaults_key(waypoints)}
+        res = cached(out / "cache" / f"{digest[:16]}-{map_name}{choice_tag(None, waypoints)}.json",
+                     key, lambda: _points(policy, scenario, prefs, episodes, seed, waypoints))
         log(f"{policy}: {len(res['rows'])} point(s) on {map_name}")
         return res
 

@@ -28,3 +28,22 @@ def cached(cache: Path, key: dict[str, Any], compute: Callable[[], dict[str, Any
 def file_digest(path: Path) -> str:
     """sha256 of a file's bytes (a policy file's identity in cache keys)."""
     return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def choice_tag(shield: bool | None, waypoints: bool | None = None) -> str:
+    """The cache-file suffix of the ``--shield`` and ``--waypoints`` choices ('' for auto,
+    the files' own setting)."""
+    return "".join("" if on is None else f"-{name}-{'on' if on else 'off'}"
+                   for name, on in (("shield", shield), ("waypoints", waypoints)))
+
+
+def defaults_key(waypoints: bool | None, shield: bool | None = None) -> dict[str, Any]:
+    """The cache-key entries of the defaults a policy may run with: the planner's settings
+    (``waypoints`` on) and the filter's (unless ``shield`` is off: a file that records the
+    filter takes the defaults of settings it does not name, such as the style), so that
+    results made with other defaults are not reused."""
+    from sesn.agents.shield import ShieldConfig
+    from sesn.agents.waypoints import WaypointConfig
+
+    return ({"waypoints": WaypointConfig().as_dict()} if waypoints else {}) | (
+        {} if shield is False else {"shield_defaults": ShieldConfig().as_dict()})
