@@ -31,8 +31,9 @@ from typing import Any
 
 import numpy as np
 
-EFFICIENCY_LEANING = (0.2, 0.7, 0.1)
-SAFETY_LEANING = (0.7, 0.2, 0.1)
+# The preference issue's efficiency-heavy and safety-heavy w: the pair its style targets compare.
+EFFICIENCY_LEANING = (0.1, 0.8, 0.1)
+SAFETY_LEANING = (0.8, 0.1, 0.1)
 METRIC_KEYS = ("sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std",
                "clearance_people", "clearance_obstacles", "comfort_time", "speed", "jerk")
 
@@ -41,10 +42,12 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", default="out/demo", help="output directory (default out/demo)")
     parser.add_argument("--scenario", default="difficult", help="map (default: difficult)")
     parser.add_argument("--checkpoint", default="", help="policy checkpoint (default: shipped)")
-    parser.add_argument("--goals", type=int, default=3,
+    # 8, not 3: whether an episode meets a walking person at all dominates its clearance to
+    # people, so with 3 episodes per w the table showed the encounters, not the style
+    parser.add_argument("--goals", type=int, default=8,
                         help="goals per preference (the run drives 2 x this many episodes)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the episodes")
-    parser.add_argument("--budget", type=float, default=150.0,
+    parser.add_argument("--budget", type=float, default=300.0,
                         help="wall-clock seconds for the driving part before giving up")
 
 

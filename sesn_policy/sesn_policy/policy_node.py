@@ -9,8 +9,9 @@ goals go through the shared validator ``sesn.goals.check_goal`` (against the ``s
 when one is set) and ``goal_in_map`` (base_link goals placed by the latest odometry). Scan or
 odom that have not arrived for ``stale_timeout`` seconds of the steady clock, whatever
 ``use_sim_time`` says (a dead sim stops /clock too), make it publish zero velocity until they
-return. The ``shield`` parameter puts the safety filter (``sesn.agents.shield``) between the
-actor and /cmd_vel: ``auto`` (default) as the policy file was trained, ``on`` or ``off``.
+return (a new goal restarts that clock: a sim may send no scans while it waits for one). The
+``shield`` parameter puts the safety filter (``sesn.agents.shield``) between the actor and
+/cmd_vel: ``auto`` (default) as the policy file was trained, ``on`` or ``off``.
 ``waypoints`` hands the policy waypoints from a map it builds of its own scans and odometry
 (``sesn.agents.waypoints``) instead of the goal: ``auto`` (default) as the policy file says,
 ``on`` or ``off``. Logic lives in ``sesn_policy.controller``.
@@ -161,6 +162,10 @@ class PolicyNode(Node):
         # /clock stops with it and sim-time ages would never grow.
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.last_input: dict[str, int | None] = {"scan": None, "odom": None}  # steady ns
+        self.goal_since: int = 0
+        """Steady ns of the last goal change: a sim that waited for a goal sent no scans, and
+        judging them stale before its first one arrives would send a zero command that a
+        lockstep sim takes as the answer to that scan (seeded runs then differed)."""
         self._last_watchdog_tick: int | None = None
         self.stale = False
         self.steps = 0
@@ -177,9 +182,12 @@ class PolicyNode(Node):
             PoseStamped, "/goal_pose", self._on_latched_goal, LATCHED,
             event_callbacks=SubscriptionEventCallbacks(incompatible_qos=lambda event: None))
         self.create_subscription(EpisodeOutcome, "/episode", self._on_episode, STREAM)
+        # /people before /odom and /scan: the executor serves ready subscriptions in the order
+        # they were made, so people that came with the pair are set before it acts on it (made
+        # after, they were a step old whenever all three arrived together: seeded runs differed)
+        self.create_subscription(People, "/people", self._on_people, STREAM)
         self.create_subscription(Odometry, "/odom", self._on_odom, STREAM)
         self.create_subscription(LaserScan, "/scan", self._on_scan, STREAM)
-        self.create_subscription(People, "/people", self._on_people, STREAM)
         self.create_timer(self.get_parameter("watchdog_period").value, self._watchdog,
                           clock=self.steady)
         self.navigate_server = NavigateServer(self)  # /navigate_to_goal, next to /goal_pose
@@ -274,6 +282,7 @@ class PolicyNode(Node):
             self._reject("/goal_pose", str(exc), f"; keeping {self.controller.goal}")
             return
         if changed:
+            self.goal_since = self._steady_ns()
             given = "" if frame.lstrip("/") in MAP_FRAMES else \
                 f" (given as {tuple(point)} in {frame})"
             self.get_logger().info(f"goal now {self.controller.goal}{given}")
@@ -370,7 +379,7 @@ class PolicyNode(Node):
             # (and a zero command would step a lockstep sim). Judge on the next tick.
             return
         missing = [k for k, t in self.last_input.items()
-                   if t is None or (now - t) / 1e9 > timeout]
+                   if (now - max(t or 0, self.goal_since)) / 1e9 > timeout]
         if missing:
             if not self.stale:
                 self.stale = True

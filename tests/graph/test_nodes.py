@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 import pytest
@@ -287,6 +288,61 @@ def test_policy_drives_on_the_people_it_is_given_and_rejects_bad_ones(ros_graph,
     assert err.count("rejected /people") == 3
     assert "non-finite" in err and "negative radius" in err and "frame 'base_link'" in err
     assert "no /people within people_max_age" in err
+
+
+def test_people_that_come_with_the_scan_are_used_for_it(ros_graph, tmp_path):
+    """/people, /odom and /scan of one stamp waiting together: the command uses those people
+    (it acted on the previous step's before: seeded demo runs then differed)."""
+    ckpt = untrained_checkpoint(tmp_path / "people.pt", use_people=True)
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=ckpt, scenario="empty",
+                                       use_sim_time=False, stale_timeout=0.0))
+    probe = Probe(ros_graph)
+    scan_pub = probe.node.create_publisher(LaserScan, "/scan", 10)
+    odom_pub = probe.node.create_publisher(Odometry, "/odom", 10)
+    people_pub = probe.node.create_publisher(People, "/people", 10)
+    assert ros_graph.spin_until(lambda: people_pub.get_subscription_count() == 1
+                                and scan_pub.get_subscription_count() == 1)
+    probe.send_goal(5.0, 5.0)
+    ahead = [[3.0, 2.0, -0.5, 0.0, 0.3]]
+    for stamp in (1, 5):  # 4 s apart: people a step old would be too old to use
+        people_pub.publish(people(ahead, stamp))
+        if stamp == 1:  # the reference command: these people surely in before the pair
+            assert ros_graph.spin_until(lambda: policy.people_stamp == 10**9)
+        odom_pub.publish(odom(2.0, 2.0, stamp))
+        scan_pub.publish(scan(np.full(180, 4.0), stamp))
+        time.sleep(0.3)  # all three are in the node's queues before it spins
+        n = len(probe.cmds)
+        assert ros_graph.spin_until(lambda n=n: len(probe.cmds) == n + 1)
+    first, second = ((c.linear.x, c.angular.z) for c in probe.cmds)
+    assert second == first
+    assert policy.people_stamp == 5 * 10**9
+
+
+def test_a_new_goal_gives_the_sensors_stale_timeout_again(ros_graph, checkpoint):
+    """A sim that waits for a goal sends no scans; the watchdog must not send a zero command
+    (which a lockstep sim would take as the answer to its next scan) right as a new goal
+    comes, and still stops the robot if no scan follows it."""
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=checkpoint,
+                                       use_sim_time=False, stale_timeout=0.5))
+    probe = Probe(ros_graph)
+    scan_pub = probe.node.create_publisher(LaserScan, "/scan", 10)
+    odom_pub = probe.node.create_publisher(Odometry, "/odom", 10)
+    assert ros_graph.spin_until(lambda: scan_pub.get_subscription_count() == 1
+                                and probe.goal_pub.get_subscription_count() == 1)
+    probe.send_goal(8.0, 2.0)
+    ros_graph.spin_until(lambda: policy.controller.goal is not None)
+    scan_pub.publish(scan(np.full(180, 3.0), 1))
+    odom_pub.publish(odom(2.0, 2.0, 1))
+    assert ros_graph.spin_until(lambda: len(probe.cmds) == 1)
+    assert ros_graph.spin_until(lambda: policy.stale, timeout=3.0)  # the sim waits
+    probe.send_goal(6.0, 4.0)
+    assert ros_graph.spin_until(lambda: policy.controller.goal == (6.0, 4.0))
+    ros_graph.spin_until(lambda: False, timeout=0.05)  # zeros sent before the goal came in
+    zeros = len(probe.cmds)
+    ros_graph.spin_until(lambda: False, timeout=0.3)
+    assert len(probe.cmds) == zeros  # no zero command inside stale_timeout of the goal
+    assert ros_graph.spin_until(lambda: len(probe.cmds) > zeros, timeout=3.0)
+    assert all(c.linear.x == 0.0 and c.angular.z == 0.0 for c in probe.cmds[zeros:])
 
 
 def test_policy_rejects_missing_or_corrupt_checkpoint_and_bad_parameters(

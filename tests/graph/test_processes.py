@@ -184,8 +184,8 @@ def test_demo_writes_bag_metrics_and_picture(tmp_path):
     assert metrics["n"] == 2 and metrics["episodes"] == 2  # one goal, two preferences
     assert {"sr", "cr", "tr", "at", "ap", "ac", "at_std", "ap_std", "ac_std"} <= set(metrics)
     assert metrics["node_exit_codes"] == {"policy": 0, "sim": 0, "recorder": 0}
-    assert [p["preference"] for p in metrics["by_preference"]] == [[0.2, 0.7, 0.1],
-                                                                  [0.7, 0.2, 0.1]]
+    assert [p["preference"] for p in metrics["by_preference"]] == [[0.1, 0.8, 0.1],
+                                                                  [0.8, 0.1, 0.1]]
     # the style figures come from the bag's /episode messages (the empty room has no people)
     for row in metrics["by_preference"]:
         assert row["speed"] > 0.0 and row["clearance_obstacles"] > 0.0
