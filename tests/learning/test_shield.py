@@ -216,6 +216,35 @@ def test_a_smoothness_heavy_w_drives_straight_through_small_turn_commands():
     np.testing.assert_array_equal(Shield(cfg, 10.0).filter(default, ask), ask)
 
 
+def post_ranges(px: float, py: float, radius: float = 0.1, max_range: float = 10.0):
+    """Ranges of a LiDAR that sees one round post of ``radius`` centred at (px, py)."""
+    c, s = np.cos(BEAM_ANGLES), np.sin(BEAM_ANGLES)
+    b = px * c + py * s
+    disc = b * b - (px * px + py * py - radius * radius)
+    hit = (disc >= 0.0) & (b > 0.0)
+    return np.where(hit, np.minimum(b - np.sqrt(np.maximum(disc, 0.0)), max_range), max_range)
+
+
+def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own():
+    """A post 0.8 m ahead and 0.35 m to the right: the policy's full-speed left turn (0.35)
+    clears it; the deadband (0.3 at a smoothness-only w) leaves a turn of 0.05, which would
+    graze it. The filter then filters the policy's own command, which is safe and passes
+    (the closest replacement of the smoothed one was to slow down and keep on at the post)."""
+    obs = styled(post_ranges(0.8, -0.35), (0.0, 0.0, 1.0))
+    ask = np.array([[1.0, 0.35]], np.float32)
+    shield = Shield(ShieldConfig(style_smoothing=0.0, style_deadband=0.3), 10.0)
+    smoothed = shield._smoothed(obs.astype(np.float64), ask.astype(np.float64), np.ones(1))
+    np.testing.assert_allclose(smoothed, [[1.0, 0.05]], atol=1e-6)
+    replaced, changed = shield._check(obs.astype(np.float64), smoothed, np.zeros(1))
+    assert changed[0] and replaced[0, 0] < 1.0  # slowed down, still heading at the post
+    _, raw_changed = shield._check(obs.astype(np.float64), ask.astype(np.float64), np.zeros(1))
+    assert not raw_changed[0]
+    np.testing.assert_array_equal(shield.filter(obs, ask), ask)
+    # with nothing in the way the smoothed command is what is sent
+    free = styled(np.full(N_BEAMS, 10.0), (0.0, 0.0, 1.0))
+    np.testing.assert_allclose(shield.filter(free, ask), [[1.0, 0.05]], atol=1e-6)
+
+
 @pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),
                                          ("horizon", 0), ("speeds", 1), ("turns", 2.5),
                                          ("people_horizon", True),

@@ -31,7 +31,9 @@ Style: the filter also carries the part of w's driving style that the policies d
 the default preference's: 0 there and below, 1 at a corner), a safety-heavy w keeps people a
 soft ``style_people_margin`` further away (a breach of it ranks after every hard breach), and a
 smoothness-heavy w first drops small turn commands (``style_deadband``) and blends the policy's
-command with the last applied one (``style_smoothing``). At the default w the filter is the
+command with the last applied one (``style_smoothing``). The smoothed command is only a
+proposal: when the filter would have to change it, it filters the policy's own command instead
+(style never weakens an avoiding turn; What was tried 33). At the default w the filter is the
 same as without them.
 
 It reads the observation only (the scan, in metres via the policy's LiDAR range, PREF, VEL
@@ -311,30 +313,52 @@ class Shield:
         a = np.clip(np.asarray(actions, dtype=np.float64).reshape(-1, 2), -1.0, 1.0)
         c = self.config
         excess = style_excess(obs2[:, PREF_START:PREF_START + 3])
+        extra = np.ascontiguousarray(c.style_people_margin * excess[:, 0])
+        smoothed = self._smoothed(obs2, a, excess[:, 2])
+        out, changed = self._check(obs2, smoothed, extra)
+        # A smoothed command the filter had to change is dropped for the policy's own: the
+        # replacement closest to the smoothed one keeps its straight heading and slows down
+        # instead of turning away (training map, smoothness-only w: SR 65 % against 95 %
+        # without the deadband; What was tried 33).
+        redo = np.flatnonzero(changed & np.any(smoothed != a, axis=1))
+        if len(redo):
+            out[redo], _ = self._check(obs2[redo], a[redo], extra[redo])
+        self.steps += len(obs2)
+        self.changed += int(changed.sum())
+        return out.astype(np.float32).reshape(np.shape(actions))
+
+    def _smoothed(self, obs2: np.ndarray, a: np.ndarray, excess: np.ndarray) -> np.ndarray:
+        """The actions a (N, 2) with the smoothness style of w's ``excess`` (N,): the turn
+        deadband, then the blend with the last applied command (VEL)."""
+        c = self.config
+        a = a.copy()
         if c.style_deadband > 0.0:
-            d = c.style_deadband * excess[:, 2]
+            d = c.style_deadband * excess
             a[:, 1] = np.sign(a[:, 1]) * np.maximum(np.abs(a[:, 1]) - d, 0.0)
         if c.style_smoothing > 0.0:
-            b = (c.style_smoothing * excess[:, 2])[:, None]
+            b = (c.style_smoothing * excess)[:, None]
             last = np.stack([2.0 * obs2[:, V_INDEX] - 1.0, obs2[:, PHI_INDEX]], axis=-1)
             a = (1.0 - b) * a + b * np.clip(last, -1.0, 1.0)
+        return a
+
+    def _check(self, obs2: np.ndarray, a: np.ndarray,
+               extra: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The safe actions for a (N, 2) and which rows the filter replaced."""
+        c = self.config
         v0 = np.ascontiguousarray((a[:, 0] + 1.0) * 0.5 * V_MAX)
         p0 = np.ascontiguousarray(a[:, 1] * PHI_MAX)
         n = len(obs2)
         out_v, out_p = np.empty(n), np.empty(n)
         changed = np.zeros(n, dtype=np.bool_)
-        extra = np.ascontiguousarray(c.style_people_margin * excess[:, 0])
         box = c.shape == "box"
-        _filter(obs2, v0, p0, self.lidar_range,
-                float(c.box_margin if box else c.clearance), float(c.people_clearance), extra,
-                float(c.person_radius), int(c.horizon), int(c.people_horizon), box,
-                FOOTPRINT_HALF[0], FOOTPRINT_HALF[1], self._speeds,
-                self._turns, _COS, _SIN, DT, V_MAX, PHI_MAX, out_v, out_p, changed)
-        self.steps += n
-        self.changed += int(changed.sum())
+        _filter(np.ascontiguousarray(obs2), v0, p0, self.lidar_range,
+                float(c.box_margin if box else c.clearance), float(c.people_clearance),
+                np.ascontiguousarray(extra), float(c.person_radius), int(c.horizon),
+                int(c.people_horizon), box, FOOTPRINT_HALF[0], FOOTPRINT_HALF[1],
+                self._speeds, self._turns, _COS, _SIN, DT, V_MAX, PHI_MAX, out_v, out_p,
+                changed)
         out = np.stack([2.0 * out_v / V_MAX - 1.0, out_p / PHI_MAX], axis=-1)
-        out = np.where(changed[:, None], out, a)
-        return out.astype(np.float32).reshape(np.shape(actions))
+        return np.where(changed[:, None], out, a), changed
 
 
 SHIELD_CHOICES = {"auto": None, "on": True, "off": False}
