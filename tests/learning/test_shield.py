@@ -202,17 +202,18 @@ def test_a_smoothness_heavy_w_blends_the_command_with_the_last_one():
 
 
 def test_a_smoothness_heavy_w_drives_straight_through_small_turn_commands():
-    """A deadband of 0.3 at w's smoothness 0.8 (7/9 of the way from the default's 0.1 to 1)
-    takes 0.3 x 7/9 off the size of the turn command: a small correction becomes straight
-    driving, a hard turn stays a turn (less the band), and at the default w both pass."""
+    """A deadband of 0.3 at w's smoothness 0.8 (7/9 of the way from the default's 0.1 to 1):
+    d = 0.3 x 7/9. A small correction (below d) becomes straight driving, one between d and
+    2 d ramps (0.3 -> 2 (0.3 - d)), a hard turn (above 2 d) passes whole; at the default w
+    all three pass."""
     free = np.full(N_BEAMS, 10.0)
     cfg = ShieldConfig(style_smoothing=0.0, style_deadband=0.3)
     d = 0.3 * 7 / 9
-    ask = np.array([[0.5, 0.2], [0.5, -0.9]], np.float32)
-    obs = np.repeat(styled(free, (0.1, 0.1, 0.8)), 2, axis=0)
-    np.testing.assert_allclose(Shield(cfg, 10.0).filter(obs, ask), [[0.5, 0.0], [0.5, -0.9 + d]],
-                               atol=1e-6)
-    default = np.repeat(styled(free, (0.55, 0.35, 0.1)), 2, axis=0)
+    ask = np.array([[0.5, 0.2], [0.5, -0.3], [0.5, -0.9]], np.float32)
+    obs = np.repeat(styled(free, (0.1, 0.1, 0.8)), 3, axis=0)
+    np.testing.assert_allclose(Shield(cfg, 10.0).filter(obs, ask),
+                               [[0.5, 0.0], [0.5, -2 * (0.3 - d)], [0.5, -0.9]], atol=1e-6)
+    default = np.repeat(styled(free, (0.55, 0.35, 0.1)), 3, axis=0)
     np.testing.assert_array_equal(Shield(cfg, 10.0).filter(default, ask), ask)
 
 
@@ -226,15 +227,16 @@ def post_ranges(px: float, py: float, radius: float = 0.1, max_range: float = 10
 
 
 def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own():
-    """A post 0.8 m ahead and 0.35 m to the right: the policy's full-speed left turn (0.35)
-    clears it; the deadband (0.3 at a smoothness-only w) leaves a turn of 0.05, which would
-    graze it. The filter then filters the policy's own command, which is safe and passes
-    (the closest replacement of the smoothed one was to slow down and keep on at the post)."""
+    """A post 0.8 m ahead and 0.35 m to the right: the policy's full-speed left turn (0.32)
+    clears it; the deadband (0.3 at a smoothness-only w) leaves a turn of 2 (0.32 - 0.3) =
+    0.04, which would graze it. The filter then filters the policy's own command, which is
+    safe and passes (the closest replacement of the smoothed one was to slow down and keep on
+    at the post)."""
     obs = styled(post_ranges(0.8, -0.35), (0.0, 0.0, 1.0))
-    ask = np.array([[1.0, 0.35]], np.float32)
+    ask = np.array([[1.0, 0.32]], np.float32)
     shield = Shield(ShieldConfig(style_smoothing=0.0, style_deadband=0.3), 10.0)
     smoothed = shield._smoothed(obs.astype(np.float64), ask.astype(np.float64), np.ones(1))
-    np.testing.assert_allclose(smoothed, [[1.0, 0.05]], atol=1e-6)
+    np.testing.assert_allclose(smoothed, [[1.0, 0.04]], atol=1e-6)
     replaced, changed = shield._check(obs.astype(np.float64), smoothed, np.zeros(1))
     assert changed[0] and replaced[0, 0] < 1.0  # slowed down, still heading at the post
     _, raw_changed = shield._check(obs.astype(np.float64), ask.astype(np.float64), np.zeros(1))
@@ -242,7 +244,7 @@ def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own(
     np.testing.assert_array_equal(shield.filter(obs, ask), ask)
     # with nothing in the way the smoothed command is what is sent
     free = styled(np.full(N_BEAMS, 10.0), (0.0, 0.0, 1.0))
-    np.testing.assert_allclose(shield.filter(free, ask), [[1.0, 0.05]], atol=1e-6)
+    np.testing.assert_allclose(shield.filter(free, ask), [[1.0, 0.04]], atol=1e-6)
 
 
 @pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),

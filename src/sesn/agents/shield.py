@@ -106,12 +106,14 @@ class ShieldConfig:
     one (VEL), ``(1 - b) a + b a_last``, ``b`` = this x ``style_excess`` of w's smoothness
     weight; < 1 (0: off). Both values were chosen on the validation suite (docs/learning.md,
     What was tried 27)."""
-    style_deadband: float = 0.2
-    """Style: before the blend, ``d`` = this x ``style_excess`` of w's smoothness weight is
-    taken off the size of the policy's turn command (a fraction of PHI_MAX; turns smaller
-    than ``d`` become straight driving), < 1 (0: off). Why: the blend halves the step-to-step
-    wobble, but most of a path's heading change is the weaving of small corrections over
-    seconds (docs/learning.md, What was tried 30); chosen on fresh validation-stream worlds."""
+    style_deadband: float = 0.3
+    """Style: before the blend, with ``d`` = this x ``style_excess`` of w's smoothness weight
+    (a fraction of PHI_MAX), turn commands smaller than ``d`` become straight driving, those
+    from ``d`` to ``2 d`` ramp from 0 to ``2 d``, larger ones pass; < 1 (0: off). Why: the
+    blend halves the step-to-step wobble, but most of a path's heading change is the weaving
+    of small corrections over seconds (docs/learning.md, What was tried 30). The shape and
+    0.3 were chosen on the paper's training map, three seeds (What was tried 33; 0.2 taken
+    off every turn before)."""
 
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
@@ -333,8 +335,12 @@ class Shield:
         c = self.config
         a = a.copy()
         if c.style_deadband > 0.0:
+            # below d: straight on; d..2d: ramps from 0 to 2d; above 2d: unchanged (taking d
+            # off every turn slowed the corrections that need a full turn: What was tried 33)
             d = c.style_deadband * excess
-            a[:, 1] = np.sign(a[:, 1]) * np.maximum(np.abs(a[:, 1]) - d, 0.0)
+            m = np.abs(a[:, 1])
+            m = np.where(m < d, 0.0, np.where(m < 2.0 * d, 2.0 * (m - d), m))
+            a[:, 1] = np.sign(a[:, 1]) * m
         if c.style_smoothing > 0.0:
             b = (c.style_smoothing * excess)[:, None]
             last = np.stack([2.0 * obs2[:, V_INDEX] - 1.0, obs2[:, PHI_INDEX]], axis=-1)
