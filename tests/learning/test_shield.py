@@ -242,6 +242,7 @@ def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own(
     _, raw_changed = shield._check(obs.astype(np.float64), ask.astype(np.float64), np.zeros(1))
     assert not raw_changed[0]
     np.testing.assert_array_equal(shield.filter(obs, ask), ask)
+    assert shield.changed == 0 and shield.steps == 1  # the policy's own command was sent
     # with nothing in the way the smoothed command is what is sent
     free = styled(np.full(N_BEAMS, 10.0), (0.0, 0.0, 1.0))
     np.testing.assert_allclose(shield.filter(free, ask), [[1.0, 0.04]], atol=1e-6)

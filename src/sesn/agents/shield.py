@@ -307,7 +307,8 @@ class Shield:
         self.steps = 0
         """Robot-steps filtered so far."""
         self.changed = 0
-        """Of those, the ones whose action the filter replaced."""
+        """Of those, the ones whose sent action is the filter's replacement (a smoothed
+        command dropped for the policy's own safe one does not count)."""
 
     def filter(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
         x = np.asarray(obs, dtype=np.float64)
@@ -324,7 +325,7 @@ class Shield:
         # without the deadband; What was tried 33).
         redo = np.flatnonzero(changed & np.any(smoothed != a, axis=1))
         if len(redo):
-            out[redo], _ = self._check(obs2[redo], a[redo], extra[redo])
+            out[redo], changed[redo] = self._check(obs2[redo], a[redo], extra[redo])
         self.steps += len(obs2)
         self.changed += int(changed.sum())
         return out.astype(np.float32).reshape(np.shape(actions))
