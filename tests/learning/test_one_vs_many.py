@@ -47,10 +47,14 @@ def test_report_compares_the_fronts_on_the_same_reference(tmp_path: Path) -> Non
     assert (out / "img" / "front.png").stat().st_size > 0
     # a second call reads the cache (same files, same budget) and writes the same results
     cached = sorted(p.name for p in (out / "cache").iterdir())
+    # the fixed "run" is a byte copy of the SESN file: its one w and the grid keep two caches
+    assert len(cached) == 2
+    written = {p.name: p.stat().st_mtime_ns for p in (out / "cache").iterdir()}
     assert main(["--sesn", str(WEIGHTS), "--fixed", str(fixed), "--out", str(out),
                  "--map", "empty", "--episodes", "2", "--grid-step", "0.5"]) == 0
     assert json.loads((out / "results.json").read_text()) == res
     assert sorted(p.name for p in (out / "cache").iterdir()) == cached
+    assert {p.name: p.stat().st_mtime_ns for p in (out / "cache").iterdir()} == written
     # --waypoints off keeps its own caches (the shipped file drives with the planner)
     assert main(["--sesn", str(WEIGHTS), "--fixed", str(fixed), "--out", str(out),
                  "--map", "empty", "--episodes", "2", "--grid-step", "0.5",

@@ -19,12 +19,14 @@ file says), so both sets drive with the same stack; the safety filter is as each
 trained.
 
 Writes OUT/README.md (the comparison, every point), OUT/results.json and OUT/img/front.png (pairs
-of objectives); evaluations are cached per policy file in OUT/cache/ (keyed by its bytes).
+of objectives); evaluations are cached per policy file and preference set in OUT/cache/ (keyed
+by the file's bytes).
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import re
 import sys
@@ -90,8 +92,12 @@ def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
         key = {"policy": str(policy), "sha256": digest, "map": map_name,
                "episodes": episodes, "preferences": prefs.round(6).tolist(), "seed": seed,
                **defaults_key(waypoints)}
-        res = cached(out / "cache" / f"{digest[:16]}-{map_name}{choice_tag(None, waypoints)}.json",
-                     key, lambda: _points(policy, scenario, prefs, episodes, seed, waypoints))
+        # the preference set is in the name too: one file given both as --sesn and --fixed
+        # (the grid and its own w) keeps two caches instead of overwriting one with the other
+        prefs_tag = hashlib.sha256(json.dumps(key["preferences"]).encode()).hexdigest()[:8]
+        name = f"{digest[:16]}-{map_name}-{prefs_tag}{choice_tag(None, waypoints)}.json"
+        res = cached(out / "cache" / name, key,
+                     lambda: _points(policy, scenario, prefs, episodes, seed, waypoints))
         log(f"{policy}: {len(res['rows'])} point(s) on {map_name}")
         return res
 
