@@ -36,11 +36,11 @@ from typing import Any
 
 import numpy as np
 
-from sesn.agents.shield import ShieldConfig, shield_choice
-from sesn.agents.waypoints import WaypointConfig, add_waypoints_argument
+from sesn.agents.shield import shield_choice
+from sesn.agents.waypoints import add_waypoints_argument
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
-from sesn.training.result_cache import file_digest
+from sesn.training.result_cache import defaults_key, file_digest
 
 SAFE, FAST, SMOOTH = (0.8, 0.1, 0.1), (0.1, 0.8, 0.1), (0.1, 0.1, 0.8)
 STYLES = {"safety-heavy": SAFE, "efficiency-heavy": FAST, "smoothness-heavy": SMOOTH,
@@ -348,8 +348,8 @@ def main(argv: list[str] | None = None) -> int:
         key = {"policy": str(path), "sha256": _digest(path), "seed": args.seed,
                "episodes": args.episodes, "edge_episodes": args.edge_episodes,
                "grid_episodes": args.grid_episodes, "grid_step": args.grid_step,
-               "waypoints": (WaypointConfig().as_dict() if waypoints else args.waypoints),
-               "shield_defaults": ShieldConfig().as_dict()}
+               # the choice, replaced by the planner's settings where it is on
+               "waypoints": args.waypoints, **defaults_key(waypoints)}
         res = json.loads(cache.read_text()) if cache.exists() else None
         if res is None or any(res.get(k) != v for k, v in key.items()):
             res = {**evaluate_policy(path, args.episodes, args.edge_episodes,
