@@ -51,7 +51,7 @@ def test_targets_hold_and_fail_as_the_issue_states() -> None:
     assert not ck["styles"]["difficult"][0]["holds"] and not ck["grid_sr_band"]["holds"]
 
 
-def test_one_small_real_report(tmp_path) -> None:
+def test_one_small_real_report(tmp_path, capsys) -> None:
     out = tmp_path / "pref"
     code = pr.main([str(DEFAULT_WEIGHTS), "--out", str(out), "--labels", "shipped",
                     "--episodes", "1", "--edge-episodes", "1", "--grid-episodes", "1",
@@ -74,6 +74,17 @@ def test_one_small_real_report(tmp_path) -> None:
     saved = json.loads((out / "shipped.json").read_text())
     # keyed by the file's bytes and the seed too: a retrained policy at the same path re-runs
     assert saved["sha256"] == file_digest(DEFAULT_WEIGHTS) and saved["seed"] == 4242
+    # more edge episodes: only the edges run again, the styles and the grid are reused
+    capsys.readouterr()
+    assert pr.main([str(DEFAULT_WEIGHTS), "--out", str(out), "--labels", "shipped",
+                    "--episodes", "1", "--edge-episodes", "2", "--grid-episodes", "1",
+                    "--grid-step", "0.5"]) == 0
+    printed = capsys.readouterr().out
+    assert "edge safety-efficiency done" in printed
+    assert "safety-heavy: SR" not in printed and "grid done" not in printed
+    again = json.loads((out / "shipped.json").read_text())
+    assert again["edge_episodes"] == 2 and again["edges"]["safety-efficiency"][0]["n"] == 2
+    assert again["styles"] == saved["styles"] and again["grid"] == saved["grid"]
 
 
 def test_the_styled_teacher_can_stand_in_for_a_policy() -> None:

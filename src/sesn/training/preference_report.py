@@ -20,8 +20,9 @@ map and the people, so what imitating it could give at best):
 
 ``--waypoints`` runs the policies with or without the waypoint planner (``sesn.agents.waypoints``;
 default auto: as each file says). Results are cached per policy in OUT/<label>.json, keyed by
-the policy file's sha256, the seed, the episode counts and ``--waypoints`` (a second call only
-rewrites the report);
+the policy file's sha256, the seed and ``--waypoints``, each part (styles, edges, grid) by its
+own counts (a second call only rewrites the report; a call with more edge episodes re-runs
+only the edges);
 OUT/README.md has the tables, OUT/img/ the plots.
 """
 
@@ -165,42 +166,86 @@ def _row(policy: _Driver, scenarios: list[Any], w: tuple[float, ...], episodes: 
     return row
 
 
-def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes: int,
-                    grid_step: float, seed: int, log: Any = print,
-                    waypoints: bool | None = None) -> dict[str, Any]:
-    """Styles, edges and grid of one policy (see the module docstring); ``waypoints``:
-    ``load_policy``'s (None: as the file says)."""
-    from sesn.mo_metrics import front_quality, simplex_grid
+SECTIONS: dict[str, tuple[str, ...]] = {
+    "styles": ("episodes",), "edges": ("edge_episodes",),
+    "grid": ("grid_episodes", "grid_step")}
+"""The report's parts and the counts each depends on: a call that changes only one part's
+counts re-runs only that part."""
+
+
+def _maps() -> tuple[list[Any], list[Any]]:
+    """The difficult map, and the test suite's crowd maps."""
     from sesn.world.scenario import load_scenario
     from sesn.world.suites import load_suite
 
-    policy = _driver(path, waypoints)
-    difficult = [load_scenario("difficult")]
-    crowd = [m.scenario for m in load_suite("test") if m.group == "crowd"]
-    out: dict[str, Any] = {"policy": str(path), "episodes": episodes,
-                           "edge_episodes": edge_episodes, "grid_episodes": grid_episodes,
-                           "grid_step": grid_step, "styles": {}, "edges": {}}
+    return ([load_scenario("difficult")],
+            [m.scenario for m in load_suite("test") if m.group == "crowd"])
+
+
+def evaluate_styles(policy: _Driver, name: str, episodes: int, seed: int,
+                    log: Any = print) -> dict[str, Any]:
+    """The four styles on the difficult map and on the test crowds."""
+    difficult, crowd = _maps()
+    out = {}
     for maps_name, maps in (("difficult", difficult), ("test crowd", crowd)):
         table = {}
-        for name, w in STYLES.items():
-            table[name] = _row(policy, maps, w, episodes, seed)
-            log(f"{path.name} {maps_name} {name}: SR {table[name]['sr']:.2f} "
-                f"clearance_people {table[name]['clearance_people']:.2f}")
-        out["styles"][maps_name] = table
-    for edge in EDGES:
-        out["edges"][edge] = [_row(policy, difficult, tuple(w), edge_episodes, seed)
-                              for w in edge_points(edge)]
-        log(f"{path.name} edge {edge} done")
-    grid = simplex_grid(grid_step)
-    rows = [_row(policy, difficult, tuple(w), grid_episodes, seed) for w in grid]
-    default = _row(policy, difficult, tuple(DEFAULT_PREFERENCE), grid_episodes, seed)
-    from sesn.evaluation import default_ref_point
+        for style, w in STYLES.items():
+            table[style] = _row(policy, maps, w, episodes, seed)
+            log(f"{name} {maps_name} {style}: SR {table[style]['sr']:.2f} "
+                f"clearance_people {table[style]['clearance_people']:.2f}")
+        out[maps_name] = table
+    return out
 
+
+def evaluate_edges(policy: _Driver, name: str, episodes: int, seed: int,
+                   log: Any = print) -> dict[str, Any]:
+    """``EDGE_POINTS`` preferences along each edge of the simplex, on the difficult map."""
+    difficult, _ = _maps()
+    out = {}
+    for edge in EDGES:
+        out[edge] = [_row(policy, difficult, tuple(w), episodes, seed)
+                     for w in edge_points(edge)]
+        log(f"{name} edge {edge} done")
+    return out
+
+
+def evaluate_grid(policy: _Driver, name: str, episodes: int, step: float, seed: int,
+                  log: Any = print) -> dict[str, Any]:
+    """Every w of the simplex grid and the default w on the difficult map, with the front's
+    hypervolume and expected utility."""
+    from sesn.evaluation import default_ref_point
+    from sesn.mo_metrics import front_quality, simplex_grid
+
+    difficult, _ = _maps()
+    grid = simplex_grid(step)
+    rows = [_row(policy, difficult, tuple(w), episodes, seed) for w in grid]
+    default = _row(policy, difficult, tuple(DEFAULT_PREFERENCE), episodes, seed)
     ref = default_ref_point(difficult[0].step_limit)
     returns = np.array([r["vector_return"] for r in rows])
-    out["grid"] = {"rows": rows, "default": default,
-                   **front_quality(returns, grid, ref)}
-    log(f"{path.name} grid done")
+    log(f"{name} grid done")
+    return {"rows": rows, "default": default, **front_quality(returns, grid, ref)}
+
+
+def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes: int,
+                    grid_step: float, seed: int, log: Any = print,
+                    waypoints: bool | None = None,
+                    reuse: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Styles, edges and grid of one policy (see the module docstring); ``waypoints``:
+    ``load_policy``'s (None: as the file says). ``reuse``: an earlier result of the same
+    policy, seed and settings; each part whose counts (``SECTIONS``) are unchanged is taken
+    from it instead of run again."""
+    counts = {"episodes": episodes, "edge_episodes": edge_episodes,
+              "grid_episodes": grid_episodes, "grid_step": grid_step}
+    policy = _driver(path, waypoints)
+    run = {"styles": lambda: evaluate_styles(policy, path.name, episodes, seed, log),
+           "edges": lambda: evaluate_edges(policy, path.name, edge_episodes, seed, log),
+           "grid": lambda: evaluate_grid(policy, path.name, grid_episodes, grid_step, seed,
+                                         log)}
+    out: dict[str, Any] = {"policy": str(path), **counts}
+    for section, depends in SECTIONS.items():
+        same = reuse is not None and section in reuse and all(
+            reuse.get(k) == counts[k] for k in depends)
+        out[section] = reuse[section] if same and reuse is not None else run[section]()
     return out
 
 
@@ -345,16 +390,19 @@ def main(argv: list[str] | None = None) -> int:
     results = {}
     for label, path in zip(labels, args.policies, strict=True):
         cache = args.out / f"{_slug(label)}.json"
+        counts = {"episodes": args.episodes, "edge_episodes": args.edge_episodes,
+                  "grid_episodes": args.grid_episodes, "grid_step": args.grid_step}
         key = {"policy": str(path), "sha256": _digest(path), "seed": args.seed,
-               "episodes": args.episodes, "edge_episodes": args.edge_episodes,
-               "grid_episodes": args.grid_episodes, "grid_step": args.grid_step,
                # the choice, replaced by the planner's settings where it is on
                "waypoints": args.waypoints, **defaults_key(waypoints)}
-        res = json.loads(cache.read_text()) if cache.exists() else None
-        if res is None or any(res.get(k) != v for k, v in key.items()):
+        old = json.loads(cache.read_text()) if cache.exists() else None
+        if old is not None and any(old.get(k) != v for k, v in key.items()):
+            old = None  # another policy, seed or setting: nothing in it can be reused
+        res = old
+        if res is None or any(res.get(k) != v for k, v in counts.items()):
             res = {**evaluate_policy(path, args.episodes, args.edge_episodes,
                                      args.grid_episodes, args.grid_step, args.seed,
-                                     waypoints=waypoints), **key}
+                                     waypoints=waypoints, reuse=old), **key}
             cache.write_text(json.dumps(res, indent=1))  # a cache: NaN kept as NaN
         results[label] = res
     draw(results, args.out / "img")
