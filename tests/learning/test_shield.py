@@ -12,7 +12,7 @@ from test_training import tiny_config
 
 from sesn.agents import load_policy
 from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
-from sesn.agents.shield import Shield, ShieldConfig, style_excess
+from sesn.agents.shield import STEER_SLACK, Shield, ShieldConfig, style_base, style_excess
 from sesn.env import VectorFactoryNav, action_to_command
 from sesn.observation import make_observation
 from sesn.preferences import DEFAULT_PREFERENCE
@@ -115,7 +115,9 @@ def styled(ranges: np.ndarray, w: tuple[float, float, float], people: np.ndarray
                             max_range=10.0, people=people, people_radius=0.25)[None]
 
 
-def test_the_style_is_neutral_at_the_default_preference_and_full_at_the_corners():
+def test_the_excess_styles_are_neutral_at_the_default_preference_and_full_at_the_corners():
+    """Everything but the steering margin (``style_people_base``, off here) scales with how
+    far w lies above the default, so none of it acts there."""
     np.testing.assert_array_equal(style_excess(np.array(DEFAULT_PREFERENCE)), 0.0)
     np.testing.assert_array_equal(
         style_excess(np.array(DEFAULT_PREFERENCE, dtype=np.float32)), 0.0)  # as in obs
@@ -124,9 +126,10 @@ def test_the_style_is_neutral_at_the_default_preference_and_full_at_the_corners(
     free = np.full(N_BEAMS, 10.0)
     person = np.array([(1.5, 0.45, -0.3, 0.0)])
     ask = np.array([[0.7, 0.4]], np.float32)
-    off = ShieldConfig(style_people_margin=0.0, style_smoothing=0.0)
+    off = ShieldConfig(style_people_margin=0.0, style_people_base=0.0, style_smoothing=0.0)
     plain = Shield(off, 10.0).filter(styled(free, DEFAULT_PREFERENCE, person), ask)
-    style = Shield(ShieldConfig(style_people_margin=1.0, style_smoothing=0.9), 10.0)
+    style = Shield(ShieldConfig(style_people_margin=1.0, style_people_base=0.0,
+                                style_smoothing=0.9), 10.0)
     np.testing.assert_array_equal(style.filter(styled(free, DEFAULT_PREFERENCE, person), ask),
                                   plain)
 
@@ -153,8 +156,8 @@ def test_a_safety_heavy_w_keeps_further_from_people():
     (below the default: no margin) still passes."""
     person = (2.2, 0.8, 0.0, 0.0)
     free = np.full(N_BEAMS, 10.0)
-    plain = ShieldConfig(style_people_margin=0.0)
-    styled_cfg = ShieldConfig(style_people_margin=0.8)
+    plain = ShieldConfig(style_people_margin=0.0, style_people_base=0.0)
+    styled_cfg = ShieldConfig(style_people_margin=0.8, style_people_base=0.0)
     assert closest_approach(plain, FULL_AHEAD[0], person) >= plain.people_clearance
     for w, margin, kept in (((0.8, 0.1, 0.1), 0.8 * 5 / 9, False), ((0.1, 0.8, 0.1), 0.0, True)):
         shield = Shield(styled_cfg, 10.0)
@@ -162,6 +165,57 @@ def test_a_safety_heavy_w_keeps_further_from_people():
         assert (shield.changed == 0) == kept, w
         assert closest_approach(styled_cfg, out[0], person) >= (
             styled_cfg.people_clearance + margin - 1e-6), w
+
+
+def test_the_steering_margin_grows_with_the_safety_weight_up_to_the_default():
+    np.testing.assert_allclose(style_base(np.array([[0.0, 1.0, 0.0], [0.275, 0.5, 0.225],
+                                                    DEFAULT_PREFERENCE, [1.0, 0.0, 0.0]])),
+                               [0.0, 0.5, 1.0, 1.0])
+
+
+def test_up_to_the_default_w_the_margin_from_people_steers_but_never_brakes():
+    """Default w, the policy driving straight at full speed, a person standing ahead and to
+    the left. 2.5 m ahead, 0.75 m left: the straight path passes 0.45 m from the body, inside
+    the steering margin (0.37 + 0.6 m), and a turn at nearly full speed keeps it, so the
+    robot turns away and keeps it. 1.2 m ahead, 0.7 m left: only slowing down would keep
+    it, so the command passes as it is, where the braking margin of a safety-heavy w (as
+    large) slows the robot. A command that is unsafe by itself (the person 2.5 m straight
+    ahead) is filtered as without the margin. Beside a shelf (a return 0.6 m to the right)
+    the margin is left out: the straight command passes."""
+    free = np.full(N_BEAMS, 10.0)
+    cfg = ShieldConfig()
+    margin = cfg.people_clearance + cfg.style_people_base
+    far = (2.5, 0.75, 0.0, 0.0)
+    shield = Shield(cfg, 10.0)
+    out = shield.filter(styled(free, DEFAULT_PREFERENCE, np.array([far])), FULL_AHEAD)
+    v, phi = action_to_command(out[0])
+    assert shield.changed == 1 and phi < 0.0 and v >= 1.0 - STEER_SLACK - 1e-6
+    assert closest_approach(cfg, out[0], far) >= margin - 1e-6
+    assert closest_approach(cfg, FULL_AHEAD[0], far) < margin  # it had to turn
+    off = Shield(ShieldConfig(style_people_base=0.0), 10.0)
+    np.testing.assert_array_equal(
+        off.filter(styled(free, DEFAULT_PREFERENCE, np.array([far])), FULL_AHEAD), FULL_AHEAD)
+    near = (1.2, 0.7, 0.0, 0.0)
+    shield = Shield(cfg, 10.0)
+    out = shield.filter(styled(free, DEFAULT_PREFERENCE, np.array([near])), FULL_AHEAD)
+    np.testing.assert_array_equal(out, FULL_AHEAD)
+    assert shield.changed == 0
+    braking = ShieldConfig(style_people_base=0.0,
+                           style_people_margin=cfg.style_people_base / (5 / 9))
+    slowed = Shield(braking, 10.0).filter(styled(free, (0.8, 0.1, 0.1), np.array([near])),
+                                          FULL_AHEAD)
+    assert action_to_command(slowed[0])[0] < 0.5
+    # a command that is itself unsafe is filtered as without the margin (it may brake)
+    ahead = (2.5, 0.0, 0.0, 0.0)
+    np.testing.assert_array_equal(
+        Shield(cfg, 10.0).filter(styled(free, DEFAULT_PREFERENCE, np.array([ahead])),
+                                 FULL_AHEAD),
+        off.filter(styled(free, DEFAULT_PREFERENCE, np.array([ahead])), FULL_AHEAD))
+    shelf = free.copy()
+    shelf[np.argmin(np.abs(BEAM_ANGLES + math.pi / 2))] = 0.6
+    np.testing.assert_array_equal(
+        Shield(cfg, 10.0).filter(styled(shelf, DEFAULT_PREFERENCE, np.array([far])),
+                                 FULL_AHEAD), FULL_AHEAD)
 
 
 def test_the_style_margin_never_buys_distance_from_a_person_with_a_wall_hit():
@@ -237,9 +291,11 @@ def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own(
     shield = Shield(ShieldConfig(style_smoothing=0.0, style_deadband=0.3), 10.0)
     smoothed = shield._smoothed(obs.astype(np.float64), ask.astype(np.float64), np.ones(1))
     np.testing.assert_allclose(smoothed, [[1.0, 0.04]], atol=1e-6)
-    replaced, changed = shield._check(obs.astype(np.float64), smoothed, np.zeros(1))
+    replaced, changed = shield._check(obs.astype(np.float64), smoothed, np.zeros(1),
+                                          np.zeros(1, dtype=bool))
     assert changed[0] and replaced[0, 0] < 1.0  # slowed down, still heading at the post
-    _, raw_changed = shield._check(obs.astype(np.float64), ask.astype(np.float64), np.zeros(1))
+    _, raw_changed = shield._check(obs.astype(np.float64), ask.astype(np.float64), np.zeros(1),
+                                   np.zeros(1, dtype=bool))
     assert not raw_changed[0]
     np.testing.assert_array_equal(shield.filter(obs, ask), ask)
     assert shield.changed == 0 and shield.steps == 1  # the policy's own command was sent

@@ -33,8 +33,10 @@ soft ``style_people_margin`` further away (a breach of it ranks after every hard
 smoothness-heavy w first drops small turn commands (``style_deadband``) and blends the policy's
 command with the last applied one (``style_smoothing``). The smoothed command is only a
 proposal: when the filter would have to change it, it filters the policy's own command instead
-(style never weakens an avoiding turn; What was tried 33). At the default w the filter is the
-same as without them.
+(style never weakens an avoiding turn; What was tried 33). Below that, up to the default w, a
+steering margin from people grows with w's safety weight (``style_people_base``): kept only
+where the robot can keep it by turning at its speed, so it never stops or slows the robot
+(What was tried 35).
 
 It reads the observation only (the scan, in metres via the policy's LiDAR range, PREF, VEL
 and PEOPLE), so the env, the evaluation and the ROS policy node filter alike (``Policy.act``),
@@ -106,6 +108,19 @@ class ShieldConfig:
     one (VEL), ``(1 - b) a + b a_last``, ``b`` = this x ``style_excess`` of w's smoothness
     weight; < 1 (0: off). Both values were chosen on the validation suite (docs/learning.md,
     What was tried 27)."""
+    style_people_base: float = 0.6
+    """Style: metres added to ``people_clearance`` in proportion to w's safety weight, from 0
+    at 0 to this at the default's (0.55) and above (``style_base``), under
+    ``style_people_margin``'s excess. Up to the default w it is a steering margin: it counts
+    only in the open (no wall or shelf within the reach of the static check, 0.92 m from the
+    centre with the defaults), for a policy command that is itself safe, and where some
+    command free of every hard breach keeps it at no less than the policy's speed less
+    ``STEER_SLACK`` (a slower command then counts as breaching it); otherwise it is ignored.
+    So it turns the robot away from a person but never stops or slows it for one, and leaves
+    the aisles alone (0: off). Why: with every style neutral at the default and below, the
+    clearance to people did not move with w over half of the simplex (What was tried 34); a
+    margin that could also brake cost the aisles 12 SR points at the default w (What was
+    tried 35, which chose 0.6)."""
     style_deadband: float = 0.3
     """Style: before the blend, with ``d`` = this x ``style_excess`` of w's smoothness weight
     (a fraction of PHI_MAX), turn commands smaller than ``d`` become straight driving, those
@@ -120,7 +135,8 @@ class ShieldConfig:
             raise ValueError(f"shield.shape must be one of {', '.join(SHAPES)}, got "
                              f"{self.shape!r}")
         for name in ("clearance", "people_clearance", "person_radius", "box_margin",
-                     "style_people_margin", "style_smoothing", "style_deadband"):
+                     "style_people_margin", "style_people_base", "style_smoothing",
+                     "style_deadband"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and not isinstance(value, bool)
                     and math.isfinite(value) and value >= 0.0):
@@ -159,6 +175,18 @@ _SIN = np.sin(BEAM_ANGLES)
 _DEFAULT_W = np.asarray(DEFAULT_PREFERENCE, dtype=np.float64)
 
 
+STEER_SLACK = 0.1
+"""m/s: how much slower than the policy's command a command may be and still count as keeping
+the steering margin (``style_people_base``)."""
+
+
+def style_base(w: np.ndarray) -> np.ndarray:
+    """w's safety weight (...,) as a fraction of the default preference's, held at 1 above
+    it: the share of ``style_people_base`` that w keeps from people."""
+    ws = np.clip(np.asarray(w, dtype=np.float64)[..., 0], 0.0, 1.0)
+    return np.minimum(ws / _DEFAULT_W[0], 1.0)
+
+
 def style_excess(w: np.ndarray) -> np.ndarray:
     """How far each weight of w (..., 3) lies above the default preference's, as a fraction
     of the way to 1: 0 at the default and below it, 1 at a corner. The style settings scale
@@ -188,9 +216,9 @@ def _gap(x: float, y: float, th: float, qx: float, qy: float, box: bool, hx: flo
 @njit(cache=True)
 def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             clearance: float, people_clearance: float, style_extra: np.ndarray,
+            steer_only: np.ndarray, steer_slack: float,
             person_radius: float, horizon: int, people_horizon: int, box: bool, hx: float,
-            hy: float,
-            speeds: np.ndarray, turns: np.ndarray, cos_b: np.ndarray,
+            hy: float, speeds: np.ndarray, turns: np.ndarray, cos_b: np.ndarray,
             sin_b: np.ndarray, dt: float, v_max: float, phi_max: float,
             out_v: np.ndarray, out_p: np.ndarray, changed: np.ndarray) -> None:
     n = obs.shape[0]
@@ -203,6 +231,10 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
     py = np.empty(N_BEAMS)
     ppos = np.empty((PEOPLE_SLOTS, 2))
     pvel = np.empty((PEOPLE_SLOTS, 2))
+    firsts = np.empty(n_cand, dtype=np.int64)
+    firsts_style = np.empty(n_cand, dtype=np.int64)
+    cand_v = np.empty(n_cand)
+    cand_p = np.empty(n_cand)
     for i in range(n):
         n_people = 0
         now_people = np.inf
@@ -239,10 +271,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
         # the style margin (a safety-heavy w) is soft: breaching it ranks after any breach
         # of the hard clearances, so keeping it never drives the robot into something
         limit_style = min(people_clearance + style_extra[i], now_people - 0.02)
-        best_k = 0
-        best_cost = np.inf
-        best_v = v0[i]
-        best_p = p0[i]
+        own_clean = False
         for k in range(n_cand):
             if k == 0:
                 v, p = v0[i], p0[i]
@@ -280,14 +309,41 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                 if hit:
                     first = s
                     break
-            cost = ((v - v0[i]) / v_max) ** 2 + ((p - p0[i]) / phi_max) ** 2
-            if first < steps:
-                cost += 1000.0 + 10.0 * (steps - first)
-            elif first_style < steps:
-                cost += 100.0 + 10.0 * (steps - first_style)
+            firsts[k] = first
+            firsts_style[k] = first_style
+            cand_v[k] = v
+            cand_p[k] = p
             if k == 0 and first == steps and first_style == steps:
-                best_k = 0
+                own_clean = True
                 break
+        if own_clean:
+            out_v[i] = v0[i]
+            out_p[i] = p0[i]
+            changed[i] = False
+            continue
+        # a steering margin counts only in the open (no static return within reach), for a
+        # command that is itself safe, and where a command at about its speed keeps the
+        # margin; slower commands then breach it
+        use_style = not steer_only[i]
+        if steer_only[i] and n_pts == 0 and firsts[0] == steps and style_extra[i] > 0.0:
+            for k in range(n_cand):
+                if (firsts[k] == steps and firsts_style[k] == steps
+                        and cand_v[k] >= v0[i] - steer_slack):
+                    use_style = True
+                    break
+        best_k = 0
+        best_cost = np.inf
+        best_v = v0[i]
+        best_p = p0[i]
+        for k in range(n_cand):
+            v, p = cand_v[k], cand_p[k]
+            cost = ((v - v0[i]) / v_max) ** 2 + ((p - p0[i]) / phi_max) ** 2
+            if firsts[k] < steps:
+                cost += 1000.0 + 10.0 * (steps - firsts[k])
+            elif use_style and firsts_style[k] < steps:
+                cost += 100.0 + 10.0 * (steps - firsts_style[k])
+            elif use_style and steer_only[i] and v < v0[i] - steer_slack:
+                cost += 100.0
             if cost < best_cost:
                 best_cost, best_k, best_v, best_p = cost, k, v, p
         out_v[i] = best_v
@@ -316,16 +372,19 @@ class Shield:
         a = np.clip(np.asarray(actions, dtype=np.float64).reshape(-1, 2), -1.0, 1.0)
         c = self.config
         excess = style_excess(obs2[:, PREF_START:PREF_START + 3])
-        extra = np.ascontiguousarray(c.style_people_margin * excess[:, 0])
+        w = obs2[:, PREF_START:PREF_START + 3]
+        extra = c.style_people_margin * excess[:, 0] + c.style_people_base * style_base(w)
+        steer = excess[:, 0] <= 0.0  # up to the default w the margin steers, never brakes
         smoothed = self._smoothed(obs2, a, excess[:, 2])
-        out, changed = self._check(obs2, smoothed, extra)
+        out, changed = self._check(obs2, smoothed, extra, steer)
         # A smoothed command the filter had to change is dropped for the policy's own: the
         # replacement closest to the smoothed one keeps its straight heading and slows down
         # instead of turning away (training map, smoothness-only w: SR 65 % against 95 %
         # without the deadband; What was tried 33).
         redo = np.flatnonzero(changed & np.any(smoothed != a, axis=1))
         if len(redo):
-            out[redo], changed[redo] = self._check(obs2[redo], a[redo], extra[redo])
+            out[redo], changed[redo] = self._check(obs2[redo], a[redo], extra[redo],
+                                                   steer[redo])
         self.steps += len(obs2)
         self.changed += int(changed.sum())
         return out.astype(np.float32).reshape(np.shape(actions))
@@ -348,9 +407,10 @@ class Shield:
             a = (1.0 - b) * a + b * np.clip(last, -1.0, 1.0)
         return a
 
-    def _check(self, obs2: np.ndarray, a: np.ndarray,
-               extra: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The safe actions for a (N, 2) and which rows the filter replaced."""
+    def _check(self, obs2: np.ndarray, a: np.ndarray, extra: np.ndarray,
+               steer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The safe actions for a (N, 2) and which rows the filter replaced; ``extra``: the
+        style margin from people per row (m), ``steer``: the rows where it only steers."""
         c = self.config
         v0 = np.ascontiguousarray((a[:, 0] + 1.0) * 0.5 * V_MAX)
         p0 = np.ascontiguousarray(a[:, 1] * PHI_MAX)
@@ -360,10 +420,11 @@ class Shield:
         box = c.shape == "box"
         _filter(np.ascontiguousarray(obs2), v0, p0, self.lidar_range,
                 float(c.box_margin if box else c.clearance), float(c.people_clearance),
-                np.ascontiguousarray(extra), float(c.person_radius), int(c.horizon),
-                int(c.people_horizon), box, FOOTPRINT_HALF[0], FOOTPRINT_HALF[1],
-                self._speeds, self._turns, _COS, _SIN, DT, V_MAX, PHI_MAX, out_v, out_p,
-                changed)
+                np.ascontiguousarray(extra, dtype=np.float64),
+                np.ascontiguousarray(steer, dtype=np.bool_), STEER_SLACK,
+                float(c.person_radius), int(c.horizon), int(c.people_horizon), box,
+                FOOTPRINT_HALF[0], FOOTPRINT_HALF[1], self._speeds, self._turns, _COS, _SIN,
+                DT, V_MAX, PHI_MAX, out_v, out_p, changed)
         out = np.stack([2.0 * out_v / V_MAX - 1.0, out_p / PHI_MAX], axis=-1)
         return np.where(changed[:, None], out, a), changed
 
