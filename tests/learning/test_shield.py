@@ -211,6 +211,11 @@ def test_up_to_the_default_w_the_margin_from_people_steers_but_never_brakes():
         Shield(cfg, 10.0).filter(styled(free, DEFAULT_PREFERENCE, np.array([ahead])),
                                  FULL_AHEAD),
         off.filter(styled(free, DEFAULT_PREFERENCE, np.array([ahead])), FULL_AHEAD))
+    # above the default the braking margin takes over where it is the larger (0.8: 0.78 m)
+    heavy = styled(free, (0.8, 0.1, 0.1), np.array([far]))
+    np.testing.assert_array_equal(Shield(cfg, 10.0).filter(heavy, FULL_AHEAD),
+                                  Shield(ShieldConfig(style_people_base=0.0),
+                                         10.0).filter(heavy, FULL_AHEAD))
     shelf = free.copy()
     shelf[np.argmin(np.abs(BEAM_ANGLES + math.pi / 2))] = 0.6
     np.testing.assert_array_equal(
