@@ -211,11 +211,16 @@ def test_up_to_the_default_w_the_margin_from_people_steers_but_never_brakes():
         Shield(cfg, 10.0).filter(styled(free, DEFAULT_PREFERENCE, np.array([ahead])),
                                  FULL_AHEAD),
         off.filter(styled(free, DEFAULT_PREFERENCE, np.array([ahead])), FULL_AHEAD))
-    # above the default the braking margin takes over where it is the larger (0.8: 0.78 m)
+    # above the default the margin rises on from 0.6 m to 1.4 m at the corner: at w_s 0.8
+    # (5/9 of the way) 0.6 + 0.8 x 5/9 m, the same as a braking margin of that size alone
     heavy = styled(free, (0.8, 0.1, 0.1), np.array([far]))
-    np.testing.assert_array_equal(Shield(cfg, 10.0).filter(heavy, FULL_AHEAD),
+    same = ShieldConfig(style_people_base=0.0, style_people_margin=(0.6 + 0.8 * 5 / 9) * 9 / 5)
+    np.testing.assert_allclose(Shield(cfg, 10.0).filter(heavy, FULL_AHEAD),
+                               Shield(same, 10.0).filter(heavy, FULL_AHEAD), atol=1e-6)
+    corner = styled(free, (1.0, 0.0, 0.0), np.array([far]))
+    np.testing.assert_array_equal(Shield(cfg, 10.0).filter(corner, FULL_AHEAD),
                                   Shield(ShieldConfig(style_people_base=0.0),
-                                         10.0).filter(heavy, FULL_AHEAD))
+                                         10.0).filter(corner, FULL_AHEAD))
     shelf = free.copy()
     shelf[np.argmin(np.abs(BEAM_ANGLES + math.pi / 2))] = 0.6
     np.testing.assert_array_equal(

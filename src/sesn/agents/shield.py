@@ -100,8 +100,8 @@ class ShieldConfig:
     """Turn rates of the candidate grid, -PHI_MAX to PHI_MAX."""
     style_people_margin: float = 1.4
     """Style: metres added to ``people_clearance`` at w's safety weight 1, as a soft margin
-    (see ``style_excess``; above the default w the larger of it and ``style_people_base``'s
-    counts), so a safety-heavy w keeps further from people (0: off). 1.0
+    (see ``style_excess``; it rises from ``style_people_base`` at the default w), so a
+    safety-heavy w keeps further from people (0: off). 1.0
     until What was tried 30 (docs/learning.md), which chose 1.4 on fresh validation-stream
     crowds."""
     style_smoothing: float = 0.5
@@ -111,9 +111,9 @@ class ShieldConfig:
     What was tried 27)."""
     style_people_base: float = 0.6
     """Style: metres added to ``people_clearance`` in proportion to w's safety weight, from 0
-    at 0 to this at the default's (0.55) and above (``style_base``); above the default the
-    margin is the larger of this and ``style_people_margin``'s (which may brake, and takes
-    over at w_s 0.74 with the defaults). Up to the default w it is a steering margin: it counts
+    at 0 to this at the default's (0.55) (``style_base``); above the default the margin goes
+    on rising, linearly in ``style_excess``, to ``style_people_margin`` at the corner, and may
+    brake. Up to the default w it is a steering margin: it counts
     only in the open (no wall or shelf within the reach of the static check, 0.92 m from the
     centre with the defaults), for a policy command that is itself safe, and where some
     command free of every hard breach keeps it at no less than the policy's speed less
@@ -375,10 +375,10 @@ class Shield:
         c = self.config
         excess = style_excess(obs2[:, PREF_START:PREF_START + 3])
         w = obs2[:, PREF_START:PREF_START + 3]
-        # the larger of the two: above the default the braking margin takes over once it
-        # exceeds the steering one, so a safety-heavy w keeps what it kept before it
-        extra = np.maximum(c.style_people_margin * excess[:, 0],
-                           c.style_people_base * style_base(w))
+        # up to the default the steering margin grows from 0; above it the (braking) margin
+        # goes on from there to style_people_margin at the corner: one rising line in w_s
+        base = c.style_people_base * style_base(w)
+        extra = base + np.maximum(c.style_people_margin - base, 0.0) * excess[:, 0]
         steer = excess[:, 0] <= 0.0  # up to the default w the margin steers, never brakes
         smoothed = self._smoothed(obs2, a, excess[:, 2])
         out, changed = self._check(obs2, smoothed, extra, steer)
