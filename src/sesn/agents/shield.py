@@ -191,9 +191,9 @@ def style_base(w: np.ndarray) -> np.ndarray:
 
 def style_excess(w: np.ndarray) -> np.ndarray:
     """How far each weight of w (..., 3) lies above the default preference's, as a fraction
-    of the way to 1: 0 at the default and below it, 1 at a corner. The style settings scale
-    with it, so the filter drives the default w exactly as without them (the runs are
-    trained and selected there) and no w is ever handled less carefully than the default."""
+    of the way to 1: 0 at the default and below it, 1 at a corner. The braking margin's rise
+    above ``style_people_base`` and the smoothness settings scale with it, so they do not act
+    at the default w, where the runs are trained and selected (the steering margin does)."""
     above = np.clip(np.asarray(w, dtype=np.float64), 0.0, 1.0) - _DEFAULT_W
     # the default w arrives as float32 in the observation: 0.55 reads 1.2e-8 above itself
     return np.where(above > 1e-5, np.clip(above / (1.0 - _DEFAULT_W), 0.0, 1.0), 0.0)
