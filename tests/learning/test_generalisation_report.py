@@ -6,7 +6,7 @@ import shutil
 
 from test_training import tiny_config
 
-from sesn.training.generalisation import _summary
+from sesn.training.generalisation import _summary, baseline_key
 from sesn.training.trainer import Trainer
 
 
@@ -23,3 +23,27 @@ def test_a_resumed_run_stopped_early_reports_its_checkpoint_not_its_old_final(tm
     (tmp_path / "checkpoint.pt").unlink()
     assert _summary(tmp_path)["env_steps"] == 200
     assert _summary(tmp_path / "nothing") == {}
+
+
+def test_the_baseline_cache_is_keyed_by_the_filter_and_planner_choices_and_defaults(tmp_path,
+                                                                                   monkeypatch):
+    """A baseline scored with the filter off, or under other filter defaults, must not be
+    reused for a report that runs it with the filter (baseline.json once lacked them)."""
+    import functools
+
+    import sesn.agents.shield as shield_module
+
+    weights = tmp_path / "w.pt"
+    weights.write_bytes(b"weights")
+    on = baseline_key(weights, 100, None, True)
+    assert on != baseline_key(weights, 100, False, True)
+    assert on != baseline_key(weights, 100, None, None)
+    assert on["shield_defaults"] == shield_module.ShieldConfig().as_dict()
+    from sesn.agents.waypoints import WaypointConfig
+
+    assert on["waypoints"] == WaypointConfig().as_dict()
+
+    # other defaults of the filter (a changed release): the key changes with them
+    monkeypatch.setattr(shield_module, "ShieldConfig",
+                        functools.partial(shield_module.ShieldConfig, style_people_base=0.3))
+    assert baseline_key(weights, 100, None, True) != on

@@ -132,12 +132,23 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
     return cached(run / f"generalisation{choice_tag(shield, waypoints)}.json", key, select_and_test)
 
 
-def evaluate_weights(weights: Path, episodes: int, cache: Path) -> dict[str, Any]:
-    """Test and paper suite results of one policy file (cached by its bytes and episodes)."""
-    key = {"weights": str(weights), "sha256": file_digest(weights), "episodes": episodes}
-    return cached(cache, key, lambda: {
-        "test": _suite(weights, "test", episodes, seed=4096),
-        "paper": _suite(weights, "paper", episodes, seed=8192),
+def baseline_key(weights: Path, episodes: int, shield: bool | None,
+                 waypoints: bool | None) -> dict[str, Any]:
+    """The cache key of ``evaluate_weights``: a result made with other filter or planner
+    choices or defaults is not reused."""
+    return {"weights": str(weights), "sha256": file_digest(weights), "episodes": episodes,
+            "shield_choice": shield, "waypoints_choice": waypoints,
+            **defaults_key(waypoints, shield)}
+
+
+def evaluate_weights(weights: Path, episodes: int, cache: Path, shield: bool | None = None,
+                     waypoints: bool | None = None) -> dict[str, Any]:
+    """Test and paper suite results of one policy file (cached by its bytes, the episodes and
+    the filter's and planner's choices and defaults, as the runs' results are)."""
+    return cached(cache, baseline_key(weights, episodes, shield, waypoints), lambda: {
+        "test": _suite(weights, "test", episodes, seed=4096, shield=shield, waypoints=waypoints),
+        "paper": _suite(weights, "paper", episodes, seed=8192, shield=shield,
+                        waypoints=waypoints),
         "run": {"seed": f"baseline {weights.name}"}})
 
 
@@ -286,8 +297,8 @@ def main(argv: list[str] | None = None) -> int:
     waypoints = shield_choice(args.waypoints)
     results = [evaluate_run(r, args.episodes, args.validation_episodes, args.snapshots,
                             shield=shield, waypoints=waypoints) for r in args.runs]
-    baseline = (evaluate_weights(args.baseline, args.episodes, args.out / "baseline.json")
-                if args.baseline else None)
+    baseline = (evaluate_weights(args.baseline, args.episodes, args.out / "baseline.json",
+                                 shield, waypoints) if args.baseline else None)
     pictures = (draw_pictures(args.pictures, args.out, shield=shield, waypoints=waypoints)
                 if args.pictures else [])
     print(write_report(args.runs, results, args.out, argv, pictures, baseline, args.pictures))
