@@ -400,3 +400,21 @@ def test_the_box_shape_lets_the_footprint_into_a_passage_the_circle_refuses():
     np.testing.assert_array_equal(box.filter(obs, slow), slow)
     with pytest.raises(ValueError, match="shield.shape"):
         ShieldConfig(shape="triangle")
+
+
+def test_the_box_shape_keeps_people_from_the_footprint_so_a_person_may_pass_beside():
+    """A robot standing in an aisle, a person walking past it 0.58 m to its left at 1 m/s:
+    the body (0.3 m) keeps 0.08 m from the 0.4 m wide footprint, more than
+    ``box_people_margin``, so the box keeps the command; the circle (0.37 m from the centre)
+    moves the robot. A person walking at it in its lane still moves it with the box."""
+    stand = np.array([[-1.0, 0.0]], np.float32)
+    beside = observation(np.full(N_BEAMS, 10.0), np.array([[2.0, 0.58, -1.0, 0.0]]))
+    box_cfg = ShieldConfig(shape="box")
+    assert FOOTPRINT_HALF[1] + box_cfg.person_radius + box_cfg.box_people_margin < 0.58
+    box, circle = Shield(box_cfg, 10.0), Shield(ShieldConfig(), 10.0)
+    np.testing.assert_array_equal(box.filter(beside, stand), stand)
+    circle.filter(beside, stand)
+    assert box.changed == 0 and circle.changed == 1
+    in_lane = observation(np.full(N_BEAMS, 10.0), np.array([[2.0, 0.3, -1.0, 0.0]]))
+    box.filter(in_lane, stand)
+    assert box.changed == 1

@@ -13,8 +13,9 @@ command is *safe* when along its rollout
 * the robot centre stays ``clearance`` metres (default: the footprint's circumradius + 5 cm,
   so the robot can always turn on the spot) from every LiDAR return, over ``horizon`` steps
   (``shape="box"``: the footprint rectangle stays ``box_margin`` from them);
-* and stays ``people_clearance`` metres from the body of every tracked person (the
-  observation's PEOPLE block) walking on at its velocity, over ``people_horizon`` steps (2 s:
+* and the centre stays ``people_clearance`` metres (``shape="box"``: the footprint
+  ``box_people_margin``) from the body of every tracked person (the observation's PEOPLE
+  block) walking on at its velocity, over ``people_horizon`` steps (2 s:
   a person who walks into a stopped robot is a collision too, so the filter also moves out
   of their way). Returns within ``person_radius`` + 0.15 m of a tracked person are left to
   that prediction.
@@ -90,6 +91,12 @@ class ShieldConfig:
     either way."""
     box_margin: float = 0.05
     """``box``: metres from the footprint's edge to any LiDAR return."""
+    box_people_margin: float = 0.05
+    """``box``: metres from the footprint's edge to a tracked person's body that a command
+    must keep, in place of ``people_clearance`` from the centre (the style margins still
+    count from the centre). Why: the circle kept a person passing beside the robot 0.17 m
+    further than the footprint needs, so in an aisle a person walking by pushed the robot
+    into the shelf (docs/learning.md, What was tried 36)."""
     horizon: int = 5
     """Steps (of DT) over which the static returns are checked."""
     people_horizon: int = 20
@@ -137,6 +144,7 @@ class ShieldConfig:
             raise ValueError(f"shield.shape must be one of {', '.join(SHAPES)}, got "
                              f"{self.shape!r}")
         for name in ("clearance", "people_clearance", "person_radius", "box_margin",
+                     "box_people_margin",
                      "style_people_margin", "style_people_base", "style_smoothing",
                      "style_deadband"):
             value = getattr(self, name)
@@ -217,7 +225,8 @@ def _gap(x: float, y: float, th: float, qx: float, qy: float, box: bool, hx: flo
 
 @njit(cache=True)
 def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
-            clearance: float, people_clearance: float, style_extra: np.ndarray,
+            clearance: float, people_margin: float, people_clearance: float,
+            style_extra: np.ndarray,
             steer_only: np.ndarray, steer_slack: float,
             person_radius: float, horizon: int, people_horizon: int, box: bool, hx: float,
             hy: float, speeds: np.ndarray, turns: np.ndarray, cos_b: np.ndarray,
@@ -239,7 +248,8 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
     cand_p = np.empty(n_cand)
     for i in range(n):
         n_people = 0
-        now_people = np.inf
+        now_people = np.inf  # from the centre: what the style margins count from
+        now_people_hard = np.inf  # from the footprint (box) or the centre
         for s in range(PEOPLE_SLOTS):
             base = PEOPLE_START + s * PEOPLE_FEATURES
             if obs[i, base] > 0.5:
@@ -249,6 +259,9 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                 pvel[n_people, 1] = obs[i, base + 4] * PEOPLE_SPEED_SCALE
                 d = math.hypot(ppos[n_people, 0], ppos[n_people, 1]) - person_radius
                 now_people = min(now_people, d)
+                d = _gap(0.0, 0.0, 0.0, ppos[n_people, 0], ppos[n_people, 1], box, hx,
+                         hy) - person_radius
+                now_people_hard = min(now_people_hard, d)
                 n_people += 1
         n_pts = 0
         now = np.inf
@@ -269,7 +282,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             n_pts += 1
             now = min(now, _gap(0.0, 0.0, 0.0, x, y, box, hx, hy))
         limit = min(clearance, now - 0.01)
-        limit_people = min(people_clearance, now_people - 0.02)
+        limit_people = min(people_margin, now_people_hard - 0.02)
         # the style margin (a safety-heavy w) is soft: breaching it ranks after any breach
         # of the hard clearances, so keeping it never drives the robot into something
         limit_style = min(people_clearance + style_extra[i], now_people - 0.02)
@@ -301,11 +314,12 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                 if not hit and s < people_horizon:
                     t = (s + 1) * dt
                     for j in range(n_people):
-                        d = math.hypot(x - ppos[j, 0] - pvel[j, 0] * t,
-                                       y - ppos[j, 1] - pvel[j, 1] * t) - person_radius
-                        if d < limit_people:
+                        qx = ppos[j, 0] + pvel[j, 0] * t
+                        qy = ppos[j, 1] + pvel[j, 1] * t
+                        if _gap(x, y, th, qx, qy, box, hx, hy) - person_radius < limit_people:
                             hit = True
                             break
+                        d = math.hypot(x - qx, y - qy) - person_radius
                         if d < limit_style and first_style == steps:
                             first_style = s
                 if hit:
@@ -424,7 +438,9 @@ class Shield:
         changed = np.zeros(n, dtype=np.bool_)
         box = c.shape == "box"
         _filter(np.ascontiguousarray(obs2), v0, p0, self.lidar_range,
-                float(c.box_margin if box else c.clearance), float(c.people_clearance),
+                float(c.box_margin if box else c.clearance),
+                float(c.box_people_margin if box else c.people_clearance),
+                float(c.people_clearance),
                 np.ascontiguousarray(extra, dtype=np.float64),
                 np.ascontiguousarray(steer, dtype=np.bool_), STEER_SLACK,
                 float(c.person_radius), int(c.horizon), int(c.people_horizon), box,
