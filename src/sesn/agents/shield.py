@@ -208,16 +208,14 @@ def style_excess(w: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
-def _gap(x: float, y: float, th: float, qx: float, qy: float, box: bool, hx: float,
+def _gap(x: float, y: float, c: float, s: float, qx: float, qy: float, box: bool, hx: float,
          hy: float) -> float:
-    """Distance from the robot at (x, y, th) to the point (qx, qy): from its centre, or (box)
-    from its footprint rectangle (0 inside)."""
+    """Distance from the robot at (x, y) heading (cos, sin) = (c, s) to the point (qx, qy):
+    from its centre, or (box) from its footprint rectangle (0 inside)."""
     dx = qx - x
     dy = qy - y
     if not box:
         return math.sqrt(dx * dx + dy * dy)
-    c = math.cos(th)
-    s = math.sin(th)
     ex = max(abs(c * dx + s * dy) - hx, 0.0)
     ey = max(abs(-s * dx + c * dy) - hy, 0.0)
     return math.sqrt(ex * ex + ey * ey)
@@ -259,8 +257,8 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                 pvel[n_people, 1] = obs[i, base + 4] * PEOPLE_SPEED_SCALE
                 d = math.hypot(ppos[n_people, 0], ppos[n_people, 1]) - person_radius
                 now_people = min(now_people, d)
-                d = _gap(0.0, 0.0, 0.0, ppos[n_people, 0], ppos[n_people, 1], box, hx,
-                         hy) - person_radius
+                d = _gap(0.0, 0.0, 1.0, 0.0, ppos[n_people, 0], ppos[n_people, 1], box,
+                         hx, hy) - person_radius
                 now_people_hard = min(now_people_hard, d)
                 n_people += 1
         n_pts = 0
@@ -280,7 +278,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             px[n_pts] = x
             py[n_pts] = y
             n_pts += 1
-            now = min(now, _gap(0.0, 0.0, 0.0, x, y, box, hx, hy))
+            now = min(now, _gap(0.0, 0.0, 1.0, 0.0, x, y, box, hx, hy))
         limit = min(clearance, now - 0.01)
         limit_people = min(people_margin, now_people_hard - 0.02)
         # the style margin (a safety-heavy w) is soft: breaching it ranks after any breach
@@ -305,10 +303,12 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                 x += v * dt * math.cos(mid)
                 y += v * dt * math.sin(mid)
                 th += p * dt
+                c_th = math.cos(th)  # once per step, not per return and person
+                s_th = math.sin(th)
                 hit = False
                 if s < horizon:
                     for j in range(n_pts):
-                        if _gap(x, y, th, px[j], py[j], box, hx, hy) < limit:
+                        if _gap(x, y, c_th, s_th, px[j], py[j], box, hx, hy) < limit:
                             hit = True
                             break
                 if not hit and s < people_horizon:
@@ -316,7 +316,8 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                     for j in range(n_people):
                         qx = ppos[j, 0] + pvel[j, 0] * t
                         qy = ppos[j, 1] + pvel[j, 1] * t
-                        if _gap(x, y, th, qx, qy, box, hx, hy) - person_radius < limit_people:
+                        body = _gap(x, y, c_th, s_th, qx, qy, box, hx, hy) - person_radius
+                        if body < limit_people:
                             hit = True
                             break
                         d = math.hypot(x - qx, y - qy) - person_radius
