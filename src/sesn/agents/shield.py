@@ -80,15 +80,17 @@ class ShieldConfig:
     clearance: float = round(CIRCUMRADIUS + 0.05, 3)
     """Metres from the robot centre to any LiDAR return that a command must keep."""
     people_clearance: float = round(CIRCUMRADIUS + 0.05, 3)
-    """Metres from the robot centre to a tracked person's body (centre less person_radius)."""
+    """Metres from the robot centre to a tracked person's body (centre less person_radius):
+    the hard clearance with ``circle``, and what the style margins count from with either
+    shape."""
     person_radius: float = 0.3
     """Body radius assumed for a tracked person, m."""
     shape: str = "circle"
-    """What keeps the clearance from the LiDAR returns: ``circle`` (the robot centre,
-    ``clearance``) or ``box`` (the footprint rectangle, ``box_margin`` from its edge: up to
-    17 cm closer beside the robot than the circle, so narrower doorways pass, but turning on
-    the spot may then be refused). People are kept at ``people_clearance`` from the centre
-    either way."""
+    """What keeps the clearance from the LiDAR returns and the people: ``circle`` (the robot
+    centre, ``clearance`` and ``people_clearance``) or ``box`` (the footprint rectangle,
+    ``box_margin`` and ``box_people_margin`` from its edge: up to 17 cm closer beside the
+    robot than the circle, so narrower doorways pass and people may walk past closer, but
+    turning on the spot may then be refused)."""
     box_margin: float = 0.05
     """``box``: metres from the footprint's edge to any LiDAR return."""
     box_people_margin: float = 0.05
