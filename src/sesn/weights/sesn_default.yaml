@@ -42,7 +42,8 @@ note: 'Seed 1 of three runs of the same command (seeds 0, 1, 2) trained side by 
   the snapshot (the last three of each run) and the seed were chosen on the validation suite with the
   planner of What was tried 31 (validation SR 100 %, the highest of the three seeds'' selected snapshots),
   not on the test maps. Driven through the box safety filter it was trained through and with the waypoint
-  planner (recorded in the file). Suite results: docs/generalisation/README.md.'
+  planner (recorded in the file). Suite results: docs/generalisation/README.md (at shipping, the suites
+  block below); with the filter of What was tried 36 (people kept from the footprint): docs/generalisation/box-people-runs/README.md.'
 wall_time_note: wall_time_s, env_steps, episodes and updates are the run's counters when the shipped checkpoint
   was written
 full_run:
