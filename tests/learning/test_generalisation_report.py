@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import functools
 import shutil
 
 from test_training import tiny_config
 
+import sesn.agents.shield as shield_module
+from sesn.agents.waypoints import WaypointConfig
 from sesn.training.generalisation import _summary, baseline_key
 from sesn.training.trainer import Trainer
 
@@ -29,18 +32,12 @@ def test_the_baseline_cache_is_keyed_by_the_filter_and_planner_choices_and_defau
                                                                                    monkeypatch):
     """A baseline scored with the filter off, or under other filter defaults, must not be
     reused for a report that runs it with the filter (baseline.json once lacked them)."""
-    import functools
-
-    import sesn.agents.shield as shield_module
-
     weights = tmp_path / "w.pt"
     weights.write_bytes(b"weights")
     on = baseline_key(weights, 100, None, True)
     assert on != baseline_key(weights, 100, False, True)
     assert on != baseline_key(weights, 100, None, None)
     assert on["shield_defaults"] == shield_module.ShieldConfig().as_dict()
-    from sesn.agents.waypoints import WaypointConfig
-
     assert on["waypoints"] == WaypointConfig().as_dict()
 
     # other defaults of the filter (a changed release): the key changes with them
