@@ -3,6 +3,7 @@ wall in a real env, steps out of an oncoming person's way, and travels with the 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -247,6 +248,50 @@ def test_the_style_margin_never_buys_distance_from_a_person_with_a_wall_hit():
         assert 0.55 - x >= cfg.clearance - 1e-6
 
 
+def test_a_breach_of_the_braking_margin_is_ranked_by_how_deep_it_goes():
+    """A person 2.5 m ahead, 0.6 m left of the robot's lane, walking at it at 1 m/s; a
+    safety-only w with a 1 m style margin that no command keeps. Ranked by how late the breach
+    comes, the standing robot won (the person walks past 0.48 m from it); ranked by how deep,
+    the robot drives out of the way and keeps the most distance any command of the grid keeps
+    (up to the 2.5 cm that closeness to the policy's command may tip)."""
+    cfg = ShieldConfig(style_people_margin=1.0, style_people_base=0.0)
+    person = (2.5, 0.6, -1.0, 0.0)
+    out = Shield(cfg, 10.0).filter(styled(np.full(N_BEAMS, 10.0), (1.0, 0.0, 0.0),
+                                          np.array([person])), FULL_AHEAD)
+    grid = [np.array([a, b]) for a in np.linspace(-1, 1, cfg.speeds)
+            for b in np.linspace(-1, 1, cfg.turns)]
+    kept = [closest_approach(cfg, g, person) for g in grid]
+    assert max(kept) < cfg.people_clearance + 1.0  # every command breaches the margin
+    got = closest_approach(cfg, out[0], person)
+    assert got >= max(kept) - 0.025
+    assert got > closest_approach(cfg, np.array([-1.0, 0.0]), person) + 0.3  # not standing
+
+
+def test_escaping_a_person_above_the_default_w_keeps_the_room_to_turn_from_a_wall():
+    """A wall 0.7 m ahead, a person behind and to the left walking after the robot, a
+    safety-only w, box shape: driving on towards the wall keeps the person furthest, but the
+    robot would then stand where it can no longer turn on the spot (its box may come to
+    0.35 m of the wall, the turn needs ``clearance``) and, unable to reverse, stay there. With
+    the turn room ranked in, the command chosen turns away and keeps more of it."""
+    cfg = ShieldConfig(style_people_margin=1.0, style_people_base=0.0, shape="box")
+    obs = styled(wall_ahead(0.7), (1.0, 0.0, 0.0), np.array([(-1.0, 0.6, 0.6, -0.2)]))
+
+    def least_to_wall(action: np.ndarray) -> float:
+        v, phi = action_to_command(action)
+        x = th = 0.0
+        least = math.inf
+        for _ in range(cfg.horizon):
+            mid = th + 0.5 * phi * DT
+            x, th = x + v * DT * math.cos(mid), th + phi * DT
+            least = min(least, 0.7 - x)
+        return least
+
+    with_room = Shield(cfg, 10.0).filter(obs, FULL_AHEAD)
+    without = Shield(dataclasses.replace(cfg, turn_room=0.0), 10.0).filter(obs, FULL_AHEAD)
+    assert least_to_wall(with_room[0]) > least_to_wall(without[0]) + 0.03
+    assert action_to_command(with_room[0])[1] != 0.0  # it turns
+
+
 def test_a_smoothness_heavy_w_blends_the_command_with_the_last_one():
     """Last command: stopped, straight. The policy asks for full speed and a hard left turn;
     with a style smoothing of 0.5, w's smoothness 0.8 (7/9 of the way from the default's 0.1
@@ -321,7 +366,9 @@ def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own(
                                          ("style_smoothing", 1.0),
                                          ("style_smoothing", math.inf),
                                          ("style_deadband", 1.0),
-                                         ("style_deadband", -0.1)])
+                                         ("style_deadband", -0.1),
+                                         ("style_depth_cost", -1.0), ("turn_room", math.nan),
+                                         ("turn_room_weight", -2.0)])
 def test_bad_settings_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"shield.{field}"):
         ShieldConfig(**{field: value})

@@ -30,7 +30,9 @@ limits), so a static return never comes closer than the clearance.
 Style: the filter also carries the part of w's driving style that the policies did not learn
 (docs/learning.md, What was tried 27). Scaled by ``style_excess`` (how far a weight lies above
 the default preference's: 0 there and below, 1 at a corner), a safety-heavy w keeps people a
-soft ``style_people_margin`` further away (a breach of it ranks after every hard breach), and a
+soft ``style_people_margin`` further away (a breach of it ranks after every hard breach, by
+how deep it goes; and there a command that takes the robot so near a wall that it could no
+longer turn on the spot ranks as one: ``style_depth_cost``, ``turn_room``), and a
 smoothness-heavy w first drops small turn commands (``style_deadband``) and blends the policy's
 command with the last applied one (``style_smoothing``). The smoothed command is only a
 proposal: when the filter would have to change it, it filters the policy's own command instead
@@ -141,6 +143,25 @@ class ShieldConfig:
     0.3 were chosen on the paper's training map, three seeds (What was tried 33; 0.2 taken
     off every turn before)."""
 
+    style_depth_cost: float = 200.0
+    """Style: rank per metre by which a command's rollout comes closer to a person than the
+    style margin asks; the command whose breach goes least deep wins (5 cm weigh as one step
+    of lateness did when the breach that came latest won). Why depth and not lateness: a late
+    but deep breach (driving on towards where a person walks) outranked an early shallow
+    one, and at the safety corner a 1.4 m margin in a crowd was breached nearly always, so
+    the robot kept less comfort distance than with 1.0 m (docs/learning.md, What was tried
+    37). Up to the default w it changes nothing: there a command that keeps the steering
+    margin always exists when the margin counts."""
+    turn_room: float = 0.05
+    """Style, above the default w (where the margin brakes): metres beyond ``clearance`` (at
+    which the robot can still turn on the spot) that a command's rollout should keep from
+    every static return; breaching it ranks like a breach of the people margin,
+    ``turn_room_weight`` times as heavy per metre. Why: with the box shape, a robot escaping
+    a person behind it drove up to a wall until it could neither drive nor turn and, unable
+    to reverse, stood there until the time ran out (What was tried 37). 0: off."""
+    turn_room_weight: float = 5.0
+    """See ``turn_room``."""
+
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
             raise ValueError(f"shield.shape must be one of {', '.join(SHAPES)}, got "
@@ -148,7 +169,7 @@ class ShieldConfig:
         for name in ("clearance", "people_clearance", "person_radius", "box_margin",
                      "box_people_margin",
                      "style_people_margin", "style_people_base", "style_smoothing",
-                     "style_deadband"):
+                     "style_deadband", "style_depth_cost", "turn_room", "turn_room_weight"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and not isinstance(value, bool)
                     and math.isfinite(value) and value >= 0.0):
@@ -227,7 +248,8 @@ def _gap(x: float, y: float, c: float, s: float, qx: float, qy: float, box: bool
 def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             clearance: float, people_margin: float, people_clearance: float,
             style_extra: np.ndarray,
-            steer_only: np.ndarray, steer_slack: float,
+            steer_only: np.ndarray, steer_slack: float, depth_cost: float, room: float,
+            room_weight: float,
             person_radius: float, horizon: int, people_horizon: int, box: bool, hx: float,
             hy: float, speeds: np.ndarray, turns: np.ndarray, cos_b: np.ndarray,
             sin_b: np.ndarray, dt: float, v_max: float, phi_max: float,
@@ -244,6 +266,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
     pvel = np.empty((PEOPLE_SLOTS, 2))
     firsts = np.empty(n_cand, dtype=np.int64)
     firsts_style = np.empty(n_cand, dtype=np.int64)
+    style_cost = np.empty(n_cand)
     cand_v = np.empty(n_cand)
     cand_p = np.empty(n_cand)
     for i in range(n):
@@ -300,6 +323,9 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             th = 0.0
             first = steps
             first_style = steps
+            depth = 0.0  # deepest breach of the style margin, m
+            room_short = 0.0  # deepest intrusion into the turn room (braking rows only), m
+            want_room = not steer_only[i]
             for s in range(steps):
                 mid = th + 0.5 * p * dt
                 x += v * dt * math.cos(mid)
@@ -313,6 +339,9 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                         if _gap(x, y, c_th, s_th, px[j], py[j], box, hx, hy) < limit:
                             hit = True
                             break
+                        if want_room:
+                            room_short = max(room_short,
+                                             room - math.hypot(px[j] - x, py[j] - y))
                 if not hit and s < people_horizon:
                     t = (s + 1) * dt
                     for j in range(n_people):
@@ -323,13 +352,17 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                             hit = True
                             break
                         d = math.hypot(x - qx, y - qy) - person_radius
-                        if d < limit_style and first_style == steps:
-                            first_style = s
+                        if d < limit_style:
+                            depth = max(depth, limit_style - d)
+                            if first_style == steps:
+                                first_style = s
                 if hit:
                     first = s
                     break
             firsts[k] = first
             firsts_style[k] = first_style
+            style_cost[k] = (100.0 + depth_cost * (depth + room_weight * room_short)
+                             if depth > 0.0 or room_short > 0.0 else 0.0)
             cand_v[k] = v
             cand_p[k] = p
             if k == 0 and first == steps and first_style == steps:
@@ -359,8 +392,8 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             cost = ((v - v0[i]) / v_max) ** 2 + ((p - p0[i]) / phi_max) ** 2
             if firsts[k] < steps:
                 cost += 1000.0 + 10.0 * (steps - firsts[k])
-            elif use_style and firsts_style[k] < steps:
-                cost += 100.0 + 10.0 * (steps - firsts_style[k])
+            elif use_style and style_cost[k] > 0.0:
+                cost += style_cost[k]
             elif use_style and steer_only[i] and v < v0[i] - steer_slack:
                 cost += 100.0
             if cost < best_cost:
@@ -446,6 +479,9 @@ class Shield:
                 float(c.people_clearance),
                 np.ascontiguousarray(extra, dtype=np.float64),
                 np.ascontiguousarray(steer, dtype=np.bool_), STEER_SLACK,
+                float(c.style_depth_cost),
+                float(c.clearance) + c.turn_room if c.turn_room > 0.0 else 0.0,
+                float(c.turn_room_weight),
                 float(c.person_radius), int(c.horizon), int(c.people_horizon), box,
                 FOOTPRINT_HALF[0], FOOTPRINT_HALF[1], self._speeds, self._turns, _COS, _SIN,
                 DT, V_MAX, PHI_MAX, out_v, out_p, changed)
