@@ -270,9 +270,10 @@ def test_a_breach_of_the_braking_margin_is_ranked_by_how_deep_it_goes():
 def test_escaping_a_person_above_the_default_w_keeps_the_room_to_turn_from_a_wall():
     """A wall 0.7 m ahead, a person behind and to the left walking after the robot, a
     safety-only w, box shape: driving on towards the wall keeps the person furthest, but the
-    robot would then stand where it can no longer turn on the spot (its box may come to
-    0.35 m of the wall, the turn needs ``clearance``) and, unable to reverse, stay there. With
-    the turn room ranked in, the command chosen turns away and keeps more of it."""
+    robot would then stand where it can no longer turn on the spot (the box lets its centre
+    come to 0.3 m of the wall; turning on the spot needs ``clearance``, 0.37 m) and, unable
+    to reverse, stay there. With the turn room ranked in, the command chosen turns away and
+    keeps more of it."""
     cfg = ShieldConfig(style_people_margin=1.0, style_people_base=0.0, shape="box")
     obs = styled(wall_ahead(0.7), (1.0, 0.0, 0.0), np.array([(-1.0, 0.6, 0.6, -0.2)]))
 
