@@ -3,12 +3,16 @@
 Spins the node until Ctrl-C, SIGTERM or an external shutdown (exit 0). A bad parameter of any
 kind (a value our checks refuse, an int given for a float, text for an int, an override rule or
 params file that rcl cannot parse) prints one line naming it and exits 2, never a traceback.
+SIGUSR1 prints where every thread of the node is (``faulthandler``) and the node goes on: the
+bring-up sends it to a node that ignored SIGINT, so its log says where it hung.
 """
 
 from __future__ import annotations
 
+import faulthandler
 import os
 import re
+import signal
 import sys
 import tempfile
 from collections.abc import Callable
@@ -89,6 +93,7 @@ def run_node(name: str, factory: Callable[[], Any], args: list[str] | None = Non
     """Create the node with ``factory()`` and spin it; ``on_exit(node)`` runs before it is
     destroyed (a summary line, closing a bag). Exits 2 on a bad parameter."""
     _init_rclpy(name, args)
+    faulthandler.register(signal.SIGUSR1)  # written from C: works while Python is stuck
     node = None
     status = 0
     try:

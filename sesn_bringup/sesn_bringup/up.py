@@ -9,7 +9,8 @@ entry script (``<prefix>/lib/<package>/<node>``, what ``ros2 run <package> <node
 its installed params YAML (``<prefix>/share/<package>/config/<node>.yaml``) and ``-p``
 overrides; the output of each is prefixed with its name. Ctrl-C (or SIGTERM) is forwarded as
 SIGINT to every node, publishers first and the recorder last, so the bag is closed; a node that
-does not stop in time gets SIGTERM, then SIGKILL. Children also get SIGTERM if this process dies
+does not stop in time gets SIGUSR1 (its threads' stacks go to its log: where it hung), SIGTERM,
+then SIGKILL. Children also get SIGTERM if this process dies
 (PR_SET_PDEATHSIG), so no orphan is left behind. Exit status: 0 after a clean Ctrl-C, 1 when a
 node died on its own or had to be killed.
 """
@@ -224,7 +225,8 @@ class Stack:
 
     def _interrupt(self, children: Sequence[Child], timeout: float) -> None:
         """SIGINT these children at once and wait for all of them until one deadline; those
-        still running then get SIGTERM, and 3 s later SIGKILL."""
+        still running then get SIGUSR1 (a stack dump, see node_main), SIGTERM, and 3 s later
+        SIGKILL."""
         running = [c for c in children if c.proc.poll() is None]
         for child in running:
             child.proc.send_signal(signal.SIGINT)
@@ -233,7 +235,10 @@ class Stack:
             try:
                 child.proc.wait(max(0.0, deadline - time.monotonic()))
             except subprocess.TimeoutExpired:
-                self._say(f"{child.name} did not stop {timeout:g} s after SIGINT: SIGTERM")
+                self._say(f"{child.name} did not stop {timeout:g} s after SIGINT: SIGTERM "
+                          "(its stacks are in its log)")
+                child.proc.send_signal(signal.SIGUSR1)  # run_node: dump every thread's stack
+                time.sleep(0.5)  # let the dump reach the pipe before SIGTERM
                 child.proc.terminate()
         for child in running:
             if child.proc.poll() is None:

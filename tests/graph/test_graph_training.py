@@ -76,7 +76,11 @@ def test_sesn_train_backend_ros_runs_the_nodes_as_processes(tmp_path):
         capture_output=True, text=True, timeout=240)
 
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    assert "nodes exited with" not in proc.stdout  # sim and curriculum stopped cleanly
+    # sim and curriculum stopped cleanly; if not, their logs say where they were (a CI run
+    # once saw the sim ignore SIGINT and SIGTERM, killed after 13 s: not reproduced since)
+    logs = "".join(f"\n--- {p.name}:\n{p.read_text()[-2000:]}"
+                   for p in sorted((out / "node_logs").glob("*.log")))
+    assert "nodes exited with" not in proc.stdout, proc.stdout[-2000:] + logs
     assert load_policy(out / "final.pt").method == "sesn"
     with open(out / "progress.csv") as f:
         assert int(float(list(csv.DictReader(f))[-1]["env_steps"])) == 300

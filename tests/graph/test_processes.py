@@ -15,7 +15,7 @@ import pytest
 from nodes_helpers import policy_checkpoint
 from rclpy.parameter import Parameter
 from sesn_bringup.recorder_node import RecorderNode
-from sesn_bringup.up import Stack
+from sesn_bringup.up import Child, Stack
 from sesn_sim.session import SimSession
 
 from sesn.metrics import aggregate
@@ -157,6 +157,60 @@ def test_sesn_up_forwards_ctrl_c_and_leaves_no_orphans(tmp_path, inherited):
     assert not any(alive(pid) for pid in children)
     assert bag_summary(bag)["topics"]["/odom"]["count"] > 10
     assert metrics_from_bag(bag)["n"] >= 1
+
+
+HUNG_NODE = """
+import signal, time
+from rclpy.node import Node
+from sesn_bringup.node_main import run_node
+
+class Hung(Node):
+    def __init__(self):
+        super().__init__("hung_node")
+        self.create_timer(0.05, self.stuck_in_a_callback)
+
+    def stuck_in_a_callback(self):
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        print("stuck", flush=True)
+        while True:
+            time.sleep(0.1)
+
+run_node("hung_node", Hung)
+"""
+
+
+def test_a_node_that_ignores_sigint_leaves_its_stacks_in_its_log(tmp_path):
+    """A node hung in a callback: the stack's stop escalates, and the node's output (its log)
+    says where it was (run_node's SIGUSR1 dump), so a hang in CI can be read afterwards."""
+    proc = subprocess.Popen([sys.executable, "-c", HUNG_NODE], stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    assert proc.stdout is not None
+    assert proc.stdout.readline().strip() == "stuck"
+    stack = Stack(echo=False)
+    stack.children.append(Child("hung", ["hung"], proc))
+    codes = stack.stop(timeout=1.0)
+    output = proc.stdout.read()
+    assert codes["hung"] in (-signal.SIGTERM, -signal.SIGKILL), output
+    assert "most recent call first" in output and "stuck_in_a_callback" in output, output
+
+
+def test_sigusr1_dumps_a_running_node_s_stacks_and_it_goes_on(tmp_path):
+    stack = Stack(log_dir=tmp_path / "logs", echo=False)
+    sim = stack.start("sim", {"scenario": "empty", "seed": 3, "wait_for_goal": True},
+                      ready_text="waiting for a goal")
+    try:
+        assert stack.wait_ready(sim, timeout=60)
+        sim.proc.send_signal(signal.SIGUSR1)
+        deadline = time.monotonic() + 10
+        log = tmp_path / "logs" / "sim.log"
+        while "most recent call first" not in log.read_text() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        time.sleep(0.5)
+        assert sim.proc.poll() is None
+    finally:
+        codes = stack.stop()
+    assert "most recent call first" in log.read_text()
+    assert codes == {"sim": 0}
 
 
 def test_session_rejects_a_bad_reset_without_changing_state():
