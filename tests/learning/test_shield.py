@@ -327,32 +327,6 @@ def test_a_smoothness_heavy_w_drives_straight_through_small_turn_commands():
     np.testing.assert_array_equal(Shield(cfg, 10.0).filter(default, ask), ask)
 
 
-def test_a_small_turn_towards_a_goal_well_off_the_heading_passes_the_deadband():
-    """The deadband (0.3 x 7/9 at w's smoothness 0.8) swallows a small turn command, unless
-    it turns towards a goal that lies more than the cone (0.3 rad) off the heading: that turn
-    is the route, not weaving. A turn away from that goal, or towards a goal inside the cone,
-    is still dropped; with the cone off every small turn is."""
-    free = np.full(N_BEAMS, 10.0)
-    w = np.array((0.1, 0.1, 0.8))
-
-    def at(goal_angle: float) -> np.ndarray:
-        goal = (5.0 * math.cos(goal_angle), 5.0 * math.sin(goal_angle))
-        return make_observation(free, None, 0.0, 0.0, 0.0, 0.0, 0.0, goal, w,
-                                max_range=10.0)[None]
-
-    ask = np.array([[0.5, 0.2], [0.5, -0.2]], np.float32)  # left, right; below d = 0.233
-    cfg = ShieldConfig(style_smoothing=0.0, style_deadband=0.3, style_deadband_cone=0.3)
-    off_left = np.repeat(at(math.radians(40.0)), 2, axis=0)
-    np.testing.assert_allclose(Shield(cfg, 10.0).filter(off_left, ask), [[0.5, 0.2], [0.5, 0.0]],
-                               atol=1e-6)
-    near_left = np.repeat(at(math.radians(10.0)), 2, axis=0)
-    np.testing.assert_allclose(Shield(cfg, 10.0).filter(near_left, ask),
-                               [[0.5, 0.0], [0.5, 0.0]], atol=1e-6)
-    no_cone = ShieldConfig(style_smoothing=0.0, style_deadband=0.3, style_deadband_cone=0.0)
-    np.testing.assert_allclose(Shield(no_cone, 10.0).filter(off_left, ask),
-                               [[0.5, 0.0], [0.5, 0.0]], atol=1e-6)
-
-
 def post_ranges(px: float, py: float, radius: float = 0.1, max_range: float = 10.0):
     """Ranges of a LiDAR that sees one round post of ``radius`` centred at (px, py)."""
     c, s = np.cos(BEAM_ANGLES), np.sin(BEAM_ANGLES)
@@ -394,8 +368,6 @@ def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own(
                                          ("style_smoothing", math.inf),
                                          ("style_deadband", 1.0),
                                          ("style_deadband", -0.1),
-                                         ("style_deadband_cone", 4.0),
-                                         ("style_deadband_cone", -0.1),
                                          ("style_depth_cost", -1.0), ("turn_room", math.nan),
                                          ("turn_room_weight", -2.0)])
 def test_bad_settings_name_the_field(field, value):

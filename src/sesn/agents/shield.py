@@ -33,9 +33,8 @@ the default preference's: 0 there and below, 1 at a corner), a safety-heavy w ke
 soft ``style_people_margin`` further away (a breach of it ranks after every hard breach, by
 how deep it goes; and there a command that takes the robot so near a wall that it could no
 longer turn on the spot ranks as one: ``style_depth_cost``, ``turn_room``), and a
-smoothness-heavy w first drops small turn commands (``style_deadband``; not those towards a
-goal well off the heading, ``style_deadband_cone``) and blends the policy's command with the
-last applied one (``style_smoothing``). The smoothed command is only a
+smoothness-heavy w first drops small turn commands (``style_deadband``) and blends the policy's
+command with the last applied one (``style_smoothing``). The smoothed command is only a
 proposal: when the filter would have to change it, it filters the policy's own command instead
 (style never weakens an avoiding turn; What was tried 33). Below that, up to the default w, a
 steering margin from people grows with w's safety weight (``style_people_base``): kept only
@@ -59,7 +58,6 @@ import numpy as np
 from numba import njit
 
 from sesn.observation import (
-    GOAL_ANGLE_INDEX,
     PEOPLE_FEATURES,
     PEOPLE_SLOTS,
     PEOPLE_SPEED_SCALE,
@@ -136,23 +134,14 @@ class ShieldConfig:
     clearance to people did not move with w over half of the simplex (What was tried 34); a
     margin that could also brake cost the aisles 12 SR points at the default w (What was
     tried 35, which chose 0.6)."""
-    style_deadband: float = 0.6
+    style_deadband: float = 0.3
     """Style: before the blend, with ``d`` = this x ``style_excess`` of w's smoothness weight
     (a fraction of PHI_MAX), turn commands smaller than ``d`` become straight driving, those
-    from ``d`` to ``2 d`` ramp from 0 to ``2 d``, larger ones pass (but see
-    ``style_deadband_cone``); < 1 (0: off). Why: the blend halves the step-to-step wobble,
-    but most of a path's heading change is the weaving of small corrections over seconds
-    (docs/learning.md, What was tried 30). The shape was chosen on the paper's training map,
-    three seeds (What was tried 33, at 0.3; 0.2 taken off every turn before), 0.6 with the
-    cone on fresh validation-stream crowds and the validation suite's paper-style maps (What
-    was tried 39)."""
-    style_deadband_cone: float = 0.3
-    """Style: a turn command towards the goal the policy is given (the planner's waypoint)
-    passes the deadband whole where that goal lies more than this off the heading, rad (0:
-    off). Why: the deadband also swallowed the policy's gentle turns towards a waypoint 30-40
-    degrees off, and the robot drove on off its route for seconds; a larger deadband
-    without this broke the smoothness corner (paper-style maps: SR 1.0 -> 0.2-0.9 per map),
-    with it the corner keeps 1.0 (What was tried 39)."""
+    from ``d`` to ``2 d`` ramp from 0 to ``2 d``, larger ones pass; < 1 (0: off). Why: the
+    blend halves the step-to-step wobble, but most of a path's heading change is the weaving
+    of small corrections over seconds (docs/learning.md, What was tried 30). The shape and
+    0.3 were chosen on the paper's training map, three seeds (What was tried 33; 0.2 taken
+    off every turn before)."""
 
     style_depth_cost: float = 200.0
     """Style: rank per metre by which a command's rollout comes closer to a person than the
@@ -180,8 +169,7 @@ class ShieldConfig:
         for name in ("clearance", "people_clearance", "person_radius", "box_margin",
                      "box_people_margin",
                      "style_people_margin", "style_people_base", "style_smoothing",
-                     "style_deadband", "style_deadband_cone", "style_depth_cost", "turn_room",
-                     "turn_room_weight"):
+                     "style_deadband", "style_depth_cost", "turn_room", "turn_room_weight"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and not isinstance(value, bool)
                     and math.isfinite(value) and value >= 0.0):
@@ -189,9 +177,6 @@ class ShieldConfig:
         if self.style_deadband >= 1.0:
             raise ValueError("shield.style_deadband must be < 1 (at 1 a smoothness-only w "
                              f"could never turn), got {self.style_deadband!r}")
-        if self.style_deadband_cone > math.pi:
-            raise ValueError("shield.style_deadband_cone must be an angle <= pi rad, got "
-                             f"{self.style_deadband_cone!r}")
         if self.style_smoothing >= 1.0:
             raise ValueError("shield.style_smoothing must be < 1 (at 1 a smoothness-only w "
                              f"would never change the command), got {self.style_smoothing!r}")
@@ -469,13 +454,8 @@ class Shield:
             # off every turn slowed the corrections that need a full turn: What was tried 33)
             d = c.style_deadband * excess
             m = np.abs(a[:, 1])
-            banded = np.where(m < d, 0.0, np.where(m < 2.0 * d, 2.0 * (m - d), m))
-            if c.style_deadband_cone > 0.0:
-                # a turn towards a goal well off the heading is the route, not weaving
-                goal = obs2[:, GOAL_ANGLE_INDEX] * math.pi
-                toward = (np.abs(goal) > c.style_deadband_cone) & (a[:, 1] * goal > 0.0)
-                banded = np.where(toward, m, banded)
-            a[:, 1] = np.sign(a[:, 1]) * banded
+            m = np.where(m < d, 0.0, np.where(m < 2.0 * d, 2.0 * (m - d), m))
+            a[:, 1] = np.sign(a[:, 1]) * m
         if c.style_smoothing > 0.0:
             b = (c.style_smoothing * excess)[:, None]
             last = np.stack([2.0 * obs2[:, V_INDEX] - 1.0, obs2[:, PHI_INDEX]], axis=-1)
