@@ -37,6 +37,19 @@ def observation(ranges: np.ndarray, people: np.ndarray | None = None) -> np.ndar
                             max_range=10.0, people=people, people_radius=0.25)[None]
 
 
+def rollout(action: np.ndarray, steps: int) -> list[tuple[float, float, float]]:
+    """The poses (x, y, heading) after each of ``steps`` steps of the command ``action`` from
+    the origin, with the filter's own unicycle model (the heading's midpoint per step)."""
+    v, phi = action_to_command(action)
+    x = y = th = 0.0
+    out = []
+    for _ in range(steps):
+        mid = th + 0.5 * phi * DT
+        x, y, th = x + v * DT * math.cos(mid), y + v * DT * math.sin(mid), th + phi * DT
+        out.append((x, y, th))
+    return out
+
+
 def test_a_safe_action_passes_unchanged():
     shield = Shield(ShieldConfig(), 10.0)
     obs = observation(np.full(N_BEAMS, 10.0))
@@ -91,11 +104,7 @@ def test_a_stopped_robot_moves_out_of_the_way_of_a_person_walking_at_it():
     shield = Shield(cfg, 10.0)
     out = shield.filter(obs, stand)
     assert shield.changed == 1
-    v, phi = action_to_command(out[0])
-    x = y = th = 0.0
-    for k in range(1, cfg.people_horizon + 1):
-        mid = th + 0.5 * phi * DT
-        x, y, th = x + v * DT * math.cos(mid), y + v * DT * math.sin(mid), th + phi * DT
+    for k, (x, y, _) in enumerate(rollout(out[0], cfg.people_horizon), start=1):
         gap = math.hypot(x - (2.0 - 1.0 * DT * k), y - 0.5) - cfg.person_radius
         assert gap >= cfg.people_clearance - 1e-6, k
 
@@ -138,15 +147,9 @@ def test_the_excess_styles_are_neutral_at_the_default_preference_and_full_at_the
 def closest_approach(cfg: ShieldConfig, action: np.ndarray, person: tuple[float, ...]) -> float:
     """Least distance from the robot centre to the body of a person (x, y, vx, vy) walking
     on, along the rollout of ``action`` over the people horizon."""
-    v, phi = action_to_command(action)
-    x = y = th = 0.0
-    least = math.inf
-    for k in range(1, cfg.people_horizon + 1):
-        mid = th + 0.5 * phi * DT
-        x, y, th = x + v * DT * math.cos(mid), y + v * DT * math.sin(mid), th + phi * DT
-        px, py = person[0] + person[2] * DT * k, person[1] + person[3] * DT * k
-        least = min(least, math.hypot(x - px, y - py) - cfg.person_radius)
-    return least
+    return min(math.hypot(x - person[0] - person[2] * DT * k, y - person[1] - person[3] * DT * k)
+               for k, (x, y, _) in enumerate(rollout(action, cfg.people_horizon), start=1)
+               ) - cfg.person_radius
 
 
 def test_a_safety_heavy_w_keeps_further_from_people():
@@ -240,11 +243,7 @@ def test_the_style_margin_never_buys_distance_from_a_person_with_a_wall_hit():
     person = (-0.9, 0.0, 0.5, 0.0)
     out = Shield(cfg, 10.0).filter(styled(ranges, (1.0, 0.0, 0.0), np.array([person])),
                                    FULL_AHEAD)
-    v, phi = action_to_command(out[0])
-    x = y = th = 0.0
-    for _ in range(cfg.horizon):
-        mid = th + 0.5 * phi * DT
-        x, y, th = x + v * DT * math.cos(mid), y + v * DT * math.sin(mid), th + phi * DT
+    for x, _, _ in rollout(out[0], cfg.horizon):
         assert 0.55 - x >= cfg.clearance - 1e-6
 
 
@@ -278,14 +277,7 @@ def test_escaping_a_person_above_the_default_w_keeps_the_room_to_turn_from_a_wal
     obs = styled(wall_ahead(0.7), (1.0, 0.0, 0.0), np.array([(-1.0, 0.6, 0.6, -0.2)]))
 
     def least_to_wall(action: np.ndarray) -> float:
-        v, phi = action_to_command(action)
-        x = th = 0.0
-        least = math.inf
-        for _ in range(cfg.horizon):
-            mid = th + 0.5 * phi * DT
-            x, th = x + v * DT * math.cos(mid), th + phi * DT
-            least = min(least, 0.7 - x)
-        return least
+        return min(0.7 - x for x, _, _ in rollout(action, cfg.horizon))
 
     with_room = Shield(cfg, 10.0).filter(obs, FULL_AHEAD)
     without = Shield(dataclasses.replace(cfg, turn_room=0.0), 10.0).filter(obs, FULL_AHEAD)
