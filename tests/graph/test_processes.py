@@ -179,7 +179,7 @@ run_node("hung_node", Hung)
 """
 
 
-def test_a_node_that_ignores_sigint_leaves_its_stacks_in_its_log(tmp_path):
+def test_a_node_that_ignores_sigint_leaves_its_stacks_in_its_log():
     """A node hung in a callback: the stack's stop escalates, and the node's output (its log)
     says where it was (run_node's SIGUSR1 dump), so a hang in CI can be read afterwards."""
     proc = subprocess.Popen([sys.executable, "-c", HUNG_NODE], stdout=subprocess.PIPE,
@@ -198,11 +198,11 @@ def test_sigusr1_dumps_a_running_node_s_stacks_and_it_goes_on(tmp_path):
     stack = Stack(log_dir=tmp_path / "logs", echo=False)
     sim = stack.start("sim", {"scenario": "empty", "seed": 3, "wait_for_goal": True},
                       ready_text="waiting for a goal")
+    log = tmp_path / "logs" / "sim.log"
     try:
         assert stack.wait_ready(sim, timeout=60)
         sim.proc.send_signal(signal.SIGUSR1)
         deadline = time.monotonic() + 10
-        log = tmp_path / "logs" / "sim.log"
         while "most recent call first" not in log.read_text() and time.monotonic() < deadline:
             time.sleep(0.1)
         time.sleep(0.5)
