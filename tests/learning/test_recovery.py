@@ -12,7 +12,7 @@ import yaml
 
 from sesn.agents.networks import Actor, NetworkConfig
 from sesn.agents.policy import Policy
-from sesn.agents.recovery import TURN_FIRST, StallRecovery
+from sesn.agents.recovery import BLOCKED_AFTER, TURN_FIRST, StallRecovery
 from sesn.agents.shield import ShieldConfig
 from sesn.agents.waypoints import WaypointConfig
 from sesn.env import action_to_command
@@ -70,6 +70,28 @@ def test_the_pursuit_turns_on_the_spot_towards_a_goal_behind():
     right_ahead = observation(0.0, (4.0, -4.0 * math.tan(0.5 * TURN_FIRST)))[None]
     v, phi = action_to_command(rec.apply(right_ahead, POLICY_ACTION)[0])
     assert v > 0.0 and phi < 0.0
+
+
+def test_a_pursuit_drive_that_leaves_the_robot_at_rest_turns_on_the_spot_instead():
+    """Goal 0.1 rad to the right, straight ahead as far as the pursuit goes: while the robot
+    stays at rest (the filter refused the drive: a wall just ahead), the pursuit drives for
+    ``BLOCKED_AFTER`` steps and then turns on the spot towards the goal's side; where the
+    drive gets the robot moving it goes on driving."""
+    cfg = WaypointConfig(stall_patience=1, stall_steps=8)
+    goal = (4.0, -4.0 * math.tan(0.1))
+    rec = StallRecovery(cfg)
+    at_rest = observation(0.0, goal)[None]
+    commands = [action_to_command(rec.apply(at_rest, POLICY_ACTION)[0]) for _ in range(8)]
+    for v, _ in commands[:BLOCKED_AFTER]:
+        assert v == pytest.approx(cfg.stall_speed)
+    for v, phi in commands[BLOCKED_AFTER:]:
+        assert v == pytest.approx(0.0) and phi < 0.0
+    rec = StallRecovery(cfg)
+    rec.apply(at_rest, POLICY_ACTION)
+    moving = observation(0.4, goal)[None]
+    for _ in range(7):
+        v, _ = action_to_command(rec.apply(moving, POLICY_ACTION)[0])
+        assert v == pytest.approx(cfg.stall_speed)
 
 
 def test_a_moving_robot_is_never_taken_over_and_a_reset_forgets_the_count():

@@ -361,7 +361,8 @@ def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own(
                                          ("style_deadband", 1.0),
                                          ("style_deadband", -0.1),
                                          ("style_depth_cost", -1.0), ("turn_room", math.nan),
-                                         ("turn_room_weight", -2.0)])
+                                         ("turn_room_weight", -2.0),
+                                         ("escape_margin", -0.01)])
 def test_bad_settings_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"shield.{field}"):
         ShieldConfig(**{field: value})
@@ -458,3 +459,59 @@ def test_the_box_shape_keeps_people_from_the_footprint_so_a_person_may_pass_besi
     in_lane = observation(np.full(N_BEAMS, 10.0), np.array([[2.0, 0.3, -1.0, 0.0]]))
     box.filter(in_lane, stand)
     assert box.changed == 1
+
+
+def test_a_box_robot_at_rest_before_a_wall_turns_on_the_spot_at_the_escape_margin():
+    """Centre 0.345 m from a wall ahead, a turn on the spot commanded step after step: a full
+    quarter turn swings a corner of the 0.5 x 0.4 m footprint (circumradius 0.32 m) within
+    0.025 m of the wall, inside ``box_margin`` (0.05 m). The box filter used to stop the turn
+    there, and the robot, unable to reverse, could neither drive nor turn. A turn on the spot
+    now keeps ``escape_margin`` instead, and a drive at the wall is still refused."""
+    d = 0.345
+    turn = np.array([[-1.0, 1.0]], np.float32)
+
+    def heading_after(cfg: ShieldConfig, steps: int) -> float:
+        shield, th = Shield(cfg, 10.0), 0.0
+        for _ in range(steps):
+            cos = np.cos(BEAM_ANGLES + th)  # the wall x = d seen from the turned robot
+            ranges = np.minimum(np.where(cos > 1e-6, d / np.maximum(cos, 1e-6), 10.0), 10.0)
+            v, phi = action_to_command(shield.filter(observation(ranges), turn)[0])
+            assert v == 0.0
+            th += phi * DT
+            gap = d - max(sx * FOOTPRINT_HALF[0] * math.cos(th) - sy * FOOTPRINT_HALF[1]
+                          * math.sin(th) for sx in (-1, 1) for sy in (-1, 1))
+            assert gap >= cfg.escape_margin - 1e-6
+        return th
+
+    cfg = ShieldConfig(shape="box")
+    assert heading_after(cfg, 20) > math.pi / 2
+    assert heading_after(dataclasses.replace(cfg, escape_margin=0.0), 20) < 0.6
+    ahead = Shield(cfg, 10.0).filter(observation(wall_ahead(d)), np.array([[-0.8, 0.0]],
+                                                                           np.float32))
+    assert action_to_command(ahead[0])[0] == 0.0
+
+
+def test_a_box_robot_driven_at_a_wall_in_a_real_env_stops_where_it_can_still_turn_away():
+    """Full speed at the east wall of the empty room, then a turn on the spot commanded for
+    4 s: the box filter stops the robot where it can still turn (its centre at least the
+    circumradius + ``escape_margin`` from the wall), and it turns round; with the escape off
+    it stopped closer, turned a little and then could neither drive nor turn."""
+    def drive(cfg: ShieldConfig) -> tuple[float, float]:
+        venv = VectorFactoryNav(1, "empty", seed=0, world_options=WorldOptions(lidar_range=10.0))
+        venv.set_task(0, start=(7.0, 8.0, 0.0), goal=(2.0, 2.0))
+        shield = Shield(cfg, 10.0)
+        obs, _ = venv.reset(seed=0)
+        for k in range(100):
+            a = FULL_AHEAD if k < 60 else np.array([[-1.0, 1.0]], np.float32)
+            obs, _, _, _, info = venv.step(shield.filter(obs, a))
+            assert info["episodes"][0] is None
+            if k == 59:
+                gap = 10.0 - float(venv.world.pose[0, 0])
+        return gap, float(venv.world.pose[0, 2])
+
+    cfg = ShieldConfig(shape="box")
+    gap, heading = drive(cfg)
+    assert gap >= CIRCUMRADIUS + cfg.escape_margin
+    assert abs(heading) > 1.0  # 4 rad turned, wrapped to (-pi, pi]
+    old_gap, old_heading = drive(dataclasses.replace(cfg, escape_margin=0.0))
+    assert old_gap < gap and abs(old_heading) < 0.6

@@ -126,6 +126,27 @@ def test_a_tracked_person_leaves_no_obstacle_but_an_untracked_return_does():
     assert counts[0] == 0 and counts[1] >= 1
 
 
+def test_near_the_robot_a_waypoint_may_be_seen_past_a_wall_but_not_through_it():
+    """Within ``near`` of the robot a sight line may pass closer to an obstacle than
+    ``inflate`` (the robot may stand beside a wall), but not through an obstacle cell: a
+    waypoint seen across a door jamb's corner 0.3 m ahead had the robot drive at the jamb
+    and stand there until the time ran out."""
+    from sesn.agents.waypoints import _visible
+
+    cfg = WaypointConfig()
+    cell = cfg.cell
+    clear = np.full((20, 20), 5.0)
+    clear[5, 6] = 0.0  # an obstacle cell around (1.3, 1.1)
+    clear[6, 6] = 0.5 * cfg.inflate  # beside it, inside the inflation
+    assert cfg.near > 0.3
+    through = (1.0, 1.1, 3.0, 1.1)
+    beside = (1.0, 1.3, 3.0, 1.3)
+    assert not _visible(clear, 0.0, 0.0, cell, *through, cfg.inflate, cfg.near)
+    assert _visible(clear, 0.0, 0.0, cell, *beside, cfg.inflate, cfg.near)
+    # beyond near the inflation counts: seen from further back, both are blocked
+    assert not _visible(clear, 0.0, 0.0, cell, 0.2, 1.3, 3.0, 1.3, cfg.inflate, cfg.near)
+
+
 def test_a_new_goal_or_a_jump_in_the_pose_starts_a_new_map(tmp_path):
     venv, planner, obs, _ = first_step(room_with_wall(tmp_path))
     first = planner.maps[0]

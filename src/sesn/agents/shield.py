@@ -21,7 +21,10 @@ command is *safe* when along its rollout
   that prediction.
 
 Where the robot is already closer than a clearance (a person stepped up to it), the limit is
-what it has now, less 1-2 cm: moving away is always allowed. The policy's command passes
+what it has now, less 1-2 cm: moving away is always allowed. The robot cannot reverse, so with
+``shape="box"`` a turn on the spot keeps only ``escape_margin`` from the returns, and a
+command that would leave it where it could neither turn nor drive on ranks after every
+command that breaches no hard clearance. The policy's command passes
 unchanged when it is safe. Otherwise the safe command nearest to it (squared differences of v
 / V_MAX and phi / PHI_MAX) is sent; when no candidate is safe, the one whose first breach
 comes last. Stopping is always possible within one 0.1 s step (the robot has no acceleration
@@ -161,6 +164,18 @@ class ShieldConfig:
     to reverse, stood there until the time ran out (What was tried 37). 0: off."""
     turn_room_weight: float = 5.0
     """See ``turn_room``."""
+    escape_margin: float = 0.02
+    """``shape="box"``, at every w: the margin (m) from the static returns that a turn on the
+    spot (a command slower than ``ESCAPE_SPEED``) keeps instead of ``box_margin``; and a
+    command whose rollout ends with the centre within ``CIRCUMRADIUS + escape_margin +
+    ESCAPE_SLACK`` of a static return, where the robot could no longer turn on the spot at
+    that margin, and with the way straight on blocked within ``ESCAPE_AHEAD``, ranks after
+    every command that breaches no hard clearance
+    (``DEAD_END_COST``; where the robot is already that close, only coming closer counts).
+    Why: the robot cannot reverse; beside a wall ahead with its centre 0.30-0.35 m from it,
+    it could neither drive on nor turn, and stood there until the time ran out in 8 of the
+    10 timeouts on fresh doorway worlds at the default w (docs/learning.md, What was tried
+    40). 0: off (as before)."""
 
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
@@ -169,7 +184,8 @@ class ShieldConfig:
         for name in ("clearance", "people_clearance", "person_radius", "box_margin",
                      "box_people_margin",
                      "style_people_margin", "style_people_base", "style_smoothing",
-                     "style_deadband", "style_depth_cost", "turn_room", "turn_room_weight"):
+                     "style_deadband", "style_depth_cost", "turn_room", "turn_room_weight",
+                     "escape_margin"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and not isinstance(value, bool)
                     and math.isfinite(value) and value >= 0.0):
@@ -207,6 +223,19 @@ _COS = np.cos(BEAM_ANGLES)
 _SIN = np.sin(BEAM_ANGLES)
 _DEFAULT_W = np.asarray(DEFAULT_PREFERENCE, dtype=np.float64)
 
+
+ESCAPE_SPEED = 0.02
+"""m/s: commands up to this speed turn on the spot (``escape_margin``)."""
+ESCAPE_SLACK = 0.01
+"""m: how much further than a turn on the spot at ``escape_margin`` needs a command's rollout
+should end from every static return (``escape_margin``)."""
+ESCAPE_AHEAD = 0.3
+"""m: an end pose counts as a dead end only where the way straight on is blocked within this
+much (beside a wall, with the way ahead free, the robot drives on)."""
+DEAD_END_COST = 900.0
+"""Rank of a command that ends where the robot could not turn on the spot: after any
+command that breaches no hard clearance (style breaches cost 100 and more), before any that
+does (1000 and more)."""
 
 STEER_SLACK = 0.1
 """m/s: how much slower than the policy's command a command may be and still count as keeping
@@ -249,7 +278,8 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             clearance: float, people_margin: float, people_clearance: float,
             style_extra: np.ndarray,
             steer_only: np.ndarray, steer_slack: float, depth_cost: float, room: float,
-            room_weight: float,
+            room_weight: float, escape_margin: float, escape_speed: float, turn_free: float,
+            escape_ahead: float, dead_cost: float,
             person_radius: float, horizon: int, people_horizon: int, box: bool, hx: float,
             hy: float, speeds: np.ndarray, turns: np.ndarray, cos_b: np.ndarray,
             sin_b: np.ndarray, dt: float, v_max: float, phi_max: float,
@@ -269,6 +299,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
     style_cost = np.empty(n_cand)
     cand_v = np.empty(n_cand)
     cand_p = np.empty(n_cand)
+    dead = np.zeros(n_cand, dtype=np.bool_)
     for i in range(n):
         n_people = 0
         now_people = np.inf  # from the centre: what the style margins count from
@@ -288,6 +319,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                 n_people += 1
         n_pts = 0
         now = np.inf
+        now_centre = np.inf
         for b in range(N_BEAMS):
             r = obs[i, SCAN_START + b] * lidar_range
             if r >= 0.999 * lidar_range or r > reach:
@@ -304,7 +336,13 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             py[n_pts] = y
             n_pts += 1
             now = min(now, _gap(0.0, 0.0, 1.0, 0.0, x, y, box, hx, hy))
+            now_centre = min(now_centre, r)
         limit = min(clearance, now - 0.01)
+        # a turn on the spot may come closer (box): the robot's only way out, as it cannot
+        # reverse; no command should end where it could not turn at that margin
+        escape = box and escape_margin > 0.0
+        limit_spot = min(escape_margin, now - 0.005) if escape else limit
+        limit_dead = min(turn_free, now_centre - 0.005) if escape else -1.0
         limit_people = min(people_margin, now_people_hard - 0.02)
         # the style margin (a safety-heavy w) is soft: breaching it ranks after any breach
         # of the hard clearances, so keeping it never drives the robot into something
@@ -326,6 +364,9 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             depth = 0.0  # deepest breach of the style margin, m
             room_short = 0.0  # deepest intrusion into the turn room (braking rows only), m
             want_room = not steer_only[i]
+            lim = limit_spot if v <= escape_speed else limit
+            end_centre = np.inf
+            blocked = False  # the way straight on from the end pose
             for s in range(steps):
                 mid = th + 0.5 * p * dt
                 x += v * dt * math.cos(mid)
@@ -336,12 +377,19 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                 hit = False
                 if s < horizon:
                     for j in range(n_pts):
-                        if _gap(x, y, c_th, s_th, px[j], py[j], box, hx, hy) < limit:
+                        if _gap(x, y, c_th, s_th, px[j], py[j], box, hx, hy) < lim:
                             hit = True
                             break
                         if want_room:
                             room_short = max(room_short,
                                              room - math.hypot(px[j] - x, py[j] - y))
+                        if s == horizon - 1 and escape:
+                            end_centre = min(end_centre, math.hypot(px[j] - x, py[j] - y))
+                            ahead = c_th * (px[j] - x) + s_th * (py[j] - y)
+                            side = -s_th * (px[j] - x) + c_th * (py[j] - y)
+                            if (0.0 < ahead < hx + clearance + escape_ahead
+                                    and abs(side) < hy + clearance):
+                                blocked = True
                 if not hit and s < people_horizon:
                     t = (s + 1) * dt
                     for j in range(n_people):
@@ -365,7 +413,8 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                              if depth > 0.0 or room_short > 0.0 else 0.0)
             cand_v[k] = v
             cand_p[k] = p
-            if k == 0 and first == steps and first_style == steps:
+            dead[k] = blocked and end_centre < limit_dead
+            if k == 0 and first == steps and first_style == steps and not dead[k]:
                 own_clean = True
                 break
         if own_clean:
@@ -392,7 +441,12 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             cost = ((v - v0[i]) / v_max) ** 2 + ((p - p0[i]) / phi_max) ** 2
             if firsts[k] < steps:
                 cost += 1000.0 + 10.0 * (steps - firsts[k])
-            elif use_style and style_cost[k] > 0.0:
+                if cost < best_cost:
+                    best_cost, best_k, best_v, best_p = cost, k, v, p
+                continue
+            if dead[k]:
+                cost += dead_cost
+            if use_style and style_cost[k] > 0.0:
                 cost += style_cost[k]
             elif use_style and steer_only[i] and v < v0[i] - steer_slack:
                 cost += 100.0
@@ -481,7 +535,8 @@ class Shield:
                 np.ascontiguousarray(steer, dtype=np.bool_), STEER_SLACK,
                 float(c.style_depth_cost),
                 float(c.clearance) + c.turn_room if c.turn_room > 0.0 else 0.0,
-                float(c.turn_room_weight),
+                float(c.turn_room_weight), float(c.escape_margin), ESCAPE_SPEED,
+                CIRCUMRADIUS + c.escape_margin + ESCAPE_SLACK, ESCAPE_AHEAD, DEAD_END_COST,
                 float(c.person_radius), int(c.horizon), int(c.people_horizon), box,
                 FOOTPRINT_HALF[0], FOOTPRINT_HALF[1], self._speeds, self._turns, _COS, _SIN,
                 DT, V_MAX, PHI_MAX, out_v, out_p, changed)

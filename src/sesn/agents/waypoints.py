@@ -498,17 +498,18 @@ def _astar(clear: np.ndarray, cell: float, start: int, goal: int, inflate: float
 def _visible(clear: np.ndarray, ox: float, oy: float, cell: float, x0: float, y0: float,
              x1: float, y1: float, inflate: float, near: float) -> bool:
     """Whether the segment (x0, y0) -> (x1, y1) keeps ``inflate`` from every obstacle cell
-    of the map, not counting its first ``near`` metres (the robot may stand closer)."""
+    of the map; over its first ``near`` metres (the robot may stand closer) it need only
+    miss the obstacle cells themselves (a waypoint seen across a door jamb's corner beside
+    the robot had it drive at the jamb and stand there)."""
     h, w = clear.shape
     length = math.hypot(x1 - x0, y1 - y0)
     n = int(length / (0.5 * cell)) + 1
     for k in range(n + 1):
         t = k / n
-        if t * length < near:
-            continue
+        need = 1e-9 if t * length < near else inflate
         j = int(math.floor((x0 + t * (x1 - x0) - ox) / cell))
         i = int(math.floor((y0 + t * (y1 - y0) - oy) / cell))
-        if 0 <= i < h and 0 <= j < w and clear[i, j] < inflate:
+        if 0 <= i < h and 0 <= j < w and clear[i, j] < need:
             return False
     return True
 
