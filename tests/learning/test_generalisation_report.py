@@ -1,15 +1,19 @@
-"""The generalisation report's view of a run: its training summary comes from the furthest file."""
+"""The generalisation report: a run's training summary comes from the furthest file; the report
+renders runs and a baseline, or a baseline file alone."""
 
 from __future__ import annotations
 
 import functools
+import json
 import shutil
+from pathlib import Path
 
+import pytest
 from test_training import tiny_config
 
 import sesn.agents.shield as shield_module
 from sesn.agents.waypoints import WaypointConfig
-from sesn.training.generalisation import _summary, baseline_key
+from sesn.training.generalisation import _summary, baseline_key, main, write_report
 from sesn.training.trainer import Trainer
 
 
@@ -44,3 +48,34 @@ def test_the_baseline_cache_is_keyed_by_the_filter_and_planner_choices_and_defau
     monkeypatch.setattr(shield_module, "ShieldConfig",
                         functools.partial(shield_module.ShieldConfig, style_people_base=0.3))
     assert baseline_key(weights, 100, None, True) != on
+
+
+DOCS = Path(__file__).resolve().parents[2] / "docs" / "generalisation" / "box-people-runs"
+
+
+def _tables(report: Path) -> list[str]:
+    return [line for line in report.read_text().splitlines() if line.startswith("|")]
+
+
+def test_the_report_renders_the_committed_runs_as_before_and_a_policy_file_alone(tmp_path):
+    """The committed report's results, rendered again, give its tables line for line; with no
+    runs the report is of the baseline file alone (its column and targets, no seed columns)."""
+    saved = json.loads((DOCS / "results.json").read_text())
+    baseline = json.loads((DOCS / "baseline.json").read_text())
+    runs = [Path(r) for r in saved["runs"]]
+    again = write_report(runs, saved["results"], tmp_path / "runs", [], [], baseline)
+    assert _tables(again) == _tables(DOCS / "README.md")
+
+    alone = write_report([], [], tmp_path / "alone", ["--baseline", "w.pt"], [], baseline)
+    lines = _tables(alone)
+    name = f"`{Path(baseline['key']['weights']).name}` (no selection)"
+    assert "| layout | " + name + " |" in lines
+    assert not any("seed" in line or "validation SR" in line for line in lines)
+    mean = baseline["test"]["mean"]
+    assert any(line.startswith(f"| mean | {100 * mean['sr']:.0f} (") for line in lines)
+    assert f"| test mean CR | <= 5 % | {100 * mean['cr']:.0f} " \
+           f"{'yes' if mean['cr'] <= 0.05 else 'no'} |" in lines
+    with pytest.raises(ValueError, match="at least one run or a baseline"):
+        write_report([], [], tmp_path / "none", [], [])
+    with pytest.raises(SystemExit):
+        main(["--out", str(tmp_path / "none")])

@@ -1,6 +1,6 @@
 """Generalisation report: select each run on the validation suite, score it on the test suites.
 
-    python -m sesn.training.generalisation RUN_DIR [RUN_DIR ...] --out docs/generalisation
+    python -m sesn.training.generalisation [RUN_DIR ...] --out docs/generalisation
         [--episodes 100] [--validation-episodes 20] [--snapshots 5] [--pictures WEIGHTS]
         [--baseline WEIGHTS] [--shield auto|on|off] [--waypoints auto|on|off]
 
@@ -15,11 +15,11 @@ Writes OUT/README.md (tables per layout kind and seed, the targets and whether t
 run's training wall time) and OUT/results.json; with ``--pictures WEIGHTS``, OUT/img/<kind>.png
 shows that policy's paths on the first test map of each layout kind. ``--baseline WEIGHTS``
 adds a column for a policy file (e.g. the shipped one) scored the same way without selection
-(cached in OUT/baseline.json). ``--shield on|off`` runs every policy with or without the safety
-filter (``sesn.agents.shield``; default auto: as each file was trained) and keeps its caches
-apart (``*-shield-on.json``); ``--waypoints on|off`` likewise for the waypoint planner
-(``sesn.agents.waypoints``: the policy aimed along a path on a map of its own scans;
-``*-waypoints-on.json``).
+(cached in OUT/baseline.json); with no RUN_DIR the report is of that file alone.
+``--shield on|off`` runs every policy with or without the safety filter (``sesn.agents.shield``;
+default auto: as each file was trained) and keeps its caches apart (``*-shield-on.json``);
+``--waypoints on|off`` likewise for the waypoint planner (``sesn.agents.waypoints``: the policy
+aimed along a path on a map of its own scans; ``*-waypoints-on.json``).
 """
 
 from __future__ import annotations
@@ -180,24 +180,27 @@ def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
                  pictures_of: Path | None = None) -> Path:
     seeds = [r["run"].get("seed", "?") for r in results]
     scored = results + ([baseline] if baseline else [])
+    if not scored:
+        raise ValueError("a report needs at least one run or a baseline")
     names = [f"seed {s}" for s in seeds] + ([f"`{Path(baseline['key']['weights']).name}` "
                                              "(no selection)"] if baseline else [])
+    selection = (f"Selection: {RULE}, on the validation suite "
+                 f"({results[0]['key']['validation_episodes']} episodes per map)"
+                 if results else "No runs: the policy file alone, without selection")
     lines = [
         "# Generalisation to unseen factory layouts",
         "",
         f"Made by `python -m sesn.training.generalisation {' '.join(argv)}` on "
         f"{platform.node()} ({platform.machine()}, Python {platform.python_version()}).",
         "",
-        f"Preference w = {list(DEFAULT_PREFERENCE)}. Selection: {RULE}, on the validation "
-        f"suite ({results[0]['key']['validation_episodes']} episodes per map). Results: "
-        f"{results[0]['key']['episodes']} episodes per map of the test suite (5 maps per "
+        f"Preference w = {list(DEFAULT_PREFERENCE)}. {selection}. Results: "
+        f"{scored[0]['key']['episodes']} episodes per map of the test suite (5 maps per "
         "layout kind, seeds of their own) and of the paper's maps. Cells are SR % (CR %).",
-        "",
-        "## Runs",
-        "",
-        "| seed | command | env steps | training wall time | selected | validation SR |",
-        "|---|---|---|---|---|---|",
     ]
+    if results:
+        lines += ["", "## Runs", "",
+                  "| seed | command | env steps | training wall time | selected | validation SR |",
+                  "|---|---|---|---|---|---|"]
     for r in results:
         s = r["summary"]
         sel = next(x for x in r["selection"] if x["path"] == r["selected"])
@@ -206,29 +209,25 @@ def write_report(runs: list[Path], results: list[dict[str, Any]], out: Path,
                      f"min | {Path(r['selected']).name} | {_pct(sel['val_sr'])} % |")
     for suite, title in (("test", "Test suite, by layout kind"),
                          ("paper", "The paper's maps")):
-        lines += ["", f"## {title}", "",
-                  "| layout | " + " | ".join(f"seed {s}" for s in seeds)
-                  + " | mean over seeds | path ratio (mean over seeds) |"
-                  + (f" {names[-1]} |" if baseline else ""),
-                  "|---|" + "---|" * (len(seeds) + 2 + (1 if baseline else 0))]
-        groups = [g["group"] for g in results[0][suite]["groups"]] + ["mean"]
+        head = ["layout"] + [f"seed {s}" for s in seeds] + (
+            ["mean over seeds", "path ratio (mean over seeds)"] if results else []) + names[
+            len(seeds):]
+        lines += ["", f"## {title}", "", "| " + " | ".join(head) + " |",
+                  "|" + "---|" * len(head)]
+        groups = [g["group"] for g in scored[0][suite]["groups"]] + ["mean"]
         for g in groups:
-            cells, srs, ratios = [], [], []
-            for r in results:
-                row = _row(r, suite, g)
-                cells.append(f"{_pct(row['sr'])} ({_pct(row['cr'])})")
-                srs.append(row["sr"])
-                if row.get("path_ratio") is not None:
-                    ratios.append(row["path_ratio"])
-            ratio = f"{np.mean(ratios):.2f}" if ratios else "-"
-            extra = ""
+            rows = [_row(r, suite, g) for r in results]
+            cells = [g] + [f"{_pct(row['sr'])} ({_pct(row['cr'])})" for row in rows]
+            if results:
+                ratios = [row["path_ratio"] for row in rows if row.get("path_ratio") is not None]
+                cells += [_pct(float(np.mean([row["sr"] for row in rows]))),
+                          f"{np.mean(ratios):.2f}" if ratios else "-"]
             if baseline:
                 b = _row(baseline, suite, g)
                 pr = b.get("path_ratio")
-                extra = (f" {_pct(b['sr'])} ({_pct(b['cr'])}), path ratio "
-                         f"{'-' if pr is None else f'{pr:.2f}'} |")
-            lines.append(f"| {g} | " + " | ".join(cells)
-                         + f" | {_pct(float(np.mean(srs)))} | {ratio} |" + extra)
+                cells.append(f"{_pct(b['sr'])} ({_pct(b['cr'])}), path ratio "
+                             f"{'-' if pr is None else f'{pr:.2f}'}")
+            lines.append("| " + " | ".join(cells) + " |")
     lines += ["", "## Targets", "",
               "| target | bound | " + " | ".join(names) + " |",
               "|---|---|" + "---|" * len(scored)]
@@ -281,7 +280,7 @@ def draw_pictures(weights: Path, out: Path, episodes: int = 10,
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("runs", nargs="+", type=Path)
+    ap.add_argument("runs", nargs="*", type=Path)
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--episodes", type=int, default=100)
     ap.add_argument("--validation-episodes", type=int, default=20)
@@ -292,6 +291,8 @@ def main(argv: list[str] | None = None) -> int:
     add_shield_argument(ap)
     add_waypoints_argument(ap)
     args = ap.parse_args(argv)
+    if not args.runs and args.baseline is None:
+        ap.error("give at least one RUN_DIR or --baseline WEIGHTS")
     set_torch_threads(args.torch_threads)
     shield = shield_choice(args.shield)
     waypoints = shield_choice(args.waypoints)
