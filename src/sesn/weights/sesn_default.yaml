@@ -43,7 +43,8 @@ note: 'Seed 1 of three runs of the same command (seeds 0, 1, 2) trained side by 
   planner of What was tried 31 (validation SR 100 %, the highest of the three seeds'' selected snapshots),
   not on the test maps. Driven through the box safety filter it was trained through and with the waypoint
   planner (recorded in the file). Suite results: docs/generalisation/README.md (at shipping, the suites
-  block below); with the filter of What was tried 36 (people kept from the footprint): docs/generalisation/box-people-runs/README.md.'
+  block below); with the filter of What was tried 36 (people kept from the footprint): docs/generalisation/box-people-runs/README.md;
+  with the current filter (What was tried 40, the box escape rules): docs/generalisation/shipped/README.md.'
 wall_time_note: wall_time_s, env_steps, episodes and updates are the run's counters when the shipped checkpoint
   was written
 full_run:
