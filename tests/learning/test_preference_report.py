@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from sesn.agents import DEFAULT_WEIGHTS
 from sesn.training import preference_report as pr
@@ -95,3 +96,19 @@ def test_the_styled_teacher_can_stand_in_for_a_policy() -> None:
     row = pr._row(driver, [load_scenario("simple")], pr.SAFE, 4, 0)
     assert row["n"] == 4 and row["sr"] >= 0.75
     assert pr._digest(Path(pr.TEACHER)) != pr._digest(DEFAULT_WEIGHTS)
+
+
+def test_jobs_run_the_parts_side_by_side_with_the_same_results(tmp_path) -> None:
+    """--jobs 2 computes styles, edges and grid in worker processes; every part's episodes and
+    seeds are its own, so the cache holds what one process computes."""
+    args = ["--labels", "shipped", "--episodes", "1", "--edge-episodes", "1",
+            "--grid-episodes", "1", "--grid-step", "0.5"]
+    assert pr.main([str(DEFAULT_WEIGHTS), "--out", str(tmp_path / "one"), *args]) == 0
+    assert pr.main([str(DEFAULT_WEIGHTS), "--out", str(tmp_path / "two"), *args,
+                    "--jobs", "2"]) == 0
+    one = json.loads((tmp_path / "one" / "shipped.json").read_text())
+    two = json.loads((tmp_path / "two" / "shipped.json").read_text())
+    for section in pr.SECTIONS:
+        assert json.dumps(two[section]) == json.dumps(one[section]), section
+    with pytest.raises(SystemExit):
+        pr.main([str(DEFAULT_WEIGHTS), "--out", str(tmp_path / "bad"), *args, "--jobs", "0"])

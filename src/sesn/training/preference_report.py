@@ -2,7 +2,7 @@
 
     python -m sesn.training.preference_report POLICY [POLICY ...] --out docs/preference
         [--labels A,B] [--episodes 100] [--edge-episodes 100] [--grid-episodes 100]
-        [--grid-step 0.1] [--waypoints auto|on|off]
+        [--grid-step 0.1] [--waypoints auto|on|off] [--jobs 1]
 
 For every policy file (a shipped weights file or a run's snapshot; ``teacher`` in place of a
 file: the styled training teacher, ``GeodesicTeacher(style=TeacherStyle())``, which reads the
@@ -23,7 +23,9 @@ default auto: as each file says). Results are cached per policy in OUT/<label>.j
 the policy file's sha256, the seed and ``--waypoints``, each part (styles, edges, grid) by its
 own counts (a second call only rewrites the report; a call with more edge episodes re-runs
 only the edges);
-OUT/README.md has the tables, OUT/img/ the plots.
+OUT/README.md has the tables, OUT/img/ the plots. ``--jobs N`` runs a policy's parts that are
+not cached in up to N processes side by side (same results: each part has its own episodes
+and seeds).
 """
 
 from __future__ import annotations
@@ -226,26 +228,48 @@ def evaluate_grid(policy: _Driver, name: str, episodes: int, step: float, seed: 
     return {"rows": rows, "default": default, **front_quality(returns, grid, ref)}
 
 
+def _section(path: Path, waypoints: bool | None, section: str, counts: dict[str, Any],
+             seed: int) -> Any:
+    """One part of ``evaluate_policy`` (``SECTIONS``), with a driver of its own: a worker
+    process of ``--jobs`` runs it."""
+    policy = _driver(path, waypoints)
+    if section == "styles":
+        return evaluate_styles(policy, path.name, counts["episodes"], seed)
+    if section == "edges":
+        return evaluate_edges(policy, path.name, counts["edge_episodes"], seed)
+    return evaluate_grid(policy, path.name, counts["grid_episodes"], counts["grid_step"], seed)
+
+
 def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes: int,
-                    grid_step: float, seed: int, log: Any = print,
-                    waypoints: bool | None = None,
-                    reuse: dict[str, Any] | None = None) -> dict[str, Any]:
+                    grid_step: float, seed: int, waypoints: bool | None = None,
+                    reuse: dict[str, Any] | None = None, jobs: int = 1) -> dict[str, Any]:
     """Styles, edges and grid of one policy (see the module docstring); ``waypoints``:
     ``load_policy``'s (None: as the file says). ``reuse``: an earlier result of the same
     policy, seed and settings; each part whose counts (``SECTIONS``) are unchanged is taken
-    from it instead of run again."""
+    from it instead of run again. ``jobs`` > 1 runs the parts left in that many processes
+    side by side (each part's episodes and seeds are its own, so the results are the same)."""
     counts = {"episodes": episodes, "edge_episodes": edge_episodes,
               "grid_episodes": grid_episodes, "grid_step": grid_step}
-    policy = _driver(path, waypoints)
-    run = {"styles": lambda: evaluate_styles(policy, path.name, episodes, seed, log),
-           "edges": lambda: evaluate_edges(policy, path.name, edge_episodes, seed, log),
-           "grid": lambda: evaluate_grid(policy, path.name, grid_episodes, grid_step, seed,
-                                         log)}
     out: dict[str, Any] = {"policy": str(path), **counts}
+    todo = []
     for section, depends in SECTIONS.items():
-        same = reuse is not None and section in reuse and all(
-            reuse.get(k) == counts[k] for k in depends)
-        out[section] = reuse[section] if same and reuse is not None else run[section]()
+        if reuse is not None and section in reuse and all(
+                reuse.get(k) == counts[k] for k in depends):
+            out[section] = reuse[section]
+        else:
+            todo.append(section)
+    if jobs > 1 and len(todo) > 1:
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
+
+        # spawn: a fresh interpreter per worker (torch and numba threads do not survive fork)
+        with ProcessPoolExecutor(min(jobs, len(todo)),
+                                 mp_context=multiprocessing.get_context("spawn")) as pool:
+            futures = {sec: pool.submit(_section, path, waypoints, sec, counts, seed)
+                       for sec in todo}
+            out.update({sec: f.result() for sec, f in futures.items()})
+    else:
+        out.update({sec: _section(path, waypoints, sec, counts, seed) for sec in todo})
     return out
 
 
@@ -370,9 +394,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--grid-episodes", type=int, default=100)
     ap.add_argument("--grid-step", type=float, default=0.1)
     ap.add_argument("--seed", type=int, default=4242)
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="processes that run a policy's styles, edges and grid side by side")
     add_torch_threads_argument(ap)
     add_waypoints_argument(ap)
     args = ap.parse_args(argv)
+    if args.jobs < 1:
+        ap.error(f"--jobs must be at least 1, got {args.jobs}")
     set_torch_threads(args.torch_threads)
     waypoints = shield_choice(args.waypoints)
     labels = (args.labels.split(",") if args.labels
@@ -402,7 +430,7 @@ def main(argv: list[str] | None = None) -> int:
         if res is None or any(res.get(k) != v for k, v in counts.items()):
             res = {**evaluate_policy(path, args.episodes, args.edge_episodes,
                                      args.grid_episodes, args.grid_step, args.seed,
-                                     waypoints=waypoints, reuse=old), **key}
+                                     waypoints=waypoints, reuse=old, jobs=args.jobs), **key}
             cache.write_text(json.dumps(res, indent=1))  # a cache: NaN kept as NaN
         results[label] = res
     draw(results, args.out / "img")
