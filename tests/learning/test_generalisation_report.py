@@ -79,3 +79,20 @@ def test_the_report_renders_the_committed_runs_as_before_and_a_policy_file_alone
         write_report([], [], tmp_path / "none", [], [])
     with pytest.raises(SystemExit):
         main(["--out", str(tmp_path / "none")])
+
+
+def test_jobs_score_the_suites_in_worker_processes_with_the_same_results(tmp_path):
+    """--jobs 2 sends the test and paper suites to worker processes; every suite has its own
+    episodes and seeds, so the cached result equals the one-process one."""
+    from sesn.agents import DEFAULT_WEIGHTS
+
+    args = ["--baseline", str(DEFAULT_WEIGHTS), "--episodes", "1", "--waypoints", "on"]
+    assert main([*args, "--out", str(tmp_path / "one")]) == 0
+    assert main([*args, "--out", str(tmp_path / "two"), "--jobs", "2"]) == 0
+    one = json.loads((tmp_path / "one" / "baseline.json").read_text())
+    two = json.loads((tmp_path / "two" / "baseline.json").read_text())
+    assert len(one["test"]["maps"]) == 35 and len(one["paper"]["maps"]) == 4
+    for suite in ("test", "paper"):
+        assert json.dumps(two[suite]) == json.dumps(one[suite]), suite
+    with pytest.raises(SystemExit):
+        main([*args, "--out", str(tmp_path / "bad"), "--jobs", "0"])

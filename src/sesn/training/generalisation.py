@@ -2,7 +2,7 @@
 
     python -m sesn.training.generalisation [RUN_DIR ...] --out docs/generalisation
         [--episodes 100] [--validation-episodes 20] [--snapshots 5] [--pictures WEIGHTS]
-        [--baseline WEIGHTS] [--shield auto|on|off] [--waypoints auto|on|off]
+        [--baseline WEIGHTS] [--shield auto|on|off] [--waypoints auto|on|off] [--jobs 1]
 
 For every run: the last ``--snapshots`` snapshots (the final one among them) are scored on the
 validation suite (``--validation-episodes`` per map, the default w) and the best is chosen
@@ -19,15 +19,20 @@ adds a column for a policy file (e.g. the shipped one) scored the same way witho
 ``--shield on|off`` runs every policy with or without the safety filter (``sesn.agents.shield``;
 default auto: as each file was trained) and keeps its caches apart (``*-shield-on.json``);
 ``--waypoints on|off`` likewise for the waypoint planner (``sesn.agents.waypoints``: the policy
-aimed along a path on a map of its own scans; ``*-waypoints-on.json``).
+aimed along a path on a map of its own scans; ``*-waypoints-on.json``). ``--jobs N`` runs the
+snapshots' validation and the test and paper suites of every run and of the baseline in up to
+N processes side by side (same results: every suite has its own episodes and seeds).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
 import platform
 import sys
+from collections.abc import Callable
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -99,10 +104,20 @@ def validation_result(weights: Path, episodes: int, shield: bool | None = None,
                                   waypoints=waypoints))
 
 
+def _call(pool: Executor | None, fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Future[Any]:
+    """``fn(*args, **kwargs)`` in ``pool`` (a worker process), else here and now."""
+    if pool is not None:
+        return pool.submit(fn, *args, **kwargs)
+    done: Future[Any] = Future()
+    done.set_result(fn(*args, **kwargs))
+    return done
+
+
 def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
                  log: Any = print, shield: bool | None = None,
-                 waypoints: bool | None = None) -> dict[str, Any]:
-    """Selection and test results of one run (cached in RUN/generalisation.json)."""
+                 waypoints: bool | None = None, pool: Executor | None = None) -> dict[str, Any]:
+    """Selection and test results of one run (cached in RUN/generalisation.json); ``pool``:
+    the snapshots' validation and the test and paper suites run in its processes."""
     candidates = _candidates(run, last)
     key = {"episodes": episodes, "validation_episodes": val_episodes, "snapshots": last,
            "candidates": [str(p) for p in candidates], **defaults_key(waypoints, shield)}
@@ -111,8 +126,10 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
 
     def select_and_test() -> dict[str, Any]:
         rows: list[dict[str, Any]] = []
-        for path in candidates:
-            res = validation_result(path, val_episodes, shield, waypoints)
+        scored = [_call(pool, validation_result, path, val_episodes, shield, waypoints)
+                  for path in candidates]
+        for path, future in zip(candidates, scored, strict=True):
+            res = future.result()
             rows.append({"path": str(path), "val_sr": res["mean"]["sr"],
                          "val_cr": res["mean"]["cr"],
                          "val_groups": {g["group"]: g["sr"] for g in res["groups"]},
@@ -120,11 +137,12 @@ def evaluate_run(run: Path, episodes: int, val_episodes: int, last: int,
             log(f"{path}: validation SR {rows[-1]['val_sr']:.3f} CR {rows[-1]['val_cr']:.3f}")
         best = max(rows, key=lambda r: (r["val_sr"], -r["val_cr"], r["order"]))
         log(f"{run}: selected {best['path']}")
+        test = _call(pool, _suite, Path(best["path"]), "test", episodes, seed=4096,
+                     shield=shield, waypoints=waypoints)
+        paper = _call(pool, _suite, Path(best["path"]), "paper", episodes, seed=8192,
+                      shield=shield, waypoints=waypoints)
         return {"rule": RULE, "selection": rows, "selected": best["path"],
-                "test": _suite(Path(best["path"]), "test", episodes, seed=4096, shield=shield,
-                               waypoints=waypoints),
-                "paper": _suite(Path(best["path"]), "paper", episodes, seed=8192,
-                                shield=shield, waypoints=waypoints),
+                "test": test.result(), "paper": paper.result(),
                 "summary": _summary(run),
                 "run": json.loads((run / "run.json").read_text())
                 if (run / "run.json").exists() else {}}
@@ -142,14 +160,20 @@ def baseline_key(weights: Path, episodes: int, shield: bool | None,
 
 
 def evaluate_weights(weights: Path, episodes: int, cache: Path, shield: bool | None = None,
-                     waypoints: bool | None = None) -> dict[str, Any]:
+                     waypoints: bool | None = None, pool: Executor | None = None
+                     ) -> dict[str, Any]:
     """Test and paper suite results of one policy file (cached by its bytes, the episodes and
-    the filter's and planner's choices and defaults, as the runs' results are)."""
-    return cached(cache, baseline_key(weights, episodes, shield, waypoints), lambda: {
-        "test": _suite(weights, "test", episodes, seed=4096, shield=shield, waypoints=waypoints),
-        "paper": _suite(weights, "paper", episodes, seed=8192, shield=shield,
-                        waypoints=waypoints),
-        "run": {"seed": f"baseline {weights.name}"}})
+    the filter's and planner's choices and defaults, as the runs' results are); ``pool``: the
+    two suites run in its processes."""
+    def score() -> dict[str, Any]:
+        test = _call(pool, _suite, weights, "test", episodes, seed=4096, shield=shield,
+                     waypoints=waypoints)
+        paper = _call(pool, _suite, weights, "paper", episodes, seed=8192, shield=shield,
+                      waypoints=waypoints)
+        return {"test": test.result(), "paper": paper.result(),
+                "run": {"seed": f"baseline {weights.name}"}}
+
+    return cached(cache, baseline_key(weights, episodes, shield, waypoints), score)
 
 
 def _row(res: dict[str, Any], suite: str, name: str) -> dict[str, Any]:
@@ -290,16 +314,33 @@ def main(argv: list[str] | None = None) -> int:
     add_torch_threads_argument(ap)
     add_shield_argument(ap)
     add_waypoints_argument(ap)
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="processes that run the suites side by side (same results)")
     args = ap.parse_args(argv)
     if not args.runs and args.baseline is None:
         ap.error("give at least one RUN_DIR or --baseline WEIGHTS")
+    if args.jobs < 1:
+        ap.error(f"--jobs must be at least 1, got {args.jobs}")
     set_torch_threads(args.torch_threads)
     shield = shield_choice(args.shield)
     waypoints = shield_choice(args.waypoints)
-    results = [evaluate_run(r, args.episodes, args.validation_episodes, args.snapshots,
-                            shield=shield, waypoints=waypoints) for r in args.runs]
-    baseline = (evaluate_weights(args.baseline, args.episodes, args.out / "baseline.json",
-                                 shield, waypoints) if args.baseline else None)
+    pool = (ProcessPoolExecutor(args.jobs, mp_context=multiprocessing.get_context("spawn"))
+            if args.jobs > 1 else None)  # spawn: torch and numba threads do not survive fork
+    try:
+        # threads only wait: each run's and the baseline's suites go to the pool together
+        # (one thread, in turn, without a pool)
+        with ThreadPoolExecutor(len(args.runs) + 1 if pool is not None else 1) as wait:
+            runs = [wait.submit(evaluate_run, r, args.episodes, args.validation_episodes,
+                                args.snapshots, shield=shield, waypoints=waypoints, pool=pool)
+                    for r in args.runs]
+            base = (wait.submit(evaluate_weights, args.baseline, args.episodes,
+                                args.out / "baseline.json", shield, waypoints, pool)
+                    if args.baseline else None)
+            results = [f.result() for f in runs]
+            baseline = base.result() if base is not None else None
+    finally:
+        if pool is not None:
+            pool.shutdown()
     pictures = (draw_pictures(args.pictures, args.out, shield=shield, waypoints=waypoints)
                 if args.pictures else [])
     print(write_report(args.runs, results, args.out, argv, pictures, baseline, args.pictures))
