@@ -376,15 +376,18 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
                 s_th = math.sin(th)
                 hit = False
                 if s < horizon:
+                    at_end = escape and s == horizon - 1
                     for j in range(n_pts):
                         if _gap(x, y, c_th, s_th, px[j], py[j], box, hx, hy) < lim:
                             hit = True
                             break
+                        if not (want_room or at_end):
+                            continue
+                        centre = math.hypot(px[j] - x, py[j] - y)
                         if want_room:
-                            room_short = max(room_short,
-                                             room - math.hypot(px[j] - x, py[j] - y))
-                        if s == horizon - 1 and escape:
-                            end_centre = min(end_centre, math.hypot(px[j] - x, py[j] - y))
+                            room_short = max(room_short, room - centre)
+                        if at_end:
+                            end_centre = min(end_centre, centre)
                             ahead = c_th * (px[j] - x) + s_th * (py[j] - y)
                             side = -s_th * (px[j] - x) + c_th * (py[j] - y)
                             if (0.0 < ahead < hx + clearance + escape_ahead

@@ -28,11 +28,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import multiprocessing
 import platform
 import sys
 from collections.abc import Callable
-from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPoolExecutor
+from concurrent.futures import Executor, Future, ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -43,6 +42,7 @@ from sesn.agents.waypoints import add_waypoints_argument
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 from sesn.training.result_cache import cached, choice_tag, defaults_key, file_digest
+from sesn.training.workers import add_jobs_argument, process_pool
 
 RULE = "max validation-suite mean SR, then min mean CR, then the later snapshot"
 TARGETS = {
@@ -314,33 +314,25 @@ def main(argv: list[str] | None = None) -> int:
     add_torch_threads_argument(ap)
     add_shield_argument(ap)
     add_waypoints_argument(ap)
-    ap.add_argument("--jobs", type=int, default=1,
-                    help="processes that run the suites side by side (same results)")
+    add_jobs_argument(ap, "the suites")
     args = ap.parse_args(argv)
     if not args.runs and args.baseline is None:
         ap.error("give at least one RUN_DIR or --baseline WEIGHTS")
-    if args.jobs < 1:
-        ap.error(f"--jobs must be at least 1, got {args.jobs}")
     set_torch_threads(args.torch_threads)
     shield = shield_choice(args.shield)
     waypoints = shield_choice(args.waypoints)
-    pool = (ProcessPoolExecutor(args.jobs, mp_context=multiprocessing.get_context("spawn"))
-            if args.jobs > 1 else None)  # spawn: torch and numba threads do not survive fork
-    try:
-        # threads only wait: each run's and the baseline's suites go to the pool together
-        # (one thread, in turn, without a pool)
-        with ThreadPoolExecutor(len(args.runs) + 1 if pool is not None else 1) as wait:
-            runs = [wait.submit(evaluate_run, r, args.episodes, args.validation_episodes,
-                                args.snapshots, shield=shield, waypoints=waypoints, pool=pool)
-                    for r in args.runs]
-            base = (wait.submit(evaluate_weights, args.baseline, args.episodes,
-                                args.out / "baseline.json", shield, waypoints, pool)
-                    if args.baseline else None)
-            results = [f.result() for f in runs]
-            baseline = base.result() if base is not None else None
-    finally:
-        if pool is not None:
-            pool.shutdown()
+    # threads only wait: each run's and the baseline's suites go to the pool together
+    # (one thread, in turn, without a pool)
+    with (process_pool(args.jobs, args.torch_threads) as pool,
+          ThreadPoolExecutor(len(args.runs) + 1 if pool is not None else 1) as wait):
+        runs = [wait.submit(evaluate_run, r, args.episodes, args.validation_episodes,
+                            args.snapshots, shield=shield, waypoints=waypoints, pool=pool)
+                for r in args.runs]
+        base = (wait.submit(evaluate_weights, args.baseline, args.episodes,
+                            args.out / "baseline.json", shield, waypoints, pool)
+                if args.baseline else None)
+        results = [f.result() for f in runs]
+        baseline = base.result() if base is not None else None
     pictures = (draw_pictures(args.pictures, args.out, shield=shield, waypoints=waypoints)
                 if args.pictures else [])
     print(write_report(args.runs, results, args.out, argv, pictures, baseline, args.pictures))

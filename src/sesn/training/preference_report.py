@@ -33,6 +33,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -44,6 +45,7 @@ from sesn.agents.waypoints import add_waypoints_argument
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
 from sesn.training.result_cache import defaults_key, file_digest
+from sesn.training.workers import add_jobs_argument, process_pool
 
 SAFE, FAST, SMOOTH = (0.8, 0.1, 0.1), (0.1, 0.8, 0.1), (0.1, 0.1, 0.8)
 STYLES = {"safety-heavy": SAFE, "efficiency-heavy": FAST, "smoothness-heavy": SMOOTH,
@@ -228,26 +230,31 @@ def evaluate_grid(policy: _Driver, name: str, episodes: int, step: float, seed: 
     return {"rows": rows, "default": default, **front_quality(returns, grid, ref)}
 
 
-def _section(path: Path, waypoints: bool | None, section: str, counts: dict[str, Any],
+def _section(policy: _Driver, name: str, section: str, counts: dict[str, Any],
              seed: int) -> Any:
-    """One part of ``evaluate_policy`` (``SECTIONS``), with a driver of its own: a worker
-    process of ``--jobs`` runs it."""
-    policy = _driver(path, waypoints)
+    """One part of ``evaluate_policy`` (``SECTIONS``)."""
     if section == "styles":
-        return evaluate_styles(policy, path.name, counts["episodes"], seed)
+        return evaluate_styles(policy, name, counts["episodes"], seed)
     if section == "edges":
-        return evaluate_edges(policy, path.name, counts["edge_episodes"], seed)
-    return evaluate_grid(policy, path.name, counts["grid_episodes"], counts["grid_step"], seed)
+        return evaluate_edges(policy, name, counts["edge_episodes"], seed)
+    return evaluate_grid(policy, name, counts["grid_episodes"], counts["grid_step"], seed)
+
+
+def _section_in_worker(path: Path, waypoints: bool | None, section: str,
+                       counts: dict[str, Any], seed: int) -> Any:
+    """``_section`` in a ``--jobs`` worker process, with a driver of its own."""
+    return _section(_driver(path, waypoints), path.name, section, counts, seed)
 
 
 def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes: int,
                     grid_step: float, seed: int, waypoints: bool | None = None,
-                    reuse: dict[str, Any] | None = None, jobs: int = 1) -> dict[str, Any]:
+                    reuse: dict[str, Any] | None = None,
+                    pool: Executor | None = None) -> dict[str, Any]:
     """Styles, edges and grid of one policy (see the module docstring); ``waypoints``:
     ``load_policy``'s (None: as the file says). ``reuse``: an earlier result of the same
     policy, seed and settings; each part whose counts (``SECTIONS``) are unchanged is taken
-    from it instead of run again. ``jobs`` > 1 runs the parts left in that many processes
-    side by side (each part's episodes and seeds are its own, so the results are the same)."""
+    from it instead of run again. ``pool``: the parts left run in its processes side by side
+    (each part's episodes and seeds are its own, so the results are the same)."""
     counts = {"episodes": episodes, "edge_episodes": edge_episodes,
               "grid_episodes": grid_episodes, "grid_step": grid_step}
     out: dict[str, Any] = {"policy": str(path), **counts}
@@ -258,18 +265,13 @@ def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes
             out[section] = reuse[section]
         else:
             todo.append(section)
-    if jobs > 1 and len(todo) > 1:
-        import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor
-
-        # spawn: a fresh interpreter per worker (torch and numba threads do not survive fork)
-        with ProcessPoolExecutor(min(jobs, len(todo)),
-                                 mp_context=multiprocessing.get_context("spawn")) as pool:
-            futures = {sec: pool.submit(_section, path, waypoints, sec, counts, seed)
-                       for sec in todo}
-            out.update({sec: f.result() for sec, f in futures.items()})
-    else:
-        out.update({sec: _section(path, waypoints, sec, counts, seed) for sec in todo})
+    if pool is not None and len(todo) > 1:
+        futures = {sec: pool.submit(_section_in_worker, path, waypoints, sec, counts, seed)
+                   for sec in todo}
+        out.update({sec: f.result() for sec, f in futures.items()})
+    elif todo:
+        policy = _driver(path, waypoints)
+        out.update({sec: _section(policy, path.name, sec, counts, seed) for sec in todo})
     return out
 
 
@@ -394,13 +396,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--grid-episodes", type=int, default=100)
     ap.add_argument("--grid-step", type=float, default=0.1)
     ap.add_argument("--seed", type=int, default=4242)
-    ap.add_argument("--jobs", type=int, default=1,
-                    help="processes that run a policy's styles, edges and grid side by side")
+    add_jobs_argument(ap, "a policy's styles, edges and grid")
     add_torch_threads_argument(ap)
     add_waypoints_argument(ap)
     args = ap.parse_args(argv)
-    if args.jobs < 1:
-        ap.error(f"--jobs must be at least 1, got {args.jobs}")
     set_torch_threads(args.torch_threads)
     waypoints = shield_choice(args.waypoints)
     labels = (args.labels.split(",") if args.labels
@@ -416,23 +415,24 @@ def main(argv: list[str] | None = None) -> int:
             return 2
     args.out.mkdir(parents=True, exist_ok=True)
     results = {}
-    for label, path in zip(labels, args.policies, strict=True):
-        cache = args.out / f"{_slug(label)}.json"
-        counts = {"episodes": args.episodes, "edge_episodes": args.edge_episodes,
-                  "grid_episodes": args.grid_episodes, "grid_step": args.grid_step}
-        key = {"policy": str(path), "sha256": _digest(path), "seed": args.seed,
-               # the choice, replaced by the planner's settings where it is on
-               "waypoints": args.waypoints, **defaults_key(waypoints)}
-        old = json.loads(cache.read_text()) if cache.exists() else None
-        if old is not None and any(old.get(k) != v for k, v in key.items()):
-            old = None  # another policy, seed or setting: nothing in it can be reused
-        res = old
-        if res is None or any(res.get(k) != v for k, v in counts.items()):
-            res = {**evaluate_policy(path, args.episodes, args.edge_episodes,
-                                     args.grid_episodes, args.grid_step, args.seed,
-                                     waypoints=waypoints, reuse=old, jobs=args.jobs), **key}
-            cache.write_text(json.dumps(res, indent=1))  # a cache: NaN kept as NaN
-        results[label] = res
+    with process_pool(args.jobs, args.torch_threads) as pool:
+        for label, path in zip(labels, args.policies, strict=True):
+            cache = args.out / f"{_slug(label)}.json"
+            counts = {"episodes": args.episodes, "edge_episodes": args.edge_episodes,
+                      "grid_episodes": args.grid_episodes, "grid_step": args.grid_step}
+            key = {"policy": str(path), "sha256": _digest(path), "seed": args.seed,
+                   # the choice, replaced by the planner's settings where it is on
+                   "waypoints": args.waypoints, **defaults_key(waypoints)}
+            old = json.loads(cache.read_text()) if cache.exists() else None
+            if old is not None and any(old.get(k) != v for k, v in key.items()):
+                old = None  # another policy, seed or setting: nothing in it can be reused
+            res = old
+            if res is None or any(res.get(k) != v for k, v in counts.items()):
+                res = {**evaluate_policy(path, args.episodes, args.edge_episodes,
+                                         args.grid_episodes, args.grid_step, args.seed,
+                                         waypoints=waypoints, reuse=old, pool=pool), **key}
+                cache.write_text(json.dumps(res, indent=1))  # a cache: NaN kept as NaN
+            results[label] = res
     draw(results, args.out / "img")
     (args.out / "README.md").write_text(render(results))
     (args.out / "results.json").write_text(json.dumps(

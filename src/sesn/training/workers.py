@@ -1,0 +1,46 @@
+"""The ``--jobs`` option of the reports: their independent parts in worker processes.
+
+Every part (a suite, a report section) has its own episodes and seeds, so running parts side
+by side gives the same results as one process. Workers are spawned, not forked (torch's and
+numba's threads do not survive a fork), and take the parent's ``--torch-threads``: a spawned
+interpreter would otherwise give torch every core and oversubscribe the machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+from collections.abc import Iterator
+from concurrent.futures import ProcessPoolExecutor
+from contextlib import contextmanager
+
+from sesn.torch_threads import set_torch_threads
+
+
+def job_count(text: str) -> int:
+    """argparse type: a whole number >= 1."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--jobs must be a whole number, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"--jobs must be at least 1, got {n}")
+    return n
+
+
+def add_jobs_argument(parser: argparse.ArgumentParser, what: str) -> None:
+    parser.add_argument("--jobs", type=job_count, default=1, metavar="N",
+                        help=f"processes that run {what} side by side (default 1: in turn; "
+                             "the results are the same)")
+
+
+@contextmanager
+def process_pool(jobs: int, torch_threads: int) -> Iterator[ProcessPoolExecutor | None]:
+    """A pool of ``jobs`` spawned workers using ``torch_threads`` each, shut down on leaving;
+    None for one job (the parts run here, in turn)."""
+    if jobs <= 1:
+        yield None
+        return
+    with ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn"),
+                             initializer=set_torch_threads, initargs=(torch_threads,)) as pool:
+        yield pool
