@@ -13,15 +13,7 @@ from test_training import tiny_config
 
 from sesn.agents import load_policy
 from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
-from sesn.agents.shield import (
-    STEER_SLACK,
-    STYLE_SETTINGS,
-    Shield,
-    ShieldConfig,
-    style_base,
-    style_excess,
-    without_style,
-)
+from sesn.agents.shield import STEER_SLACK, Shield, ShieldConfig, style_base, style_excess
 from sesn.env import VectorFactoryNav, action_to_command
 from sesn.observation import make_observation
 from sesn.preferences import DEFAULT_PREFERENCE
@@ -387,10 +379,8 @@ def test_a_run_trained_through_the_filter_records_it_and_its_policy_loads_with_i
                       progress=False)
     trainer.train()
     assert trainer.shield is not None and trainer.shield.steps >= 200
-    # it trained through the filter without its style; its files record the style defaults
-    assert trainer.shield.config == without_style(ShieldConfig())
     for name in ("final.pt", "policy.pt"):
-        assert load_policy(tmp_path / name).shield.config == ShieldConfig(), name
+        assert load_policy(tmp_path / name).shield is not None, name
         assert load_policy(tmp_path / name, shield=False).shield is None
     # a file without the entry (every policy before the filter) loads without it, unless asked
     bare = load_checkpoint(tmp_path / "policy.pt")
@@ -417,29 +407,6 @@ def test_a_run_trained_through_the_filter_records_it_and_its_policy_loads_with_i
     obs = observation(wall_ahead(0.5))
     assert action_to_command(policy.actor(torch.from_numpy(obs)).detach().numpy()[0])[0] == 0.5
     assert action_to_command(policy.act(obs[0]))[0] <= 0.3
-
-
-def test_without_style_turns_off_the_style_and_keeps_the_hard_filter():
-    cfg = ShieldConfig(shape="box")
-    bare = without_style(cfg)
-    assert all(getattr(bare, name) == 0.0 for name in STYLE_SETTINGS)
-    assert all(getattr(cfg, name) > 0.0 for name in STYLE_SETTINGS)
-    kept = set(cfg.as_dict()) - set(STYLE_SETTINGS)
-    assert {k: getattr(bare, k) for k in kept} == {k: getattr(cfg, k) for k in kept}
-    # in the open at a smoothness-heavy w the style drops a small turn; without it, it passes
-    obs = make_observation(np.full(N_BEAMS, 10.0), None, 0.0, 0.0, 0.0, 0.5, 0.0, (5.0, 0.0),
-                           np.array([0.1, 0.1, 0.8]), max_range=10.0)[None]
-    small_turn = np.array([[0.0, 0.1]], np.float32)
-    assert Shield(cfg, 10.0).filter(obs, small_turn)[0, 1] < 0.05
-    assert Shield(bare, 10.0).filter(obs, small_turn)[0, 1] == pytest.approx(0.1)
-
-
-def test_a_run_can_train_through_the_style_too(tmp_path):
-    from sesn.training.trainer import Trainer
-
-    trainer = Trainer(tiny_config(total_env_steps=100, shield=True, shield_style=True), "sesn",
-                      0, tmp_path, progress=False)
-    assert trainer.shield is not None and trainer.shield.config == ShieldConfig()
 
 
 def test_a_malformed_shield_entry_is_a_clear_error(tmp_path):

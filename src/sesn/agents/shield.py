@@ -54,7 +54,7 @@ forward pass (``sesn bench shield``).
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import asdict, dataclass, fields
 from typing import Any
 
 import numpy as np
@@ -217,23 +217,6 @@ class ShieldConfig:
             return cls(**data)
         except (TypeError, ValueError) as exc:
             raise ValueError(f"{where}: {exc}") from exc
-
-
-STYLE_SETTINGS = ("style_people_margin", "style_smoothing", "style_people_base",
-                  "style_deadband", "turn_room")
-"""The settings that carry w's driving style (0 turns each off); the rest of the filter keeps
-the hard clearances and the escape rules at every w."""
-
-
-def without_style(config: ShieldConfig) -> ShieldConfig:
-    """``config`` with every style setting off: the filter a run trains through (unless
-    ``run.shield_style``). Why: the style's deadband, blend and braking margins change the
-    executed actions at the non-default w, so a learner trained through them never sees what
-    its own actions there do; the seeds trained that way scored 0.68 and 0.76 mean SR on the
-    validation suite at the smoothness-heavy w against 0.94 for the shipped file, trained
-    before the style existed (docs/learning.md, What was tried 41)."""
-    off: dict[str, Any] = dict.fromkeys(STYLE_SETTINGS, 0.0)
-    return replace(config, **off)
 
 
 _COS = np.cos(BEAM_ANGLES)

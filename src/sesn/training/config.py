@@ -120,12 +120,6 @@ class RunConfig:
     shield_shape: str = "circle"
     """The filter's ``ShieldConfig.shape``: ``circle`` (clearance from the robot centre) or
     ``box`` (from the footprint rectangle)."""
-    shield_style: bool = False
-    """Train through the filter's driving style as well (``ShieldConfig``'s style settings at
-    their defaults). Off: the run trains through the filter with its style off
-    (``sesn.agents.shield.without_style``: the hard clearances and escape rules only), while
-    its policy files record the filter with the style on, so they drive with it. Runs before
-    What was tried 41 (docs/learning.md) trained through the style."""
     teacher_style: bool = False
     """The teacher drives in the style of each episode's w (``sesn.world.expert.TeacherStyle``:
     distance from people, speed, turn and speed changes); a relabelled sample then has no

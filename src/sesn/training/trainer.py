@@ -35,7 +35,7 @@ import torch
 from sesn.agents import METHODS, Agent, make_agent, uses_preference
 from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 from sesn.agents.policy import export_policy
-from sesn.agents.shield import Shield, ShieldConfig, without_style
+from sesn.agents.shield import Shield, ShieldConfig
 from sesn.curriculum import Curriculum, ReachCurriculum
 from sesn.evaluation import Task, make_vector_env, run_tasks
 from sesn.observation import OBS_DIM
@@ -230,13 +230,8 @@ class Trainer:
         from sesn.world.sim import WorldOptions
 
         self.world_options = WorldOptions(lidar_range=float(cfg.env.lidar_range))
-        # the filter the policy files record and the evaluation drives through, and the one
-        # the run trains through (without the style unless run.shield_style)
-        self.shield_config = ShieldConfig(shape=cfg.run.shield_shape) if cfg.run.shield else None
-        self.shield = (Shield(self.shield_config if cfg.run.shield_style
-                              else without_style(self.shield_config),
-                              float(cfg.env.lidar_range))
-                       if self.shield_config is not None else None)
+        self.shield = (Shield(ShieldConfig(shape=cfg.run.shield_shape),
+                              float(cfg.env.lidar_range)) if cfg.run.shield else None)
         self.agent: Agent = make_agent(method, cfg.td3, cfg.ddpg, device)
         self.buffer = ReplayBuffer(cfg.run.buffer_capacity)
         self.sample_w = preference_sampler(method, cfg.env.preference_sampling,
@@ -370,7 +365,7 @@ class Trainer:
             "obs_dim": OBS_DIM,
             "agent_config": config_to_dict(agent_cfg),  # type: ignore[arg-type]
             "normalisation": self._normalisation(agent_cfg),
-            "shield": self.shield_config.as_dict() if self.shield_config else None,
+            "shield": self.shield.config.as_dict() if self.shield else None,
             "agent": self.agent.state_dict(),
             "trainer": {
                 "config": config_to_dict(cfg),
@@ -405,7 +400,7 @@ class Trainer:
             "obs_dim": OBS_DIM,
             "agent_config": config_to_dict(agent_cfg),  # type: ignore[arg-type]
             "normalisation": self._normalisation(agent_cfg),
-            "shield": self.shield_config.as_dict() if self.shield_config else None,
+            "shield": self.shield.config.as_dict() if self.shield else None,
             "agent": {"actor": self.agent.actor.state_dict()},
             "trainer_summary": {"env_steps": self.counters.env_steps,
                                 "episodes": self.counters.episodes,
