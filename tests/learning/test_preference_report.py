@@ -60,6 +60,8 @@ def test_one_small_real_report(tmp_path, capsys) -> None:
     assert code == 0
     text = (out / "README.md").read_text()
     assert "### Styles on difficult" in text and "### Styles on test crowd" in text
+    # the shipped file records the planner, and the report says it ran behind it
+    assert "waypoint planner on (`--waypoints auto`)" in text
     results = json.loads((out / "results.json").read_text())["shipped"]
     assert len(results["grid"]["rows"]) == 6 and len(results["edges"]) == 3
     assert {"clearance_people", "jerk"} <= set(results["styles"]["difficult"]["default"])
@@ -112,3 +114,15 @@ def test_jobs_run_the_parts_side_by_side_with_the_same_results(tmp_path) -> None
         assert json.dumps(two[section]) == json.dumps(one[section]), section
     with pytest.raises(SystemExit):
         pr.main([str(DEFAULT_WEIGHTS), "--out", str(tmp_path / "bad"), *args, "--jobs", "0"])
+
+
+def test_a_file_without_the_planner_is_named_as_running_without_it(tmp_path) -> None:
+    from sesn.agents.checkpoint import load_checkpoint, save_checkpoint
+
+    data = load_checkpoint(DEFAULT_WEIGHTS)
+    data.pop("waypoints")  # as a run's snapshots are: they record no planner
+    bare = tmp_path / "snapshot.pt"
+    save_checkpoint(bare, data)
+    assert pr.runs_planner(DEFAULT_WEIGHTS, None) and not pr.runs_planner(bare, None)
+    assert pr.runs_planner(bare, True) and not pr.runs_planner(DEFAULT_WEIGHTS, False)
+    assert not pr.runs_planner(Path(pr.TEACHER), None)

@@ -145,6 +145,16 @@ def _driver(path: Path, waypoints: bool | None = None) -> _Driver:
     return _Driver(policy.act, policy.world_options, waypoints=policy.waypoints)
 
 
+def runs_planner(path: Path, waypoints: bool | None) -> bool:
+    """Whether the policy file drives behind the waypoint planner with ``--waypoints``
+    (None: as the file says; a run's snapshots record no planner, the shipped file does)."""
+    if str(path) == TEACHER:
+        return False
+    from sesn.agents import load_policy
+
+    return load_policy(path, waypoints=waypoints).waypoints is not None
+
+
 def _digest(path: Path) -> str:
     if str(path) == TEACHER:  # the teacher's code is its identity
         from sesn.world import expert
@@ -305,9 +315,12 @@ def render(results: dict[str, dict[str, Any]]) -> str:
              f"{list(DEFAULT_PREFERENCE)}.", ""]
     for label, res in results.items():
         ck = checks(res)
+        ran = res.get("planner")
+        planner = "not recorded" if ran is None else ("on" if ran else "off")
         lines += [f"## {label}", "", f"Policy `{res['policy']}`; {res['episodes']} episodes per "
                   f"style and map, {res['edge_episodes']} per edge point, "
-                  f"{res['grid_episodes']} per grid point.", ""]
+                  f"{res['grid_episodes']} per grid point; waypoint planner {planner} "
+                  f"(`--waypoints {res.get('waypoints', 'auto')}`).", ""]
         for maps_name, table in res["styles"].items():
             lines += [f"### Styles on {maps_name}", "",
                       "| w | " + " | ".join(STYLE_METRICS) + " |",
@@ -426,13 +439,17 @@ def main(argv: list[str] | None = None) -> int:
             old = json.loads(cache.read_text()) if cache.exists() else None
             if old is not None and any(old.get(k) != v for k, v in key.items()):
                 old = None  # another policy, seed or setting: nothing in it can be reused
+            planner = runs_planner(path, waypoints)
+            if not planner and args.waypoints == "auto" and str(path) != TEACHER:
+                print(f"note: {path} records no waypoint planner, so it runs without it "
+                      "(--waypoints on adds it)", file=sys.stderr)
             res = old
             if res is None or any(res.get(k) != v for k, v in counts.items()):
                 res = {**evaluate_policy(path, args.episodes, args.edge_episodes,
                                          args.grid_episodes, args.grid_step, args.seed,
                                          waypoints=waypoints, reuse=old, pool=pool), **key}
                 cache.write_text(json.dumps(res, indent=1))  # a cache: NaN kept as NaN
-            results[label] = res
+            results[label] = {**res, "planner": planner}
     draw(results, args.out / "img")
     (args.out / "README.md").write_text(render(results))
     (args.out / "results.json").write_text(json.dumps(
