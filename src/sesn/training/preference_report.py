@@ -317,10 +317,12 @@ def render(results: dict[str, dict[str, Any]]) -> str:
         ck = checks(res)
         ran = res.get("planner")
         planner = "not recorded" if ran is None else ("on" if ran else "off")
+        choice = res.get("waypoints", "auto")  # where on, the key holds the planner's settings
+        choice = choice if isinstance(choice, str) else "on"
         lines += [f"## {label}", "", f"Policy `{res['policy']}`; {res['episodes']} episodes per "
                   f"style and map, {res['edge_episodes']} per edge point, "
                   f"{res['grid_episodes']} per grid point; waypoint planner {planner} "
-                  f"(`--waypoints {res.get('waypoints', 'auto')}`).", ""]
+                  f"(`--waypoints {choice}`).", ""]
         for maps_name, table in res["styles"].items():
             lines += [f"### Styles on {maps_name}", "",
                       "| w | " + " | ".join(STYLE_METRICS) + " |",
