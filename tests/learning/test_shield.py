@@ -15,7 +15,7 @@ from sesn.agents import load_policy
 from sesn.agents.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 from sesn.agents.shield import STEER_SLACK, Shield, ShieldConfig, style_base, style_excess
 from sesn.env import VectorFactoryNav, action_to_command
-from sesn.observation import make_observation
+from sesn.observation import PREF_START, make_observation
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.world.lidar import BEAM_ANGLES, N_BEAMS
 from sesn.world.robot import CIRCUMRADIUS, DT, FOOTPRINT_HALF
@@ -120,8 +120,9 @@ def test_a_robot_already_too_close_may_move_away():
 
 
 def styled(ranges: np.ndarray, w: tuple[float, float, float], people: np.ndarray | None = None,
-           v: float = 0.0, phi: float = 0.0) -> np.ndarray:
-    return make_observation(ranges, None, 0.0, 0.0, 0.0, v, phi, (5.0, 0.0), np.array(w),
+           v: float = 0.0, phi: float = 0.0,
+           goal: tuple[float, float] = (5.0, 0.0)) -> np.ndarray:
+    return make_observation(ranges, None, 0.0, 0.0, 0.0, v, phi, goal, np.array(w),
                             max_range=10.0, people=people, people_radius=0.25)[None]
 
 
@@ -292,13 +293,14 @@ def test_a_smoothness_heavy_w_blends_the_command_with_the_last_one():
     passes whatever w is."""
     free = np.full(N_BEAMS, 10.0)
     ask = np.array([[1.0, 1.0]], np.float32)
-    cfg = ShieldConfig(style_smoothing=0.5, style_deadband=0.0)
+    cfg = ShieldConfig(style_smoothing=0.5, style_deadband=0.0, style_pursuit=0.0)
     smooth = Shield(cfg, 10.0).filter(styled(free, (0.1, 0.1, 0.8)), ask)
     b = 0.5 * 7 / 9
     np.testing.assert_allclose(smooth, [[(1 - b) * 1.0 + b * -1.0, (1 - b) * 1.0]], atol=1e-6)
     np.testing.assert_array_equal(Shield(cfg, 10.0).filter(styled(free, (0.5, 0.5, 0.0)), ask),
                                   ask)
-    off = ShieldConfig(style_people_margin=0.0, style_smoothing=0.0, style_deadband=0.0)
+    off = ShieldConfig(style_people_margin=0.0, style_smoothing=0.0, style_deadband=0.0,
+                       style_pursuit=0.0)
     np.testing.assert_array_equal(Shield(off, 10.0).filter(styled(free, (0.1, 0.1, 0.8)), ask),
                                   ask)
 
@@ -309,7 +311,7 @@ def test_a_smoothness_heavy_w_drives_straight_through_small_turn_commands():
     2 d ramps (0.3 -> 2 (0.3 - d)), a hard turn (above 2 d) passes whole; at the default w
     all three pass."""
     free = np.full(N_BEAMS, 10.0)
-    cfg = ShieldConfig(style_smoothing=0.0, style_deadband=0.3)
+    cfg = ShieldConfig(style_smoothing=0.0, style_deadband=0.3, style_pursuit=0.0)
     d = 0.3 * 7 / 9
     ask = np.array([[0.5, 0.2], [0.5, -0.3], [0.5, -0.9]], np.float32)
     obs = np.repeat(styled(free, (0.1, 0.1, 0.8)), 3, axis=0)
@@ -336,7 +338,8 @@ def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own(
     at the post)."""
     obs = styled(post_ranges(0.8, -0.35), (0.0, 0.0, 1.0))
     ask = np.array([[1.0, 0.32]], np.float32)
-    shield = Shield(ShieldConfig(style_smoothing=0.0, style_deadband=0.3), 10.0)
+    shield = Shield(ShieldConfig(style_smoothing=0.0, style_deadband=0.3, style_pursuit=0.0),
+                    10.0)
     smoothed = shield._smoothed(obs.astype(np.float64), ask.astype(np.float64), np.ones(1))
     np.testing.assert_allclose(smoothed, [[1.0, 0.04]], atol=1e-6)
     replaced, changed = shield._check(obs.astype(np.float64), smoothed, np.zeros(1),
@@ -352,6 +355,39 @@ def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own(
     np.testing.assert_allclose(shield.filter(free, ask), [[1.0, 0.04]], atol=1e-6)
 
 
+def test_a_smoothness_heavy_w_in_the_open_steers_at_the_goal():
+    """The pursuit alone (no deadband, no blend), share b = 7/9 (w's smoothness 0.8): in the
+    open the turn command -0.5 is blended towards the goal's bearing over 1 s (pi/4 for a
+    goal ahead-left, clipped to 1 for one behind); a post within 0.7 m switches it off; the
+    LiDAR returns of a tracked person do not; at the default w (share 0) nothing changes."""
+    cfg = ShieldConfig(style_smoothing=0.0, style_deadband=0.0, style_pursuit=1.0)
+    shield = Shield(cfg, 10.0)
+    free = np.full(N_BEAMS, 10.0)
+    person = np.array([[0.6, 0.0, 0.0, 0.0]])
+    w = (0.1, 0.1, 0.8)
+    obs = np.concatenate([styled(free, w, goal=(5.0, 5.0)),
+                          styled(free, w, goal=(-5.0, 0.1)),
+                          styled(post_ranges(0.0, 0.6), w, goal=(5.0, 5.0)),
+                          styled(post_ranges(0.6, 0.0, radius=0.25), w, people=person,
+                                 goal=(5.0, 5.0)),
+                          styled(free, DEFAULT_PREFERENCE, goal=(5.0, 5.0))]).astype(np.float64)
+    ask = np.tile([[0.5, -0.5]], (5, 1))
+    b = 7 / 9
+    out = shield._smoothed(obs, ask, style_excess(obs[:, PREF_START:PREF_START + 3])[:, 2])
+    blended = (1 - b) * -0.5 + b * math.pi / 4
+    np.testing.assert_allclose(out[:, 1], [blended, (1 - b) * -0.5 + b * 1.0, -0.5, blended,
+                                           -0.5], atol=1e-5)
+    np.testing.assert_array_equal(out[:, 0], 0.5)
+    # the time to face the goal: twice as long halves the controller's turn
+    slow = Shield(dataclasses.replace(cfg, style_pursuit_time=2.0), 10.0)
+    np.testing.assert_allclose(slow._smoothed(obs[:1], ask[:1], np.array([b]))[0, 1],
+                               (1 - b) * -0.5 + b * math.pi / 8, atol=1e-5)
+    # in the open the proposal is what the filter sends
+    np.testing.assert_allclose(shield.filter(obs[:1].astype(np.float32),
+                                             ask[:1].astype(np.float32))[0, 1], blended,
+                               atol=1e-5)
+
+
 @pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),
                                          ("horizon", 0), ("speeds", 1), ("turns", 2.5),
                                          ("people_horizon", True),
@@ -360,6 +396,10 @@ def test_a_smoothed_command_the_filter_must_change_gives_way_to_the_policys_own(
                                          ("style_smoothing", math.inf),
                                          ("style_deadband", 1.0),
                                          ("style_deadband", -0.1),
+                                         ("style_pursuit", 1.5),
+                                         ("style_pursuit", -0.1),
+                                         ("style_pursuit_time", 0.0),
+                                         ("style_pursuit_open", math.nan),
                                          ("style_depth_cost", -1.0), ("turn_room", math.nan),
                                          ("turn_room_weight", -2.0),
                                          ("escape_margin", -0.01)])

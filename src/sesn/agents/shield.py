@@ -36,8 +36,9 @@ the default preference's: 0 there and below, 1 at a corner), a safety-heavy w ke
 soft ``style_people_margin`` further away (a breach of it ranks after every hard breach, by
 how deep it goes; and there a command that takes the robot so near a wall that it could no
 longer turn on the spot ranks as one: ``style_depth_cost``, ``turn_room``), and a
-smoothness-heavy w first drops small turn commands (``style_deadband``) and blends the policy's
-command with the last applied one (``style_smoothing``). The smoothed command is only a
+smoothness-heavy w first, in the open, steers partly straight at the goal (``style_pursuit``),
+then drops small turn commands (``style_deadband``) and blends the policy's command with the
+last applied one (``style_smoothing``). The smoothed command is only a
 proposal: when the filter would have to change it, it filters the policy's own command instead
 (style never weakens an avoiding turn; What was tried 33). Below that, up to the default w, a
 steering margin from people grows with w's safety weight (``style_people_base``): kept only
@@ -61,6 +62,7 @@ import numpy as np
 from numba import njit
 
 from sesn.observation import (
+    GOAL_ANGLE_INDEX,
     PEOPLE_FEATURES,
     PEOPLE_SLOTS,
     PEOPLE_SPEED_SCALE,
@@ -146,6 +148,24 @@ class ShieldConfig:
     0.3 were chosen on the paper's training map, three seeds (What was tried 33; 0.2 taken
     off every turn before)."""
 
+    style_pursuit: float = 1.0
+    """Style: before the deadband, the turn command ``p`` is blended towards a heading
+    controller on the goal input, ``(1 - b) p + b clip(angle / style_pursuit_time)``, ``b`` =
+    this x ``style_excess`` of w's smoothness weight; only where no static return (LiDAR
+    returns on a tracked person left out) lies within ``style_pursuit_open`` m of the centre
+    (0: off). Why: at a smoothness-heavy w the policy's own turns were larger than at an
+    efficiency-heavy one (0.40 against 0.29 rad/m in the crowds), which the deadband and the
+    blend with the last command could not take out; steering straight at the goal (behind the
+    waypoint planner, the next waypoint) in the open cut the crowds' AC by a fifth at the
+    same SR (docs/learning.md, What was tried 43, chosen on the validation suite)."""
+    style_pursuit_time: float = 1.0
+    """Style: seconds in which the heading controller of ``style_pursuit`` would turn the
+    robot to face the goal (its turn rate is the goal's bearing over this, clipped to
+    PHI_MAX); > 0."""
+    style_pursuit_open: float = 0.7
+    """Style: metres from the centre within which a static return switches ``style_pursuit``
+    off, so near walls and shelves the policy's own turns steer."""
+
     style_depth_cost: float = 200.0
     """Style: rank per metre by which a command's rollout comes closer to a person than the
     style margin asks; the command whose breach goes least deep wins (5 cm weigh as one step
@@ -184,8 +204,8 @@ class ShieldConfig:
         for name in ("clearance", "people_clearance", "person_radius", "box_margin",
                      "box_people_margin",
                      "style_people_margin", "style_people_base", "style_smoothing",
-                     "style_deadband", "style_depth_cost", "turn_room", "turn_room_weight",
-                     "escape_margin"):
+                     "style_deadband", "style_pursuit", "style_pursuit_open",
+                     "style_depth_cost", "turn_room", "turn_room_weight", "escape_margin"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and not isinstance(value, bool)
                     and math.isfinite(value) and value >= 0.0):
@@ -196,6 +216,14 @@ class ShieldConfig:
         if self.style_smoothing >= 1.0:
             raise ValueError("shield.style_smoothing must be < 1 (at 1 a smoothness-only w "
                              f"would never change the command), got {self.style_smoothing!r}")
+        if self.style_pursuit > 1.0:
+            raise ValueError("shield.style_pursuit must be <= 1 (a share of the turn "
+                             f"command), got {self.style_pursuit!r}")
+        value = self.style_pursuit_time
+        if not (isinstance(value, int | float) and not isinstance(value, bool)
+                and math.isfinite(value) and value > 0.0):
+            raise ValueError(f"shield.style_pursuit_time must be a finite number > 0, got "
+                             f"{value!r}")
         for name, low in (("horizon", 1), ("people_horizon", 0), ("speeds", 2), ("turns", 3)):
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool) or value < low:
@@ -503,9 +531,20 @@ class Shield:
 
     def _smoothed(self, obs2: np.ndarray, a: np.ndarray, excess: np.ndarray) -> np.ndarray:
         """The actions a (N, 2) with the smoothness style of w's ``excess`` (N,): the turn
-        deadband, then the blend with the last applied command (VEL)."""
+        blended towards the heading controller in the open, the turn deadband, then the blend
+        with the last applied command (VEL)."""
         c = self.config
         a = a.copy()
+        if c.style_pursuit > 0.0:
+            b = c.style_pursuit * excess
+            rows = np.flatnonzero(b > 0.0)
+            if len(rows):
+                open_ = _nearest_static(obs2[rows], self.lidar_range,
+                                        float(c.person_radius)) > c.style_pursuit_open
+                rows, share = rows[open_], b[rows[open_]]
+                bearing = obs2[rows, GOAL_ANGLE_INDEX] * math.pi
+                aim = np.clip(bearing / c.style_pursuit_time / PHI_MAX, -1.0, 1.0)
+                a[rows, 1] = (1.0 - share) * a[rows, 1] + share * aim
         if c.style_deadband > 0.0:
             # below d: straight on; d..2d: ramps from 0 to 2d; above 2d: unchanged (taking d
             # off every turn slowed the corrections that need a full turn: What was tried 33)
@@ -545,6 +584,21 @@ class Shield:
                 DT, V_MAX, PHI_MAX, out_v, out_p, changed)
         out = np.stack([2.0 * out_v / V_MAX - 1.0, out_p / PHI_MAX], axis=-1)
         return np.where(changed[:, None], out, a), changed
+
+
+def _nearest_static(obs2: np.ndarray, lidar_range: float, person_radius: float) -> np.ndarray:
+    """Per row of obs2, the distance (m) from the centre to the nearest LiDAR return that is
+    not on a tracked person (within ``person_radius`` + 0.15 m of one, as the filter leaves
+    those to the people's prediction); inf where there is none."""
+    r = obs2[:, SCAN_START:SCAN_START + N_BEAMS] * lidar_range
+    x, y = r * _COS, r * _SIN
+    keep = r < 0.999 * lidar_range
+    for s in range(PEOPLE_SLOTS):
+        base = PEOPLE_START + s * PEOPLE_FEATURES
+        on = obs2[:, base] > 0.5
+        px, py = obs2[:, base + 1:base + 2] * lidar_range, obs2[:, base + 2:base + 3] * lidar_range
+        keep &= ~(on[:, None] & (np.hypot(x - px, y - py) < person_radius + 0.15))
+    return np.where(keep, r, np.inf).min(axis=1)
 
 
 SHIELD_CHOICES = {"auto": None, "on": True, "off": False}
