@@ -362,7 +362,10 @@ def stack_params(args: argparse.Namespace) -> dict[str, dict[str, Any]]:
     sim: dict[str, Any] = {"scenario": args.scenario, "mode": args.mode,
                            "real_time_factor": float(args.real_time_factor), "seed": args.seed,
                            "wait_for_goal": bool(args.wait_for_goal),
-                           "lidar_range": sensor_range(args.checkpoint)}
+                           "lidar_range": sensor_range(args.checkpoint),
+                           # with a recorder: no step before it and the policy hear /odom, so
+                           # the bag has the first episode from its start
+                           "wait_for_subscribers": 2 if args.record else 0}
     policy: dict[str, Any] = {"checkpoint": args.checkpoint, "use_sim_time": True,
                               "scenario": args.scenario}
     if args.preference:

@@ -12,8 +12,12 @@ Rejections are logged through a ThrottledLog: one line per second per cause, wit
 Timing (parameter ``mode``): ``rate`` steps the world on a wall-clock timer of DT / real_time_factor
 with the latest command (zero once it is older than ``cmd_timeout``); ``lockstep`` steps once per
 /cmd_vel received after an observation was published, so the graph runs as fast as messages flow.
-Episodes: with ``wait_for_goal`` the sim holds at the start pose (after start-up and after each
-episode end) until a goal arrives on /goal_pose or a reset is requested; sim time stands still
+Rate mode with ``wait_for_subscribers`` N > 0: the world does not step until /odom has N
+matched subscriptions (``sesn up --record`` waits for the policy's and the recorder's), so a
+bag has the first episode from its start however slow the discovery is; sim time stands still
+until then.
+Episodes: with ``wait_for_goal`` the sim holds at the start pose (after start-up and after
+each episode end) until a goal arrives on /goal_pose or a reset is requested; sim time stands still
 while it holds. Logic lives in ``sesn_sim.session``.
 """
 
@@ -62,8 +66,10 @@ class SimNode(Node):
         self.declare_parameter("markers_every", 5)
         self.declare_parameter("preference", list(DEFAULT_PREFERENCE))
         self.declare_parameter("lidar_range", LIDAR_RANGE)
+        self.declare_parameter("wait_for_subscribers", 0)
         names = ("scenario", "mode", "real_time_factor", "seed", "wait_for_goal", "cmd_timeout",
-                 "kick_period", "markers_every", "preference", "lidar_range")
+                 "kick_period", "markers_every", "preference", "lidar_range",
+                 "wait_for_subscribers")
         reason = self._check([self.get_parameter(n) for n in names], startup=True)
         if reason is not None:
             raise ValueError(f"sim_node: bad parameter: {reason}")
@@ -107,9 +113,13 @@ class SimNode(Node):
         self.session.reset()
         self.static_pub.publish(conv.static_markers(self.session.scenario, self.stamp))
         self.holding = bool(self.p("wait_for_goal"))
+        self.subscribers_wanted = self.p("wait_for_subscribers") if self.mode == "rate" else 0
+        """Rate mode: /odom subscriptions to wait for before the first step (0: none)."""
         self.get_logger().info(
             f"scenario '{self.session.scenario.name}', mode {self.mode}, seed {self.p('seed')}"
-            + (": waiting for a goal on /goal_pose or /reset_episode" if self.holding else ""))
+            + (": waiting for a goal on /goal_pose or /reset_episode" if self.holding else "")
+            + (f"; not stepping until /odom has {self.subscribers_wanted} subscribers"
+               if self.subscribers_wanted else ""))
         self._publish_clock()
         if not self.holding:
             self._publish_goal(self.session.goal)
@@ -146,6 +156,9 @@ class SimNode(Node):
                 return f"{p.name} must be a float > 0"
             elif p.name == "markers_every" and not (isinstance(v, int) and v >= 0):
                 return "markers_every must be an integer >= 0 (0: no dynamic markers)"
+            elif p.name == "wait_for_subscribers" and not (
+                    startup and isinstance(v, int) and not isinstance(v, bool) and v >= 0):
+                return "wait_for_subscribers must be an integer >= 0 and is fixed after start"
             elif p.name == "seed" and not isinstance(v, int):
                 return "seed must be an integer"
             elif p.name == "preference":
@@ -252,6 +265,13 @@ class SimNode(Node):
         self._step(v, phi)
 
     def _on_rate_tick(self) -> None:
+        if self.subscribers_wanted:
+            if self.odom_pub.get_subscription_count() < self.subscribers_wanted:
+                return
+            self.get_logger().info(f"/odom has {self.subscribers_wanted} subscribers: stepping")
+            self.subscribers_wanted = 0
+            self._publish_observation(scan=not self.holding)  # the start, for the newcomers
+            return
         if self.holding:
             self._publish_observation()
             return

@@ -552,6 +552,21 @@ def test_stale_inputs_make_the_policy_stop_the_robot(ros_graph, checkpoint):
     assert ros_graph.spin_until(lambda: not policy.stale)
 
 
+def test_rate_mode_waits_for_its_subscribers_before_the_first_step(ros_graph):
+    """``wait_for_subscribers`` 1: with nobody on /odom the world stands still; once a node
+    subscribes, it steps, and that node hears the start. A bad value is one clear error."""
+    sim = ros_graph.add(sim_node(ros_graph.context, scenario="empty", mode="rate",
+                                 real_time_factor=10.0, wait_for_goal=False,
+                                 wait_for_subscribers=1))
+    ros_graph.spin_until(lambda: False, timeout=1.0)  # 10 steps' worth of the clock
+    assert sim.steps_total == 0 and sim.tick == 0
+    probe = Probe(ros_graph)  # subscribes /odom
+    assert ros_graph.spin_until(lambda: sim.steps_total >= 3)
+    assert ros_graph.spin_until(lambda: len(probe.odom) >= 3)
+    with pytest.raises(ValueError, match="wait_for_subscribers must be an integer >= 0"):
+        sim_node(ros_graph.context, scenario="empty", mode="rate", wait_for_subscribers=-1)
+
+
 def test_rate_mode_steps_on_the_clock_and_stops_on_stale_commands(ros_graph):
     sim = ros_graph.add(sim_node(ros_graph.context, scenario="empty", mode="rate",
                                  real_time_factor=10.0, wait_for_goal=False, cmd_timeout=0.3))
