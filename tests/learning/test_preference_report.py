@@ -97,6 +97,9 @@ def test_the_styled_teacher_can_stand_in_for_a_policy() -> None:
     assert driver.privileged
     row = pr._row(driver, [load_scenario("simple")], pr.SAFE, 4, 0)
     assert row["n"] == 4 and row["sr"] >= 0.75
+    # each style metric's spread over the episodes travels with its mean
+    assert {"at_std", "ac_std", "comfort_time_std", "clearance_people_std"} <= set(row)
+    assert all(row[k] >= 0.0 for k in ("at_std", "ac_std", "jerk_std"))
     assert pr._digest(Path(pr.TEACHER)) != pr._digest(DEFAULT_WEIGHTS)
 
 

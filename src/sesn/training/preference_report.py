@@ -10,7 +10,8 @@ map and the people, so what imitating it could give at best):
 
 * **Styles**: the safety-heavy, efficiency-heavy and smoothness-heavy preferences (and the
   default one) on the difficult map and on the crowded layouts of the ``test`` suite,
-  ``--episodes`` each per map, with every style metric; the targets (``TARGETS``) are checked on
+  ``--episodes`` each per map, with every style metric (and in the cache its ``<key>_std``
+  over the episodes, as in every row); the targets (``TARGETS``) are checked on
   both map sets.
 * **Edges**: 5 points along each edge of the simplex on the difficult map; each metric must move
   monotonically with the weight that should drive it (``DRIVERS``). A plot per edge.
@@ -176,6 +177,8 @@ def _row(policy: _Driver, scenarios: list[Any], w: tuple[float, ...], episodes: 
     m = aggregate(eps)
     row = {"preference": [float(x) for x in w], "n": int(m["n"]),
            **{k: float(m[k]) for k in STYLE_METRICS},
+           # the spread over the episodes, so a step along an edge can be set against noise
+           **{f"{k}_std": float(m[f"{k}_std"]) for k in STYLE_METRICS if f"{k}_std" in m},
            "vector_return": np.mean([e.vector_return for e in eps], axis=0).tolist()}
     return row
 
