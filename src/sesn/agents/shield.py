@@ -265,6 +265,10 @@ DEAD_END_COST = 900.0
 command that breaches no hard clearance (style breaches cost 100 and more), before any that
 does (1000 and more)."""
 
+PERSON_SHADOW = 0.15
+"""m beyond ``person_radius`` within which a LiDAR return counts as a tracked person's (left to
+the people's prediction, not to the static check)."""
+
 STEER_SLACK = 0.1
 """m/s: how much slower than the policy's command a command may be and still count as keeping
 the steering margin (``style_people_base``)."""
@@ -356,7 +360,7 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             y = r * sin_b[b]
             on_person = False
             for k in range(n_people):
-                if math.hypot(x - ppos[k, 0], y - ppos[k, 1]) < person_radius + 0.15:
+                if math.hypot(x - ppos[k, 0], y - ppos[k, 1]) < person_radius + PERSON_SHADOW:
                     on_person = True
             if on_person:
                 continue
@@ -588,8 +592,8 @@ class Shield:
 
 def _nearest_static(obs2: np.ndarray, lidar_range: float, person_radius: float) -> np.ndarray:
     """Per row of obs2, the distance (m) from the centre to the nearest LiDAR return that is
-    not on a tracked person (within ``person_radius`` + 0.15 m of one, as the filter leaves
-    those to the people's prediction); inf where there is none."""
+    not on a tracked person (within ``person_radius`` + ``PERSON_SHADOW`` of one, as the
+    filter leaves those to the people's prediction); inf where there is none."""
     r = obs2[:, SCAN_START:SCAN_START + N_BEAMS] * lidar_range
     x, y = r * _COS, r * _SIN
     keep = r < 0.999 * lidar_range
@@ -597,7 +601,7 @@ def _nearest_static(obs2: np.ndarray, lidar_range: float, person_radius: float) 
         base = PEOPLE_START + s * PEOPLE_FEATURES
         on = obs2[:, base] > 0.5
         px, py = obs2[:, base + 1:base + 2] * lidar_range, obs2[:, base + 2:base + 3] * lidar_range
-        keep &= ~(on[:, None] & (np.hypot(x - px, y - py) < person_radius + 0.15))
+        keep &= ~(on[:, None] & (np.hypot(x - px, y - py) < person_radius + PERSON_SHADOW))
     return np.where(keep, r, np.inf).min(axis=1)
 
 
