@@ -30,6 +30,28 @@ def test_monotone_and_edge_checks() -> None:
     assert got == {"clearance_people": True, "comfort_time": True, "at": False}
 
 
+def test_steps_against_the_weight_are_set_against_their_noise() -> None:
+    # safety -> efficiency: AT should fall; a rise of 5 s with a spread of 10 s over 100
+    # episodes per point is 3.5 standard errors (beyond noise), the same rise with a spread of
+    # 30 s is 1.2 (noise); a fall never counts, and rows without spreads are skipped
+    def rows(spread):
+        return [{"at": a, "at_std": spread, "n": 100, "sr": 1.0, "clearance_people": 1.0,
+                 "comfort_time": 0.1} for a in (90.0, 80.0, 70.0, 60.0, 65.0)]
+    got = pr.steps_against("safety-efficiency", rows(10.0))
+    assert [i for i, _ in got["at"]] == [4]
+    assert got["at"][0][1] == pytest.approx(5.0 / np.sqrt(2 * 100.0 / 100), rel=1e-6)
+    assert got["clearance_people"] == [] and got["comfort_time"] == []
+    assert pr.steps_against("safety-efficiency", rows(30.0))["at"] == []
+    # AT is a mean over the successes: at SR 0.5 its standard error is sqrt(2) x larger
+    half = [dict(r, sr=0.5) for r in rows(10.0)]
+    assert pr.steps_against("safety-efficiency", half)["at"][0][1] == pytest.approx(
+        got["at"][0][1] / np.sqrt(2.0), rel=1e-6)
+    bare = [{k: v for k, v in r.items() if k != "at_std"} for r in rows(10.0)]
+    assert pr.steps_against("safety-efficiency", bare)["at"] == []
+    single = [dict(r, n=1) for r in rows(10.0)]  # one episode per point: no spread to measure
+    assert pr.steps_against("safety-efficiency", single)["at"] == []
+
+
 def _style(**over):
     base = {"sr": 0.9, "cr": 0.1, "at": 60.0, "ac": 0.2, "clearance_people": 1.0,
             "clearance_obstacles": 0.5, "comfort_time": 0.2, "speed": 0.8, "jerk": 0.2}
@@ -85,6 +107,9 @@ def test_one_small_real_report(tmp_path, capsys) -> None:
     printed = capsys.readouterr().out
     assert "edge safety-efficiency done" in printed
     assert "safety-heavy: SR" not in printed and "grid done" not in printed
+    # with two episodes per edge point the report sets each step against its noise too
+    assert "by more than 2 standard errors" in (out / "README.md").read_text()
+    assert "by more than 2 standard errors" not in text  # one episode: no spread to measure
     again = json.loads((out / "shipped.json").read_text())
     assert again["edge_episodes"] == 2 and again["edges"]["safety-efficiency"][0]["n"] == 2
     assert again["styles"] == saved["styles"] and again["grid"] == saved["grid"]

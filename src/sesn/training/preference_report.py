@@ -14,7 +14,10 @@ map and the people, so what imitating it could give at best):
   over the episodes, as in every row); the targets (``TARGETS``) are checked on
   both map sets.
 * **Edges**: 5 points along each edge of the simplex on the difficult map; each metric must move
-  monotonically with the weight that should drive it (``DRIVERS``). A plot per edge.
+  monotonically with the weight that should drive it (``DRIVERS``); that strict check is the
+  target. Beside it, the steps against the weight by more than ``NOISE_Z`` standard errors of
+  the difference (from the rows' spreads), so a failure can be told from noise. A plot per
+  edge.
 * **Grid**: every w of the simplex grid (``--grid-step``) on the difficult map: its SR must stay
   within 5 points of the default w's; the hypervolume and expected utility of the front of mean
   vector returns, and a Pareto-front picture (pairs of objectives).
@@ -117,6 +120,45 @@ def edge_checks(edge: str, rows: list[dict[str, Any]]) -> dict[str, bool]:
         direction = sign if obj == b else -sign  # the weight of b grows along the edge
         checks[metric] = monotone([r[metric] for r in rows], direction)
     return checks
+
+
+NOISE_Z = 2.0
+"""A step against a metric's weight counts as beyond noise when it exceeds this many standard
+errors of the difference of the two means (reported beside the strict check, which is the
+target)."""
+
+
+def _count(row: dict[str, Any], metric: str) -> float:
+    """Episodes behind a row's mean of ``metric``: AT and AC are over the successes only."""
+    n = float(row["n"]) * (float(row["sr"]) if metric in ("at", "ac") else 1.0)
+    return max(n, 1.0)
+
+
+def steps_against(edge: str, rows: list[dict[str, Any]],
+                  z: float = NOISE_Z) -> dict[str, list[tuple[int, float]]]:
+    """Metric -> the steps along ``edge`` that go against the direction its weight drives
+    it by more than ``z`` standard errors, as (index of the step's end point, z-score); from
+    each row's ``<key>_std`` and ``n``. Steps from rows without a spread (older caches) or
+    of fewer than 2 episodes (no spread to measure) are skipped."""
+    a, b = EDGES[edge]
+    out: dict[str, list[tuple[int, float]]] = {}
+    for metric, (obj, sign) in DRIVERS.items():
+        if obj not in (a, b):
+            continue
+        direction = sign if obj == b else -sign
+        found = []
+        for i in range(1, len(rows)):
+            r0, r1 = rows[i - 1], rows[i]
+            if (f"{metric}_std" not in r0 or f"{metric}_std" not in r1
+                    or min(r0["n"], r1["n"]) < 2):
+                continue
+            against = -direction * (r1[metric] - r0[metric])
+            se = float(np.sqrt(r0[f"{metric}_std"] ** 2 / _count(r0, metric)
+                               + r1[f"{metric}_std"] ** 2 / _count(r1, metric)))
+            if against > 0.0 and (se == 0.0 or against > z * se):
+                found.append((i, float(against / se) if se > 0.0 else float("inf")))
+        out[metric] = found
+    return out
 
 
 # -- evaluation -------------------------------------------------------------------------------
@@ -348,6 +390,12 @@ def render(results: dict[str, dict[str, Any]]) -> str:
                 lines.append(f"| [{w}] | " + " | ".join(_fmt(r[k]) for k in keys) + " |")
             mono = ", ".join(f"{k} {'yes' if v else 'no'}" for k, v in ck["edges"][edge].items())
             lines += ["", f"Monotone with its weight: {mono}.", ""]
+            if all(r["n"] >= 2 and any(f"{k}_std" in r for k in DRIVERS) for r in rows):
+                beyond = [f"{k} into [{', '.join(f'{x:.2f}' for x in rows[i]['preference'])}]"
+                          f" (z {zs:.1f})" for k, found in steps_against(edge, rows).items()
+                          for i, zs in found]
+                lines += [f"Steps against the weight by more than {NOISE_Z:g} standard errors "
+                          f"of the difference: {'; '.join(beyond) if beyond else 'none'}.", ""]
         g, band = res["grid"], ck["grid_sr_band"]
         lines += ["### Simplex grid (difficult map)", "",
                   f"{len(g['rows'])} preferences (spacing {res['grid_step']}): SR from "
