@@ -62,6 +62,8 @@ def sample_paper_preference(rng: np.random.Generator) -> np.ndarray:
     return np.array([safety, efficiency, 1.0 - safety - efficiency])
 
 
-def sample_simplex_preference(rng: np.random.Generator) -> np.ndarray:
-    """A point drawn uniformly over the 2-simplex (a flat Dirichlet)."""
-    return rng.dirichlet(np.ones(3))
+def sample_simplex_preference(rng: np.random.Generator,
+                              concentration: float = 1.0) -> np.ndarray:
+    """A point of the 2-simplex from a symmetric Dirichlet: uniform at ``concentration`` 1;
+    below 1 the draws crowd towards the edges and corners, where a weight is near 0."""
+    return rng.dirichlet(np.full(3, float(concentration)))

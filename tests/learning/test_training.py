@@ -389,6 +389,28 @@ def test_a_run_on_a_longer_lidar_trains_sees_and_records_it(tmp_path):
         assert policy.world_options.lidar_range == 6.0
 
 
+@pytest.mark.parametrize("value", [0.0, -0.3, float("nan"), float("inf"), True, "0.3"])
+def test_bad_simplex_concentration_fails_at_config_time(value):
+    from sesn.training.dataclass_io import ConfigError
+
+    with pytest.raises(ConfigError, match="env.simplex_concentration"):
+        config_from_dict({"env": {"simplex_concentration": value}})
+
+
+def test_the_trainer_draws_w_with_the_configured_concentration(tmp_path):
+    """mixed: half the episodes from the paper's range, half from the Dirichlet of
+    env.simplex_concentration; the relabelling draws from the same sampler."""
+    cfg = tiny_config(total_env_steps=200)
+    cfg.env.preference_sampling = "mixed"
+    cfg.env.simplex_concentration = 0.2
+    trainer = Trainer(cfg, "sesn", 0, tmp_path, progress=False)
+    ws = np.array([trainer.sample_w(trainer.rng) for _ in range(3000)])
+    paper = (ws[:, 0] >= 0.45) & (ws[:, 0] <= 0.55) & (ws[:, 1] >= 0.35) & (ws[:, 1] <= 0.45)
+    assert abs(paper.mean() - 0.5) < 0.05
+    # a uniform draw has a weight below 0.02 one time in nine; at 0.2 most of them do
+    assert (ws[~paper].min(axis=1) < 0.02).mean() > 0.6
+
+
 @pytest.mark.parametrize("value", [-1.0, 0.5, float("nan"), True, "3"])
 def test_bad_time_limit_fails_at_config_time(value):
     from sesn.training.dataclass_io import ConfigError

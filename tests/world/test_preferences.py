@@ -52,3 +52,18 @@ def test_simplex_sampling_is_uniform() -> None:
     # uniform on the simplex: each marginal is Beta(1, 2) with mean 1/3 and P(w_i > 1/2) = 1/4
     np.testing.assert_allclose(ws.mean(axis=0), 1 / 3, atol=0.02)
     np.testing.assert_allclose((ws > 0.5).mean(axis=0), 0.25, atol=0.03)
+
+
+def test_simplex_concentration_below_one_crowds_the_draws_towards_the_edges() -> None:
+    # at 1 the draws are the flat Dirichlet's, the same numbers as before the setting existed
+    a, b = np.random.default_rng(3), np.random.default_rng(3)
+    np.testing.assert_array_equal(sample_simplex_preference(a, 1.0), b.dirichlet(np.ones(3)))
+    rng = np.random.default_rng(4)
+    flat = np.array([sample_simplex_preference(rng) for _ in range(4000)])
+    edgy = np.array([sample_simplex_preference(rng, 0.3) for _ in range(4000)])
+    assert np.all(edgy >= 0) and np.allclose(edgy.sum(axis=1), 1.0)
+    # uniform: P(min w_i < 0.05) = 1 - (1 - 3 x 0.05)^2 = 0.28; Dirichlet(0.3): most draws
+    near_flat = (flat.min(axis=1) < 0.05).mean()
+    near_edgy = (edgy.min(axis=1) < 0.05).mean()
+    assert abs(near_flat - 0.2775) < 0.03 and near_edgy > 0.7
+    np.testing.assert_allclose(edgy.mean(axis=0), 1 / 3, atol=0.03)  # still symmetric

@@ -31,6 +31,10 @@ class EnvConfig:
     """Worlds stepped side by side in one process (sesn.env.VectorFactoryNav)."""
     preference_sampling: str = "paper"
     """SESN's w per episode: paper range, uniform over the simplex, or mixed (half each)."""
+    simplex_concentration: float = 1.0
+    """Concentration of the symmetric Dirichlet behind the simplex draws of ``simplex`` and
+    ``mixed`` (and their relabelling): 1 is uniform; below 1 more of the episodes' w lie near
+    the simplex's edges and corners, where a weight is 0 (not in the paper)."""
     reward_params: dict[str, Any] = field(default_factory=dict)
     """Overrides of sesn.reward's parameters (e.g. terminal bonus), passed to the env."""
     reward_scale: float = 1.0
@@ -148,6 +152,11 @@ class TrainConfig:
                 f"env.preference_sampling must be one of {PREFERENCE_SAMPLING}, "
                 f"got '{self.env.preference_sampling}'"
             )
+        conc = self.env.simplex_concentration
+        if not (isinstance(conc, int | float) and not isinstance(conc, bool)
+                and math.isfinite(conc) and conc > 0.0):
+            raise ConfigError(f"env.simplex_concentration must be a finite number > 0, "
+                              f"got {conc!r}")
         if self.env.num_envs < 1:
             raise ConfigError(f"env.num_envs must be at least 1, got {self.env.num_envs}")
         if self.env.layouts:

@@ -75,17 +75,22 @@ def _add_driver_column(path: Path) -> None:
 
 
 def preference_sampler(method: str, mode: str,
-                       baseline: Sequence[float] = BASELINE_PREFERENCE) -> Any:
-    """rng -> w for each training episode: the fixed baseline w, or SESN's sampling mode."""
+                       baseline: Sequence[float] = BASELINE_PREFERENCE,
+                       concentration: float = 1.0) -> Any:
+    """rng -> w for each training episode: the fixed baseline w, or SESN's sampling mode (its
+    simplex draws from a symmetric Dirichlet of ``concentration``)."""
     if not uses_preference(method):
         fixed = np.array(baseline, dtype=np.float64)
         return lambda rng: fixed.copy()
     if mode == "paper":
         return sample_paper_preference
+
+    def simplex(rng: np.random.Generator) -> np.ndarray:
+        return sample_simplex_preference(rng, concentration)
+
     if mode == "simplex":
-        return sample_simplex_preference
-    return lambda rng: (sample_paper_preference(rng) if rng.random() < 0.5
-                        else sample_simplex_preference(rng))
+        return simplex
+    return lambda rng: (sample_paper_preference(rng) if rng.random() < 0.5 else simplex(rng))
 
 
 def batch_sampler(one: Any) -> Any:
@@ -235,7 +240,8 @@ class Trainer:
         self.agent: Agent = make_agent(method, cfg.td3, cfg.ddpg, device)
         self.buffer = ReplayBuffer(cfg.run.buffer_capacity)
         self.sample_w = preference_sampler(method, cfg.env.preference_sampling,
-                                           cfg.env.baseline_preference)
+                                           cfg.env.baseline_preference,
+                                           cfg.env.simplex_concentration)
         self.relabel = cfg.run.relabel_fraction if uses_preference(method) else 0.0
         self.teacher: GeodesicTeacher | None = None
         if cfg.run.teacher_weight > 0.0 or cfg.run.teacher_share > 0.0:
