@@ -109,17 +109,20 @@ def monotone(values: list[float], sign: int) -> bool:
     return bool(np.all(np.isfinite(d)) and np.all(sign * d >= 0.0))
 
 
+def edge_directions(edge: str) -> dict[str, int]:
+    """Metric -> the sign its change should have from one point of ``edge`` to the next;
+    metrics whose weight stays at 0 along the edge are left out."""
+    a, b = EDGES[edge]
+    # the weight of b grows along the edge, a's falls
+    return {metric: sign if obj == b else -sign
+            for metric, (obj, sign) in DRIVERS.items() if obj in (a, b)}
+
+
 def edge_checks(edge: str, rows: list[dict[str, Any]]) -> dict[str, bool]:
     """Metric -> monotone along ``edge`` in the direction its driving weight moves; metrics
     whose weight stays at 0 along the edge are not checked."""
-    a, b = EDGES[edge]
-    checks = {}
-    for metric, (obj, sign) in DRIVERS.items():
-        if obj not in (a, b):
-            continue
-        direction = sign if obj == b else -sign  # the weight of b grows along the edge
-        checks[metric] = monotone([r[metric] for r in rows], direction)
-    return checks
+    return {metric: monotone([r[metric] for r in rows], direction)
+            for metric, direction in edge_directions(edge).items()}
 
 
 NOISE_Z = 2.0
@@ -140,12 +143,8 @@ def steps_against(edge: str, rows: list[dict[str, Any]],
     it by more than ``z`` standard errors, as (index of the step's end point, z-score); from
     each row's ``<key>_std`` and ``n``. Steps from rows without a spread (older caches) or
     of fewer than 2 episodes (no spread to measure) are skipped."""
-    a, b = EDGES[edge]
     out: dict[str, list[tuple[int, float]]] = {}
-    for metric, (obj, sign) in DRIVERS.items():
-        if obj not in (a, b):
-            continue
-        direction = sign if obj == b else -sign
+    for metric, direction in edge_directions(edge).items():
         found = []
         for i in range(1, len(rows)):
             r0, r1 = rows[i - 1], rows[i]
