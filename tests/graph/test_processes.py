@@ -155,7 +155,15 @@ def test_sesn_up_forwards_ctrl_c_and_leaves_no_orphans(tmp_path, inherited):
     assert proc.returncode == 0, output
     assert "stopped: policy 0, sim 0, recorder 0" in output
     assert not any(alive(pid) for pid in children)
-    assert bag_summary(bag)["topics"]["/odom"]["count"] > 10
+    # the bag holds the first episode from its start (the sim waited for the recorder): its
+    # /odom track has a pose per step and re-measures the path length the sim reported (how
+    # many steps an episode lasts depends on the policy and on rate-mode timing)
+    first = recorded_episodes(bag)[0]
+    assert first.episode == 0
+    assert len(first.trajectory) >= first.metrics.steps >= 1
+    assert path_length_from_odom(first.trajectory) == pytest.approx(first.metrics.path_length,
+                                                                    rel=1e-6)
+    assert bag_summary(bag)["topics"]["/odom"]["count"] >= len(first.trajectory)
     assert metrics_from_bag(bag)["n"] >= 1
 
 
