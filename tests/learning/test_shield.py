@@ -388,6 +388,55 @@ def test_a_smoothness_heavy_w_in_the_open_steers_at_the_goal():
                                atol=1e-5)
 
 
+def test_near_the_smoothness_corner_the_pursuit_follows_an_arc():
+    """At the corner (arc share 1) the controller's turn rate is v 2 sin(bearing) / L, so its
+    heading change per metre is the same at full and at half speed; a goal beyond 3 m counts
+    as 3 m away, one behind gets a full turn; below ``style_arc_speed`` the arc gives way to
+    the controller (at rest all of it); at w's smoothness 0.8 (excess 7/9, below
+    ``style_arc_from`` 0.8) and with ``style_arc_from`` 1 the controller is as before."""
+    cfg = ShieldConfig(style_smoothing=0.0, style_deadband=0.0, style_pursuit=1.0)
+    shield = Shield(cfg, 10.0)
+    free = np.full(N_BEAMS, 10.0)
+    b = 0.3
+
+    def turn(w, goal, speed, config=cfg):
+        obs = styled(free, w, goal=goal).astype(np.float64)
+        ask = np.array([[2.0 * speed - 1.0, -0.5]])
+        excess = style_excess(obs[:, PREF_START:PREF_START + 3])[:, 2]
+        return Shield(config, 10.0)._smoothed(obs, ask, excess)[0, 1]
+
+    near, far = (2 * math.cos(b), 2 * math.sin(b)), (10 * math.cos(b), 10 * math.sin(b))
+    corner = (0.0, 0.0, 1.0)
+    assert turn(corner, near, 1.0) == pytest.approx(2 * math.sin(b) / 2, abs=1e-5)
+    assert turn(corner, near, 0.5) == pytest.approx(0.5 * turn(corner, near, 1.0), abs=1e-5)
+    assert turn(corner, far, 1.0) == pytest.approx(2 * math.sin(b) / 3, abs=1e-5)
+    assert turn(corner, (-3.0, 0.5), 0.5) == pytest.approx(1.0)
+    assert turn(corner, near, 0.0) == pytest.approx(b, abs=1e-5)  # at rest: the controller
+    arc_at = 0.1 * 2 * math.sin(b) / 2
+    assert turn(corner, near, 0.1) == pytest.approx(0.5 * b + 0.5 * arc_at, abs=1e-5)
+    off = dataclasses.replace(cfg, style_arc_from=1.0)
+    for speed in (1.0, 0.5):
+        assert turn(corner, near, speed, off) == pytest.approx(b, abs=1e-5)
+    share = 7 / 9
+    assert turn((0.1, 0.1, 0.8), near, 0.5) == pytest.approx(
+        (1 - share) * -0.5 + share * b, abs=1e-5)
+    assert shield.config.style_arc_from == 0.8
+
+
+def test_near_the_smoothness_corner_the_deadband_acts_before_the_arc():
+    """A gentle arc (turn 0.1 at full speed, a goal 2 m away 0.1 rad to the left) is smaller
+    than the corner's deadband (0.3): taken after the pursuit, as below ``style_arc_from``,
+    the deadband would drop it; near the corner it acts on the policy's own turn first."""
+    cfg = ShieldConfig(style_smoothing=0.0, style_deadband=0.3, style_pursuit=1.0)
+    obs = styled(np.full(N_BEAMS, 10.0), (0.0, 0.0, 1.0),
+                 goal=(2 * math.cos(0.1), 2 * math.sin(0.1))).astype(np.float64)
+    ask = np.array([[1.0, 0.0]])
+    arc = Shield(cfg, 10.0)._smoothed(obs, ask, np.ones(1))[0, 1]
+    assert arc == pytest.approx(2 * math.sin(0.1) / 2, abs=1e-5)
+    off = Shield(dataclasses.replace(cfg, style_arc_from=1.0), 10.0)
+    assert off._smoothed(obs, ask, np.ones(1))[0, 1] == 0.0
+
+
 @pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),
                                          ("horizon", 0), ("speeds", 1), ("turns", 2.5),
                                          ("people_horizon", True),
@@ -400,6 +449,9 @@ def test_a_smoothness_heavy_w_in_the_open_steers_at_the_goal():
                                          ("style_pursuit", -0.1),
                                          ("style_pursuit_time", 0.0),
                                          ("style_pursuit_open", math.nan),
+                                         ("style_arc_from", 1.5),
+                                         ("style_arc_from", -0.1),
+                                         ("style_arc_speed", 0.0),
                                          ("style_depth_cost", -1.0), ("turn_room", math.nan),
                                          ("turn_room_weight", -2.0),
                                          ("escape_margin", -0.01)])

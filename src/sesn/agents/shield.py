@@ -36,7 +36,8 @@ the default preference's: 0 there and below, 1 at a corner), a safety-heavy w ke
 soft ``style_people_margin`` further away (a breach of it ranks after every hard breach, by
 how deep it goes; and there a command that takes the robot so near a wall that it could no
 longer turn on the spot ranks as one: ``style_depth_cost``, ``turn_room``), and a
-smoothness-heavy w first, in the open, steers partly straight at the goal (``style_pursuit``),
+smoothness-heavy w first, in the open, steers partly straight at the goal (``style_pursuit``;
+near the smoothness corner along a pure-pursuit arc, ``style_arc_from``),
 then drops small turn commands (``style_deadband``) and blends the policy's command with the
 last applied one (``style_smoothing``). The smoothed command is only a
 proposal: when the filter would have to change it, it filters the policy's own command instead
@@ -63,6 +64,8 @@ from numba import njit
 
 from sesn.observation import (
     GOAL_ANGLE_INDEX,
+    GOAL_DIST_INDEX,
+    GOAL_DIST_SCALE,
     PEOPLE_FEATURES,
     PEOPLE_SLOTS,
     PEOPLE_SPEED_SCALE,
@@ -165,6 +168,23 @@ class ShieldConfig:
     style_pursuit_open: float = 0.7
     """Style: metres from the centre within which a static return switches ``style_pursuit``
     off, so near walls and shelves the policy's own turns steer."""
+    style_arc_from: float = 0.8
+    """Style: the ``style_excess`` of w's smoothness weight above which the heading controller
+    of ``style_pursuit`` turns, linearly up to the corner, into a pure-pursuit arc: turn rate
+    ``v 2 sin(bearing) / L`` (``L``, the goal input's distance, held to ``ARC_LOOKAHEAD``;
+    capped at the controller's; a full turn for a goal behind), and there the deadband acts on
+    the policy's turn before the blend, not on the blended one. In [0, 1]; 1: off. Why: the
+    controller's turn rate does not depend on the speed, so its heading change per metre grows
+    as the robot slows, and at the corner, where the policy drives slowest, the AC rose above
+    that of [0, 0.25, 0.75] on both smoothness edges; the arc's heading change per metre is
+    its curvature whatever the speed. Below 0.8 (a smoothness weight of 0.82) it is left out:
+    applied from 0 it cost crowds at [0.1, 0.1, 0.8] AC and collisions (docs/learning.md,
+    What was tried 44 and 46)."""
+    style_arc_speed: float = 0.2
+    """Style: m/s below which the arc of ``style_arc_from`` gives way, linearly down to a
+    standstill, to the heading controller. Why: at rest an arc has no turn, and a policy
+    that waited to face the goal before driving on stood still until the time ran out (What
+    was tried 46); > 0."""
 
     style_depth_cost: float = 200.0
     """Style: rank per metre by which a command's rollout comes closer to a person than the
@@ -205,7 +225,8 @@ class ShieldConfig:
                      "box_people_margin",
                      "style_people_margin", "style_people_base", "style_smoothing",
                      "style_deadband", "style_pursuit", "style_pursuit_open",
-                     "style_depth_cost", "turn_room", "turn_room_weight", "escape_margin"):
+                     "style_arc_from", "style_depth_cost", "turn_room", "turn_room_weight",
+                     "escape_margin"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and not isinstance(value, bool)
                     and math.isfinite(value) and value >= 0.0):
@@ -219,11 +240,14 @@ class ShieldConfig:
         if self.style_pursuit > 1.0:
             raise ValueError("shield.style_pursuit must be <= 1 (a share of the turn "
                              f"command), got {self.style_pursuit!r}")
-        value = self.style_pursuit_time
-        if not (isinstance(value, int | float) and not isinstance(value, bool)
-                and math.isfinite(value) and value > 0.0):
-            raise ValueError(f"shield.style_pursuit_time must be a finite number > 0, got "
-                             f"{value!r}")
+        if self.style_arc_from > 1.0:
+            raise ValueError("shield.style_arc_from must be <= 1 (a style_excess; 1 is off), "
+                             f"got {self.style_arc_from!r}")
+        for name in ("style_pursuit_time", "style_arc_speed"):
+            value = getattr(self, name)
+            if not (isinstance(value, int | float) and not isinstance(value, bool)
+                    and math.isfinite(value) and value > 0.0):
+                raise ValueError(f"shield.{name} must be a finite number > 0, got {value!r}")
         for name, low in (("horizon", 1), ("people_horizon", 0), ("speeds", 2), ("turns", 3)):
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool) or value < low:
@@ -268,6 +292,10 @@ does (1000 and more)."""
 PERSON_SHADOW = 0.15
 """m beyond ``person_radius`` within which a LiDAR return counts as a tracked person's (left to
 the people's prediction, not to the static check)."""
+
+ARC_LOOKAHEAD = (0.3, 3.0)
+"""m: the range the goal input's distance is held to as the look-ahead of the arc of
+``style_arc_from`` (3 m: how far ahead the waypoint planner places its waypoints)."""
 
 STEER_SLACK = 0.1
 """m/s: how much slower than the policy's command a command may be and still count as keeping
@@ -535,10 +563,14 @@ class Shield:
 
     def _smoothed(self, obs2: np.ndarray, a: np.ndarray, excess: np.ndarray) -> np.ndarray:
         """The actions a (N, 2) with the smoothness style of w's ``excess`` (N,): the turn
-        blended towards the heading controller in the open, the turn deadband, then the blend
-        with the last applied command (VEL)."""
+        blended towards the heading controller in the open (near the corner, the arc), the
+        turn deadband, then the blend with the last applied command (VEL)."""
         c = self.config
         a = a.copy()
+        arc = self._arc_share(excess)
+        early = arc > 0.0  # near the corner the deadband acts on the policy's own turn
+        if c.style_deadband > 0.0:
+            self._deadband(a, excess, early)
         if c.style_pursuit > 0.0:
             b = c.style_pursuit * excess
             rows = np.flatnonzero(b > 0.0)
@@ -546,21 +578,48 @@ class Shield:
                 open_ = _nearest_static(obs2[rows], self.lidar_range,
                                         float(c.person_radius)) > c.style_pursuit_open
                 rows, share = rows[open_], b[rows[open_]]
-                bearing = obs2[rows, GOAL_ANGLE_INDEX] * math.pi
-                aim = np.clip(bearing / c.style_pursuit_time / PHI_MAX, -1.0, 1.0)
-                a[rows, 1] = (1.0 - share) * a[rows, 1] + share * aim
+                a[rows, 1] = (1.0 - share) * a[rows, 1] + share * self._aim(
+                    obs2[rows], a[rows], arc[rows])
         if c.style_deadband > 0.0:
-            # below d: straight on; d..2d: ramps from 0 to 2d; above 2d: unchanged (taking d
-            # off every turn slowed the corrections that need a full turn: What was tried 33)
-            d = c.style_deadband * excess
-            m = np.abs(a[:, 1])
-            m = np.where(m < d, 0.0, np.where(m < 2.0 * d, 2.0 * (m - d), m))
-            a[:, 1] = np.sign(a[:, 1]) * m
+            self._deadband(a, excess, ~early)
         if c.style_smoothing > 0.0:
             b = (c.style_smoothing * excess)[:, None]
             last = np.stack([2.0 * obs2[:, V_INDEX] - 1.0, obs2[:, PHI_INDEX]], axis=-1)
             a = (1.0 - b) * a + b * np.clip(last, -1.0, 1.0)
         return a
+
+    def _arc_share(self, excess: np.ndarray) -> np.ndarray:
+        """Per row, how much of the heading controller is the arc (``style_arc_from``)."""
+        start = self.config.style_arc_from
+        if start >= 1.0:
+            return np.zeros_like(excess)
+        return np.clip((excess - start) / (1.0 - start), 0.0, 1.0)
+
+    def _deadband(self, a: np.ndarray, excess: np.ndarray, rows: np.ndarray) -> None:
+        """In place, on the turn commands of ``rows`` (a mask): below d straight on, d..2d
+        ramps from 0 to 2d, above 2d unchanged (taking d off every turn slowed the corrections
+        that need a full turn: What was tried 33)."""
+        d = self.config.style_deadband * excess[rows]
+        m = np.abs(a[rows, 1])
+        a[rows, 1] = np.sign(a[rows, 1]) * np.where(m < d, 0.0,
+                                                    np.where(m < 2.0 * d, 2.0 * (m - d), m))
+
+    def _aim(self, obs2: np.ndarray, a: np.ndarray, arc: np.ndarray) -> np.ndarray:
+        """The heading controller's turn command (in [-1, 1]) towards the goal input, for the
+        rows of obs2 and their proposals a; ``arc``: the arc's share of it."""
+        c = self.config
+        bearing = obs2[:, GOAL_ANGLE_INDEX] * math.pi
+        rate = np.abs(bearing) / c.style_pursuit_time
+        steer = np.clip(np.sign(bearing) * rate / PHI_MAX, -1.0, 1.0)
+        v = (a[:, 0] + 1.0) * 0.5 * V_MAX
+        share = arc * np.clip(v / c.style_arc_speed, 0.0, 1.0)
+        if not np.any(share > 0.0):
+            return steer
+        lookahead = np.clip(obs2[:, GOAL_DIST_INDEX] * GOAL_DIST_SCALE, *ARC_LOOKAHEAD)
+        arc_rate = np.where(np.abs(bearing) > 0.5 * math.pi, PHI_MAX,
+                            np.minimum(v * 2.0 * np.abs(np.sin(bearing)) / lookahead, rate))
+        along = np.clip(np.sign(bearing) * arc_rate / PHI_MAX, -1.0, 1.0)
+        return (1.0 - share) * steer + share * along
 
     def _check(self, obs2: np.ndarray, a: np.ndarray, extra: np.ndarray,
                steer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
