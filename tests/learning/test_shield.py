@@ -437,6 +437,37 @@ def test_near_the_smoothness_corner_the_deadband_acts_before_the_arc():
     assert off._smoothed(obs, ask, np.ones(1))[0, 1] == 0.0
 
 
+def test_near_the_efficiency_corner_the_proposal_speeds_up_where_it_is_safe():
+    """style_speed 0.5 from an efficiency excess of 0.8: at [0, 1, 0] the speed command goes
+    half way to full speed and the turn stays; at [0.05, 0.9, 0.05] (excess 0.846) a share
+    0.5 x 0.23; at the style target [0.1, 0.8, 0.1] (excess 0.69), at the default w and with
+    style_speed 0 nothing changes. With a wall 0.5 m ahead the faster proposal would breach
+    the clearance, so the policy's own slow command is what is sent."""
+    cfg = ShieldConfig(style_smoothing=0.0, style_deadband=0.0, style_pursuit=0.0)
+    free = np.full(N_BEAMS, 10.0)
+    ask = np.array([[-0.8, 0.2]], np.float32)  # 0.1 m/s
+
+    def sent(w, ranges=free, config=cfg):
+        return Shield(config, 10.0).filter(styled(ranges, w), ask)[0]
+
+    np.testing.assert_allclose(sent((0.0, 1.0, 0.0)), [0.5 * -0.8 + 0.5, 0.2], atol=1e-6)
+    share = 0.5 * ((0.9 - 0.35) / 0.65 - 0.8) / 0.2
+    np.testing.assert_allclose(sent((0.05, 0.9, 0.05)), [(1 - share) * -0.8 + share, 0.2],
+                               atol=1e-5)
+    for w in ((0.1, 0.8, 0.1), DEFAULT_PREFERENCE):
+        np.testing.assert_array_equal(sent(w), ask[0])
+    np.testing.assert_array_equal(
+        sent((0.0, 1.0, 0.0), config=dataclasses.replace(cfg, style_speed=0.0)), ask[0])
+    shield = Shield(cfg, 10.0)
+    walled = styled(wall_ahead(0.5), (0.0, 1.0, 0.0))
+    proposal = shield._hastened(ask.astype(np.float64), np.ones(1))
+    _, breach = shield._check(walled.astype(np.float64), proposal, np.zeros(1),
+                              np.zeros(1, dtype=bool))
+    assert breach[0]  # the faster proposal would have to be changed
+    np.testing.assert_array_equal(shield.filter(walled, ask), ask)
+    assert shield.changed == 0
+
+
 @pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),
                                          ("horizon", 0), ("speeds", 1), ("turns", 2.5),
                                          ("people_horizon", True),
@@ -452,6 +483,9 @@ def test_near_the_smoothness_corner_the_deadband_acts_before_the_arc():
                                          ("style_arc_from", 1.5),
                                          ("style_arc_from", -0.1),
                                          ("style_arc_speed", 0.0),
+                                         ("style_speed", 1.5),
+                                         ("style_speed", -0.5),
+                                         ("style_speed_from", 1.0),
                                          ("style_depth_cost", -1.0), ("turn_room", math.nan),
                                          ("turn_room_weight", -2.0),
                                          ("escape_margin", -0.01)])

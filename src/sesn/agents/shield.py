@@ -39,7 +39,8 @@ longer turn on the spot ranks as one: ``style_depth_cost``, ``turn_room``), and 
 smoothness-heavy w first, in the open, steers partly straight at the goal (``style_pursuit``;
 near the smoothness corner along a pure-pursuit arc, ``style_arc_from``),
 then drops small turn commands (``style_deadband``) and blends the policy's command with the
-last applied one (``style_smoothing``). The smoothed command is only a
+last applied one (``style_smoothing``); near the efficiency corner the speed command is
+blended towards full speed (``style_speed``). The styled command is only a
 proposal: when the filter would have to change it, it filters the policy's own command instead
 (style never weakens an avoiding turn; What was tried 33). Below that, up to the default w, a
 steering margin from people grows with w's safety weight (``style_people_base``): kept only
@@ -186,6 +187,20 @@ class ShieldConfig:
     that waited to face the goal before driving on stood still until the time ran out (What
     was tried 46); > 0."""
 
+    style_speed: float = 0.5
+    """Style: near the efficiency corner the proposal's speed command is blended towards full
+    speed, share this x ``clip((e - style_speed_from) / (1 - style_speed_from), 0, 1)`` with
+    ``e`` the ``style_excess`` of w's efficiency weight; in [0, 1] (0: off). Like the
+    smoothing, only a proposal: where the check would have to change it, the policy's own
+    command is checked instead. Why: at w = [0, 1, 0] the trained seeds drove slower than at
+    [0, 0.75, 0.25], the actor's own driving where w's smoothness weight is 0 (What was tried
+    44); more training draws on the simplex's edges made the smoothness corner crawl (45);
+    from the default w up the same blend cost the efficiency-heavy crowd AC (43); so it acts
+    only above an efficiency weight of 0.87 (What was tried 46)."""
+    style_speed_from: float = 0.8
+    """See ``style_speed``: the efficiency ``style_excess`` it starts from; in [0, 1), and
+    below it the filter is as without it."""
+
     style_depth_cost: float = 200.0
     """Style: rank per metre by which a command's rollout comes closer to a person than the
     style margin asks; the command whose breach goes least deep wins (5 cm weigh as one step
@@ -225,8 +240,8 @@ class ShieldConfig:
                      "box_people_margin",
                      "style_people_margin", "style_people_base", "style_smoothing",
                      "style_deadband", "style_pursuit", "style_pursuit_open",
-                     "style_arc_from", "style_depth_cost", "turn_room", "turn_room_weight",
-                     "escape_margin"):
+                     "style_arc_from", "style_speed", "style_speed_from", "style_depth_cost",
+                     "turn_room", "turn_room_weight", "escape_margin"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and not isinstance(value, bool)
                     and math.isfinite(value) and value >= 0.0):
@@ -240,6 +255,12 @@ class ShieldConfig:
         if self.style_pursuit > 1.0:
             raise ValueError("shield.style_pursuit must be <= 1 (a share of the turn "
                              f"command), got {self.style_pursuit!r}")
+        if self.style_speed > 1.0:
+            raise ValueError("shield.style_speed must be <= 1 (a share of the speed "
+                             f"command), got {self.style_speed!r}")
+        if self.style_speed_from >= 1.0:
+            raise ValueError("shield.style_speed_from must be < 1 (a style_excess), got "
+                             f"{self.style_speed_from!r}")
         if self.style_arc_from > 1.0:
             raise ValueError("shield.style_arc_from must be <= 1 (a style_excess; 1 is off), "
                              f"got {self.style_arc_from!r}")
@@ -547,7 +568,7 @@ class Shield:
         base = c.style_people_base * style_base(w)
         extra = base + np.maximum(c.style_people_margin - base, 0.0) * excess[:, 0]
         steer = excess[:, 0] <= 0.0  # up to the default w the margin steers, never brakes
-        smoothed = self._smoothed(obs2, a, excess[:, 2])
+        smoothed = self._hastened(self._smoothed(obs2, a, excess[:, 2]), excess[:, 1])
         out, changed = self._check(obs2, smoothed, extra, steer)
         # A smoothed command the filter had to change is dropped for the policy's own: the
         # replacement closest to the smoothed one keeps its straight heading and slows down
@@ -587,6 +608,18 @@ class Shield:
             last = np.stack([2.0 * obs2[:, V_INDEX] - 1.0, obs2[:, PHI_INDEX]], axis=-1)
             a = (1.0 - b) * a + b * np.clip(last, -1.0, 1.0)
         return a
+
+    def _hastened(self, a: np.ndarray, excess: np.ndarray) -> np.ndarray:
+        """The proposals a (N, 2) with the speed style of w's efficiency ``excess`` (N,)
+        (``style_speed``)."""
+        c = self.config
+        share = c.style_speed * np.clip((excess - c.style_speed_from)
+                                        / (1.0 - c.style_speed_from), 0.0, 1.0)
+        if not np.any(share > 0.0):
+            return a
+        out = a.copy()
+        out[:, 0] = (1.0 - share) * a[:, 0] + share
+        return out
 
     def _arc_share(self, excess: np.ndarray) -> np.ndarray:
         """Per row, how much of the heading controller is the arc (``style_arc_from``)."""
