@@ -344,6 +344,12 @@ def configure(parser: argparse.ArgumentParser) -> None:
                         help="do not start the curriculum node")
 
 
+POLICY_ODOM_SUBSCRIPTIONS = 2
+"""/odom subscriptions of the policy node: its controller's and its /navigate_to_goal server's.
+Counting the node as one let the sim step before the recorder had subscribed, and the bag then
+lacked the first poses of episode 0 (CI, stops 38-39)."""
+
+
 def sensor_range(checkpoint: str) -> float:
     """The simulated LiDAR's range: the policy's (``checkpoint``, "" = the shipped default), so
     the sim gives it the scans it was trained on; the paper's 3.5 m when the file does not load
@@ -365,7 +371,8 @@ def stack_params(args: argparse.Namespace) -> dict[str, dict[str, Any]]:
                            "lidar_range": sensor_range(args.checkpoint),
                            # with a recorder: no step before it and the policy hear /odom, so
                            # the bag has the first episode from its start
-                           "wait_for_subscribers": 2 if args.record else 0}
+                           "wait_for_subscribers":
+                               POLICY_ODOM_SUBSCRIPTIONS + 1 if args.record else 0}
     policy: dict[str, Any] = {"checkpoint": args.checkpoint, "use_sim_time": True,
                               "scenario": args.scenario}
     if args.preference:

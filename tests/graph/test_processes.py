@@ -12,10 +12,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from nodes_helpers import policy_checkpoint
+from nodes_helpers import policy_checkpoint, policy_node
 from rclpy.parameter import Parameter
 from sesn_bringup.recorder_node import RecorderNode
-from sesn_bringup.up import Child, Stack
+from sesn_bringup.up import POLICY_ODOM_SUBSCRIPTIONS, Child, Stack
 from sesn_sim.session import SimSession
 
 from sesn.metrics import aggregate
@@ -111,6 +111,14 @@ class SimSessionMetrics:
         self.outcome = Outcome.from_status(msg.status).value
         self.time, self.path_length = msg.time, msg.path_length
         self.avg_curvature = msg.average_curvature
+
+
+def test_sesn_up_record_waits_for_every_odom_subscription_of_the_policy_node(ros_graph, tmp_path):
+    """`sesn up --record` lets the sim step once /odom has the policy node's subscriptions and
+    the recorder's; counted short, the sim stepped before the recorder had subscribed."""
+    policy = ros_graph.add(policy_node(ros_graph.context, checkpoint=policy_checkpoint(tmp_path)))
+    made = [s for s in policy.subscriptions if s.topic_name == "/odom"]
+    assert len(made) == POLICY_ODOM_SUBSCRIPTIONS
 
 
 def _ignore_sigint() -> None:  # runs in the child before exec, as `cmd &` in a script does
