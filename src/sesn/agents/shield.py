@@ -340,6 +340,15 @@ def style_excess(w: np.ndarray) -> np.ndarray:
     return np.where(above > 1e-5, np.clip(above / (1.0 - _DEFAULT_W), 0.0, 1.0), 0.0)
 
 
+def corner_share(excess: np.ndarray, start: float) -> np.ndarray:
+    """A corner style's share per row: 0 up to ``start`` (a ``style_excess``), rising linearly
+    to 1 at the corner; 0 everywhere for a ``start`` of 1 or more (``style_arc_from``,
+    ``style_speed_from``)."""
+    if start >= 1.0:
+        return np.zeros_like(excess)
+    return np.clip((excess - start) / (1.0 - start), 0.0, 1.0)
+
+
 @njit(cache=True)
 def _gap(x: float, y: float, c: float, s: float, qx: float, qy: float, box: bool, hx: float,
          hy: float) -> float:
@@ -588,7 +597,7 @@ class Shield:
         turn deadband, then the blend with the last applied command (VEL)."""
         c = self.config
         a = a.copy()
-        arc = self._arc_share(excess)
+        arc = corner_share(excess, c.style_arc_from)
         early = arc > 0.0  # near the corner the deadband acts on the policy's own turn
         if c.style_deadband > 0.0:
             self._deadband(a, excess, early)
@@ -612,21 +621,12 @@ class Shield:
     def _hastened(self, a: np.ndarray, excess: np.ndarray) -> np.ndarray:
         """The proposals a (N, 2) with the speed style of w's efficiency ``excess`` (N,)
         (``style_speed``)."""
-        c = self.config
-        share = c.style_speed * np.clip((excess - c.style_speed_from)
-                                        / (1.0 - c.style_speed_from), 0.0, 1.0)
+        share = self.config.style_speed * corner_share(excess, self.config.style_speed_from)
         if not np.any(share > 0.0):
             return a
         out = a.copy()
         out[:, 0] = (1.0 - share) * a[:, 0] + share
         return out
-
-    def _arc_share(self, excess: np.ndarray) -> np.ndarray:
-        """Per row, how much of the heading controller is the arc (``style_arc_from``)."""
-        start = self.config.style_arc_from
-        if start >= 1.0:
-            return np.zeros_like(excess)
-        return np.clip((excess - start) / (1.0 - start), 0.0, 1.0)
 
     def _deadband(self, a: np.ndarray, excess: np.ndarray, rows: np.ndarray) -> None:
         """In place, on the turn commands of ``rows`` (a mask): below d straight on, d..2d
