@@ -132,6 +132,7 @@ def run(args: argparse.Namespace) -> int:
     from sesn.outcome import Outcome
     from sesn.ros_bag import BagError, bag_result, metrics_from_bag, recorded_episodes
     from sesn.world.scenario import ScenarioError, load_scenario
+    from sesn_bringup.exit_status import stopped_cleanly
     from sesn_bringup.harness import GraphProbe
     from sesn_bringup.up import NODES, Stack, entry_script, sensor_range
 
@@ -209,7 +210,7 @@ def run(args: argparse.Namespace) -> int:
         failures.append(f"node '{name}' died (exit status {codes.get(name)}); see "
                         f"{out / 'logs' / (name + '.log')}")
     failures += [f"node '{n}' exited with status {c}" for n, c in codes.items()
-                 if c != 0 and n not in dead]
+                 if not stopped_cleanly(c) and n not in dead]
 
     try:
         metrics = metrics_from_bag(bag)

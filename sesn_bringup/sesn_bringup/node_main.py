@@ -5,6 +5,13 @@ kind (a value our checks refuse, an int given for a float, text for an int, an o
 params file that rcl cannot parse) prints one line naming it and exits 2, never a traceback.
 SIGUSR1 prints where every thread of the node is (``faulthandler``) and the node goes on: the
 bring-up sends it to a node that ignored SIGINT, so its log says where it hung.
+
+Teardown has a deadline. Once the node's exit work (``on_exit``: a summary, closing a bag) is
+done, the middleware's teardown (``destroy_node``, shutdown, interpreter exit) gets
+``TEARDOWN_DEADLINE_S``; past it the node's stacks are written and it ends itself by SIGALRM
+(``exit_status.TEARDOWN_EXPIRED``), which the bring-up counts as stopped, for nothing is lost.
+Fast DDS now and then hangs in a node's destruction, inside C++ where the GIL may be held and no
+Python timer could run: ``alarm`` and ``faulthandler`` act from C.
 """
 
 from __future__ import annotations
@@ -22,7 +29,9 @@ import rclpy
 from rclpy.exceptions import InvalidParameterTypeException, ParameterException
 from rclpy.executors import ExternalShutdownException
 
-BAD_PARAMETER_EXIT = 2
+from sesn_bringup.exit_status import BAD_PARAMETER_EXIT
+
+TEARDOWN_DEADLINE_S = 5
 
 _WRONG_TYPE = re.compile(r"Trying to set parameter '(?P<name>[^']*)' to '(?P<value>.*)' of type "
                          r"'(?P<given>\w+)', expecting type '(?:Type\.)?(?P<expected>\w+)'", re.S)
@@ -88,6 +97,12 @@ def _init_rclpy(name: str, args: list[str] | None) -> None:
         sys.stderr.flush()
 
 
+def _arm_teardown_deadline() -> None:
+    # chain=True: after the dump the default action of SIGALRM (end the process) follows
+    faulthandler.register(signal.SIGALRM, all_threads=True, chain=True)
+    signal.alarm(TEARDOWN_DEADLINE_S)
+
+
 def run_node(name: str, factory: Callable[[], Any], args: list[str] | None = None,
              on_exit: Callable[[Any], None] | None = None) -> None:
     """Create the node with ``factory()`` and spin it; ``on_exit(node)`` runs before it is
@@ -117,6 +132,7 @@ def run_node(name: str, factory: Callable[[], Any], args: list[str] | None = Non
         if node is not None:
             if on_exit is not None:
                 on_exit(node)
+            _arm_teardown_deadline()
             node.destroy_node()
         rclpy.try_shutdown()
     if status:

@@ -11,8 +11,9 @@ overrides; the output of each is prefixed with its name. Ctrl-C (or SIGTERM) is 
 SIGINT to every node, publishers first and the recorder last, so the bag is closed; a node that
 does not stop in time gets SIGUSR1 (its threads' stacks go to its log: where it hung), SIGTERM,
 then SIGKILL. Children also get SIGTERM if this process dies
-(PR_SET_PDEATHSIG), so no orphan is left behind. Exit status: 0 after a clean Ctrl-C, 1 when a
-node died on its own or had to be killed.
+(PR_SET_PDEATHSIG), so no orphan is left behind. Exit status: 0 after a clean Ctrl-C (a node that
+ended itself by its teardown deadline, after its exit work, counts as stopped: see node_main),
+1 when a node died on its own or had to be killed.
 """
 
 from __future__ import annotations
@@ -31,6 +32,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any
+
+from sesn_bringup.exit_status import TEARDOWN_EXPIRED, stopped_cleanly
 
 NODES: dict[str, tuple[str, str]] = {
     "sim": ("sesn_sim", "sim_node"),
@@ -216,6 +219,10 @@ class Stack:
         order = sorted(self.children, key=lambda c: STOP_ORDER.index(c.name)
                        if c.name in STOP_ORDER else -1)
         codes = {child.name: child.proc.returncode for child in order}
+        for name, code in codes.items():
+            if code == TEARDOWN_EXPIRED:
+                self._say(f"{name} had done its exit work, then its middleware teardown hung: "
+                          "it ended itself by its deadline (stacks in its log)")
         for child in self.children:
             if child.thread is not None:
                 child.thread.join(2.0)
@@ -449,5 +456,5 @@ def run(args: argparse.Namespace) -> int:
         except BagError as exc:
             stack._say(str(exc))
             return 1
-    bad = [n for n, c in codes.items() if c != 0]
+    bad = [n for n, c in codes.items() if not stopped_cleanly(c)]
     return 1 if dead or bad else 0

@@ -14,6 +14,8 @@ import numpy as np
 import pytest
 from nodes_helpers import policy_checkpoint, policy_node
 from rclpy.parameter import Parameter
+from sesn_bringup.exit_status import TEARDOWN_EXPIRED, stopped_cleanly
+from sesn_bringup.node_main import TEARDOWN_DEADLINE_S
 from sesn_bringup.recorder_node import RecorderNode
 from sesn_bringup.up import POLICY_ODOM_SUBSCRIPTIONS, Child, Stack
 from sesn_sim.session import SimSession
@@ -208,6 +210,49 @@ def test_a_node_that_ignores_sigint_leaves_its_stacks_in_its_log():
     output = proc.stdout.read()
     assert codes["hung"] in (-signal.SIGTERM, -signal.SIGKILL), output
     assert "most recent call first" in output and "stuck_in_a_callback" in output, output
+
+
+STUCK_IN_TEARDOWN = """
+import ctypes
+from rclpy.node import Node
+from sesn_bringup.node_main import run_node
+
+class StuckInTeardown(Node):
+    def __init__(self):
+        super().__init__("stuck_in_teardown")
+        self.create_timer(0.05, self.ready)
+
+    def ready(self):
+        print("spinning", flush=True)
+
+    def destroy_node(self):
+        # what a hang inside the middleware looks like: stuck in C with the GIL held
+        # (PyDLL does not release it), so no Python code can run in this process any more
+        ctypes.PyDLL(None).sleep(60)
+
+run_node("stuck_in_teardown", StuckInTeardown,
+         on_exit=lambda node: print("exit work done", flush=True))
+"""
+
+
+def test_a_node_stuck_in_teardown_ends_itself_after_its_exit_work():
+    """Fast DDS can hang in destroy_node; run_node's teardown deadline then writes the stacks
+    and ends the process (SIGALRM from C), and the bring-up counts it as stopped."""
+    proc = subprocess.Popen([sys.executable, "-c", STUCK_IN_TEARDOWN], stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    assert proc.stdout is not None
+    assert proc.stdout.readline().strip() == "spinning"
+    stack = Stack(echo=False)
+    stack.children.append(Child("stuck", ["stuck"], proc))
+    t0 = time.monotonic()
+    codes = stack.stop(timeout=TEARDOWN_DEADLINE_S + 20.0)
+    took = time.monotonic() - t0
+    output = proc.stdout.read()
+    assert codes["stuck"] == TEARDOWN_EXPIRED, output
+    assert stopped_cleanly(codes["stuck"]) and not stopped_cleanly(-signal.SIGKILL)
+    assert took < TEARDOWN_DEADLINE_S + 10.0, (took, output)  # its own deadline, no escalation
+    assert "exit work done" in output, output
+    assert "most recent call first" in output and "destroy_node" in output, output
 
 
 def test_sigusr1_dumps_a_running_node_s_stacks_and_it_goes_on(tmp_path):
