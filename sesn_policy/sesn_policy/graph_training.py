@@ -26,6 +26,7 @@ import numpy as np
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
+from sesn_bringup.exit_status import stopped_cleanly
 from sesn_bringup.qos import EPISODES, LATCHED, STREAM
 
 from sesn.env import action_to_command
@@ -268,7 +269,7 @@ def train_over_graph(cfg: Any, method: str, seed: int, out: str | Path, start_no
         executor.shutdown()
         context.try_shutdown()
         codes = stack.stop()
-        bad = {n: c for n, c in codes.items() if c != 0}
+        bad = {n: c for n, c in codes.items() if not stopped_cleanly(c)}
         if bad:
             print(f"sesn train --backend ros: nodes exited with {bad}; logs in "
                   f"{out / 'node_logs'}", flush=True)
