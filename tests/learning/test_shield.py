@@ -109,6 +109,43 @@ def test_a_stopped_robot_moves_out_of_the_way_of_a_person_walking_at_it():
         assert gap >= cfg.people_clearance - 1e-6, k
 
 
+def test_a_robot_creeping_along_a_wall_inside_the_margin_never_touches_it():
+    """A slow straight command at 0.15 rad towards the room's north wall, in a real env: left
+    bare until the footprint is 3 cm from the wall (inside the box margin), then either bare
+    (it collides) or filtered: the filter may not let it close in at all (it once could by
+    1 cm per horizon, so a slow creep reached the shelves in aisles at the smoothness corner;
+    docs/learning.md What was tried 47)."""
+    cfg = ShieldConfig(shape="box")
+    creep = np.array([[2.0 * 0.06 - 1.0, 0.0]], np.float32)  # 0.06 m/s, straight on
+
+    def wall_gap(venv: VectorFactoryNav) -> float:
+        _, y, th = venv.world.pose[0, :3]
+        return float(10.0 - y - FOOTPRINT_HALF[0] * abs(math.sin(th))
+                     - FOOTPRINT_HALF[1] * math.cos(th))
+
+    def drive(shielded: bool) -> tuple[str | None, float]:
+        venv = VectorFactoryNav(1, "empty", seed=0, world_options=WorldOptions(lidar_range=10.0))
+        venv.set_task(0, start=(3.0, 10.0 - CIRCUMRADIUS - 0.01, 0.15), goal=(2.0, 2.0))
+        shield = Shield(cfg, 10.0)
+        obs, _ = venv.reset(seed=0)
+        while wall_gap(venv) > 0.03:
+            obs, _, _, _, info = venv.step(creep)
+            assert info["episodes"][0] is None
+        closest = wall_gap(venv)
+        for _ in range(150):
+            a = shield.filter(obs, creep) if shielded else creep
+            obs, _, _, _, info = venv.step(a)
+            if info["episodes"][0] is not None:
+                return info["episodes"][0].outcome, closest
+            closest = min(closest, wall_gap(venv))
+        return None, closest
+
+    assert drive(False)[0] == "collision"
+    outcome, closest = drive(True)
+    assert outcome is None
+    assert closest > 0.025  # it closed in by no more than the unicycle model's error
+
+
 def test_a_robot_already_too_close_may_move_away():
     """Inside the clearance (a person stepped up to it) the limit is the distance it has, so
     backing off is allowed and closing in is not."""

@@ -21,14 +21,15 @@ command is *safe* when along its rollout
   that prediction.
 
 Where the robot is already closer than a clearance (a person stepped up to it), the limit is
-what it has now, less 1-2 cm: moving away is always allowed. The robot cannot reverse, so with
-``shape="box"`` a turn on the spot keeps only ``escape_margin`` from the returns, and a
-command that would leave it where it could neither turn nor drive on ranks after every
-command that breaches no hard clearance. The policy's command passes
-unchanged when it is safe. Otherwise the safe command nearest to it (squared differences of v
-/ V_MAX and phi / PHI_MAX) is sent; when no candidate is safe, the one whose first breach
-comes last. Stopping is always possible within one 0.1 s step (the robot has no acceleration
-limits), so a static return never comes closer than the clearance.
+what it has now: from the static returns exactly (no command may close in at all), from
+people and for a turn on the spot less 2 and 0.5 cm; moving away is always allowed. The
+robot cannot reverse, so with ``shape="box"`` a turn on the spot keeps only
+``escape_margin`` from the returns, and a command that would leave it where it could neither
+turn nor drive on ranks after every command that breaches no hard clearance. The policy's
+command passes unchanged when it is safe. Otherwise the safe command nearest to it (squared
+differences of v / V_MAX and phi / PHI_MAX) is sent; when no candidate is safe, the one whose
+first breach comes last. Stopping is always possible within one 0.1 s step (the robot has no
+acceleration limits), so a static return never comes closer than the clearance.
 
 Style: the filter also carries the part of w's driving style that the policies did not learn
 (docs/learning.md, What was tried 27). Scaled by ``style_excess`` (how far a weight lies above
@@ -427,7 +428,9 @@ def _filter(obs: np.ndarray, v0: np.ndarray, p0: np.ndarray, lidar_range: float,
             n_pts += 1
             now = min(now, _gap(0.0, 0.0, 1.0, 0.0, x, y, box, hx, hy))
             now_centre = min(now_centre, r)
-        limit = min(clearance, now - 0.01)
+        # already inside the clearance: no command may close in at all (a slack of 1 cm per
+        # horizon let a slow creep reach a shelf, step by step; What was tried 47)
+        limit = min(clearance, now)
         # a turn on the spot may come closer (box): the robot's only way out, as it cannot
         # reverse; no command should end where it could not turn at that margin
         escape = box and escape_margin > 0.0
