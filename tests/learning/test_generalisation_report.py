@@ -12,6 +12,7 @@ import pytest
 from test_training import tiny_config
 
 import sesn.agents.shield as shield_module
+import sesn.agents.waypoints as waypoints_module
 from sesn.agents.waypoints import WaypointConfig
 from sesn.training.generalisation import _summary, baseline_key, main, write_report
 from sesn.training.trainer import Trainer
@@ -48,6 +49,27 @@ def test_the_baseline_cache_is_keyed_by_the_filter_and_planner_choices_and_defau
     monkeypatch.setattr(shield_module, "ShieldConfig",
                         functools.partial(shield_module.ShieldConfig, style_people_base=0.3))
     assert baseline_key(weights, 100, None, True) != on
+
+
+@pytest.mark.parametrize("module", [shield_module, waypoints_module], ids=["filter", "planner"])
+def test_the_baseline_cache_is_keyed_by_the_code_of_the_filter_and_the_planner(
+        tmp_path, monkeypatch, module):
+    """A fix of the filter or the planner that changes none of its settings must not let a
+    result of the old code be reused (What was tried 47 changed the filter's code only)."""
+    weights = tmp_path / "w.pt"
+    weights.write_bytes(b"weights")
+    before = baseline_key(weights, 100, None, True)
+    assert before == baseline_key(weights, 100, None, True)  # the same code: reused
+    edited = tmp_path / Path(module.__file__).name
+    edited.write_text(Path(module.__file__).read_text() + "\n# a fix that changes no setting\n")
+    monkeypatch.setattr(module, "__file__", str(edited))
+    assert baseline_key(weights, 100, None, True) != before
+    # with the filter off its code does not matter, nor the planner's with the planner off
+    shield, waypoints = (False, True) if module is shield_module else (None, False)
+    monkeypatch.undo()
+    unaffected = baseline_key(weights, 100, shield, waypoints)
+    monkeypatch.setattr(module, "__file__", str(edited))
+    assert baseline_key(weights, 100, shield, waypoints) == unaffected
 
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "generalisation" / "box-people-runs"

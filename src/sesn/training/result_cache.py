@@ -39,11 +39,21 @@ def choice_tag(shield: bool | None, waypoints: bool | None = None) -> str:
 
 def defaults_key(waypoints: bool | None, shield: bool | None = None) -> dict[str, Any]:
     """The cache-key entries of the defaults a policy may run with: the planner's settings
-    (``waypoints`` on) and the filter's (unless ``shield`` is off: a file that records the
-    filter takes the defaults of settings it does not name, such as the style), so that
-    results made with other defaults are not reused."""
-    from sesn.agents.shield import ShieldConfig
-    from sesn.agents.waypoints import WaypointConfig
+    and code (``waypoints`` on) and the filter's (unless ``shield`` is off: a file that
+    records the filter takes the defaults of settings it does not name, such as the style),
+    so that results made with other defaults or other code are not reused. Why the code: a
+    fix of the filter that changed no setting (docs/learning.md, What was tried 47) left
+    every cached result of the old filter valid; the price is that any edit of those two
+    files, a comment included, scores again."""
+    from sesn.agents import shield as shield_module
+    from sesn.agents import waypoints as waypoints_module
 
-    return ({"waypoints": WaypointConfig().as_dict()} if waypoints else {}) | (
-        {} if shield is False else {"shield_defaults": ShieldConfig().as_dict()})
+    return ({"waypoints": waypoints_module.WaypointConfig().as_dict(),
+             "waypoints_code": source_digest(waypoints_module)} if waypoints else {}) | (
+        {} if shield is False else {"shield_defaults": shield_module.ShieldConfig().as_dict(),
+                                    "shield_code": source_digest(shield_module)})
+
+
+def source_digest(module: Any) -> str:
+    """sha256 of a module's source file (what behaviour a cached result was made with)."""
+    return file_digest(Path(module.__file__))
