@@ -58,18 +58,15 @@ def test_the_baseline_cache_is_keyed_by_the_code_of_the_filter_and_the_planner(
     result of the old code be reused (What was tried 47 changed the filter's code only)."""
     weights = tmp_path / "w.pt"
     weights.write_bytes(b"weights")
-    before = baseline_key(weights, 100, None, True)
+    # the module switched off: the filter with shield False, the planner with waypoints False
+    off = (False, True) if module is shield_module else (None, False)
+    before, before_off = baseline_key(weights, 100, None, True), baseline_key(weights, 100, *off)
     assert before == baseline_key(weights, 100, None, True)  # the same code: reused
     edited = tmp_path / Path(module.__file__).name
     edited.write_text(Path(module.__file__).read_text() + "\n# a fix that changes no setting\n")
     monkeypatch.setattr(module, "__file__", str(edited))
     assert baseline_key(weights, 100, None, True) != before
-    # with the filter off its code does not matter, nor the planner's with the planner off
-    shield, waypoints = (False, True) if module is shield_module else (None, False)
-    monkeypatch.undo()
-    unaffected = baseline_key(weights, 100, shield, waypoints)
-    monkeypatch.setattr(module, "__file__", str(edited))
-    assert baseline_key(weights, 100, shield, waypoints) == unaffected
+    assert baseline_key(weights, 100, *off) == before_off  # off, its code does not matter
 
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "generalisation" / "box-people-runs"

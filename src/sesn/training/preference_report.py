@@ -48,7 +48,7 @@ from sesn.agents.shield import shield_choice
 from sesn.agents.waypoints import add_waypoints_argument
 from sesn.preferences import DEFAULT_PREFERENCE
 from sesn.torch_threads import add_torch_threads_argument, set_torch_threads
-from sesn.training.result_cache import defaults_key, file_digest
+from sesn.training.result_cache import defaults_key, file_digest, source_digest
 from sesn.training.workers import add_jobs_argument, process_pool
 
 SAFE, FAST, SMOOTH = (0.8, 0.1, 0.1), (0.1, 0.8, 0.1), (0.1, 0.1, 0.8)
@@ -201,7 +201,7 @@ def _digest(path: Path) -> str:
     if str(path) == TEACHER:  # the teacher's code is its identity
         from sesn.world import expert
 
-        return file_digest(Path(expert.__file__))
+        return source_digest(expert)
     return file_digest(path)
 
 
