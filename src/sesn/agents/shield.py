@@ -41,12 +41,13 @@ smoothness-heavy w first, in the open, steers partly straight at the goal (``sty
 near the smoothness corner along a pure-pursuit arc, ``style_arc_from``),
 then drops small turn commands (``style_deadband``) and blends the policy's command with the
 last applied one (``style_smoothing``); near the efficiency corner the speed command is
-blended towards full speed (``style_speed``). The styled command is only a
-proposal: when the filter would have to change it, it filters the policy's own command instead
-(style never weakens an avoiding turn; What was tried 33). Below that, up to the default w, a
-steering margin from people grows with w's safety weight (``style_people_base``): kept only
-where the robot can keep it by turning at its speed, so it never stops or slows the robot
-(What was tried 35).
+blended towards full speed (``style_speed``), and near the safety and smoothness corners,
+where w's efficiency weight is 0, it is held to a slow floor (``style_floor``). The styled
+command is only a proposal: when the filter would have to change it, it filters the policy's
+own command instead (style never weakens an avoiding turn; What was tried 33). Below that,
+up to the default w, a steering margin from people grows with w's safety weight
+(``style_people_base``): kept only where the robot can keep it by turning at its speed, so it
+never stops or slows the robot (What was tried 35).
 
 It reads the observation only (the scan, in metres via the policy's LiDAR range, PREF, VEL
 and PEOPLE), so the env, the evaluation and the ROS policy node filter alike (``Policy.act``),
@@ -201,6 +202,20 @@ class ShieldConfig:
     style_speed_from: float = 0.8
     """See ``style_speed``: the efficiency ``style_excess`` it starts from; in [0, 1), and
     below it the filter is as without it."""
+    style_floor: float = 0.2
+    """Style: m/s below which the proposal's speed command does not go near the safety and
+    smoothness corners: this x ``clip((e - style_floor_from) / (1 - style_floor_from), 0, 1)``
+    with ``e`` the larger ``style_excess`` of w's safety and smoothness weights; in [0, V_MAX]
+    (0: off). Like the smoothing, only a proposal: where the check would have to change it,
+    the policy's own command is checked instead, so the robot still stops for people and
+    walls. Why: at those corners w's efficiency weight is 0 and the actor crawled: in the
+    validation aisles [1, 0, 0] timed out still driving, 5-12 m short of the goal (What was
+    tried 47), and both corners reached far fewer goals there than their neighbours; the
+    floor lifted both, and at [1, 0, 0] it also cut the time with a person within the
+    comfort distance (figures and the value, chosen on the validation suite: docs/learning.md,
+    What was tried 49)."""
+    style_floor_from: float = 0.8
+    """See ``style_floor``: the ``style_excess`` it starts from; in [0, 1)."""
 
     style_depth_cost: float = 200.0
     """Style: rank per metre by which a command's rollout comes closer to a person than the
@@ -241,7 +256,8 @@ class ShieldConfig:
                      "box_people_margin",
                      "style_people_margin", "style_people_base", "style_smoothing",
                      "style_deadband", "style_pursuit", "style_pursuit_open",
-                     "style_arc_from", "style_speed", "style_speed_from", "style_depth_cost",
+                     "style_arc_from", "style_speed", "style_speed_from", "style_floor",
+                     "style_floor_from", "style_depth_cost",
                      "turn_room", "turn_room_weight", "escape_margin"):
             value = getattr(self, name)
             if not (isinstance(value, int | float) and not isinstance(value, bool)
@@ -262,6 +278,12 @@ class ShieldConfig:
         if self.style_speed_from >= 1.0:
             raise ValueError("shield.style_speed_from must be < 1 (a style_excess), got "
                              f"{self.style_speed_from!r}")
+        if self.style_floor > V_MAX:
+            raise ValueError(f"shield.style_floor must be <= V_MAX ({V_MAX} m/s), got "
+                             f"{self.style_floor!r}")
+        if self.style_floor_from >= 1.0:
+            raise ValueError("shield.style_floor_from must be < 1 (a style_excess), got "
+                             f"{self.style_floor_from!r}")
         if self.style_arc_from > 1.0:
             raise ValueError("shield.style_arc_from must be <= 1 (a style_excess; 1 is off), "
                              f"got {self.style_arc_from!r}")
@@ -580,7 +602,8 @@ class Shield:
         base = c.style_people_base * style_base(w)
         extra = base + np.maximum(c.style_people_margin - base, 0.0) * excess[:, 0]
         steer = excess[:, 0] <= 0.0  # up to the default w the margin steers, never brakes
-        smoothed = self._hastened(self._smoothed(obs2, a, excess[:, 2]), excess[:, 1])
+        smoothed = self._floored(self._hastened(self._smoothed(obs2, a, excess[:, 2]),
+                                                excess[:, 1]), excess)
         out, changed = self._check(obs2, smoothed, extra, steer)
         # A smoothed command the filter had to change is dropped for the policy's own: the
         # replacement closest to the smoothed one keeps its straight heading and slows down
@@ -629,6 +652,17 @@ class Shield:
             return a
         out = a.copy()
         out[:, 0] = (1.0 - share) * a[:, 0] + share
+        return out
+
+    def _floored(self, a: np.ndarray, excess: np.ndarray) -> np.ndarray:
+        """The proposals a (N, 2) with the speed floor of w's ``excess`` (N, 3): the larger of
+        its safety and smoothness entries (``style_floor``)."""
+        c = self.config
+        share = corner_share(np.maximum(excess[:, 0], excess[:, 2]), c.style_floor_from)
+        if c.style_floor <= 0.0 or not np.any(share > 0.0):
+            return a
+        out = a.copy()
+        out[:, 0] = np.maximum(a[:, 0], 2.0 * c.style_floor * share / V_MAX - 1.0)
         return out
 
     def _deadband(self, a: np.ndarray, excess: np.ndarray, rows: np.ndarray) -> None:
