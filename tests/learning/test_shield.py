@@ -505,6 +505,45 @@ def test_near_the_efficiency_corner_the_proposal_speeds_up_where_it_is_safe():
     assert shield.changed == 0
 
 
+def test_near_the_safety_and_smoothness_corners_the_proposal_keeps_a_slow_floor():
+    """style_floor 0.2 m/s from a safety or smoothness excess of 0.8: at [1, 0, 0] and
+    [0, 0, 1] a crawl of 0.05 m/s is proposed at 0.2 m/s and the turn stays; at
+    [0.05, 0.05, 0.9] (smoothness excess 0.889) the floor is 0.2 x 0.44; a faster command,
+    [0.9, 0.05, 0.05] (safety excess 0.78), the efficiency corner (its own speed style off
+    here), the default w and style_floor 0 change nothing. With a wall 5 cm beyond the
+    clearance ahead the floor would breach it within the horizon, so the policy's own stop is
+    what is sent."""
+    cfg = ShieldConfig(style_smoothing=0.0, style_deadband=0.0, style_pursuit=0.0,
+                       style_speed=0.0, style_people_base=0.0, style_people_margin=0.0)
+    free = np.full(N_BEAMS, 10.0)
+    crawl = np.array([[-0.9, 0.3]], np.float32)  # 0.05 m/s
+
+    def sent(w, ask=crawl, ranges=free, config=cfg):
+        return Shield(config, 10.0).filter(styled(ranges, w), ask)[0]
+
+    for corner in ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0)):
+        np.testing.assert_allclose(sent(corner), [2.0 * 0.2 - 1.0, 0.3], atol=1e-6)
+    share = ((0.9 - 0.1) / 0.9 - 0.8) / 0.2
+    np.testing.assert_allclose(sent((0.05, 0.05, 0.9)), [2.0 * 0.2 * share - 1.0, 0.3],
+                               atol=1e-5)
+    fast = np.array([[0.0, 0.3]], np.float32)  # 0.5 m/s
+    np.testing.assert_array_equal(sent((1.0, 0.0, 0.0), ask=fast), fast[0])
+    for w in ((0.9, 0.05, 0.05), (0.0, 1.0, 0.0), DEFAULT_PREFERENCE):
+        np.testing.assert_array_equal(sent(w), crawl[0])
+    np.testing.assert_array_equal(
+        sent((1.0, 0.0, 0.0), config=dataclasses.replace(cfg, style_floor=0.0)), crawl[0])
+    stop = np.array([[-1.0, 0.0]], np.float32)
+    shield = Shield(cfg, 10.0)
+    walled = styled(wall_ahead(cfg.clearance + 0.05), (1.0, 0.0, 0.0))
+    proposal = shield._floored(stop.astype(np.float64), np.array([[1.0, 0.0, 0.0]]))
+    assert proposal[0, 0] == pytest.approx(2.0 * 0.2 - 1.0)
+    _, breach = shield._check(walled.astype(np.float64), proposal, np.zeros(1),
+                              np.zeros(1, dtype=bool))
+    assert breach[0]  # 0.2 m/s for the 5 steps of the horizon closes in by 0.1 m
+    np.testing.assert_array_equal(shield.filter(walled, stop), stop)
+    assert shield.changed == 0
+
+
 @pytest.mark.parametrize("field,value", [("clearance", -0.1), ("clearance", math.nan),
                                          ("horizon", 0), ("speeds", 1), ("turns", 2.5),
                                          ("people_horizon", True),
@@ -523,6 +562,8 @@ def test_near_the_efficiency_corner_the_proposal_speeds_up_where_it_is_safe():
                                          ("style_speed", 1.5),
                                          ("style_speed", -0.5),
                                          ("style_speed_from", 1.0),
+                                         ("style_floor", 1.5), ("style_floor", -0.1),
+                                         ("style_floor_from", 1.0),
                                          ("style_depth_cost", -1.0), ("turn_room", math.nan),
                                          ("turn_room_weight", -2.0),
                                          ("escape_margin", -0.01)])
