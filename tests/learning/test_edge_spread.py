@@ -53,7 +53,9 @@ def test_a_small_real_run_writes_the_tables_and_scores_a_corrupt_part_again(
         assert set(s["metrics"]) == {"at", "ac", "jerk"}
         for v in s["metrics"].values():
             assert v["with"] + v["against"] + v["equal"] == v["maps"] <= 2
-    assert "| step | metric | mean over maps |" in (out / "README.md").read_text()
+    readme = (out / "README.md").read_text()
+    assert "| step | metric | mean over maps |" in readme
+    assert "Edges monotone in every metric on the mean over maps: " in readme
     parts = sorted((out / "shipped").glob("w-*.json"))
     assert len(parts) == 5
     stamps = {p: p.stat().st_mtime_ns for p in parts}

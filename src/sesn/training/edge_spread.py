@@ -124,6 +124,10 @@ def _fmt(x: float | None) -> str:
     return "-" if x is None or not math.isfinite(x) else f"{x:.4g}"
 
 
+def _z(z: float | None) -> str:
+    return "-" if z is None else f"{z:+.1f}"
+
+
 def render(results: dict[str, Any], maps: int, episodes: int) -> str:
     lines = ["# The edges of the simplex across layouts", "",
              "Made by `python -m sesn.training.edge_spread` (see its docstring): each edge's "
@@ -144,14 +148,18 @@ def render(results: dict[str, Any], maps: int, episodes: int) -> str:
                 for m, v in s["metrics"].items():
                     lines.append(f"| {step} | {m} | {_fmt(v['before'])} -> {_fmt(v['after'])}"
                                  f" | {v['with']} / {v['against']} / {v['equal']} of "
-                                 f"{v['maps']} | {_fmt(v['z'])} |")
+                                 f"{v['maps']} | {_z(v['z'])} |")
             lines.append("")
         tally = [v for steps in res["edges"].values() for s in steps
                  for v in s["metrics"].values()]
         on_mean = sum(v["z"] is not None and v["z"] > 0 for v in tally)
         every = sum(v["against"] == 0 and v["maps"] > 0 for v in tally)
+        monotone = sum(all(v["z"] is not None and v["z"] > 0 for s in steps
+                               for v in s["metrics"].values())
+                       for steps in res["edges"].values())
         lines += [f"Steps with their weight on the mean over maps: {on_mean} of {len(tally)}; "
-                  f"on no map against it: {every} of {len(tally)}.", ""]
+                  f"on no map against it: {every} of {len(tally)}. Edges monotone in every "
+                  f"metric on the mean over maps: {monotone} of {len(res['edges'])}.", ""]
     return "\n".join(lines)
 
 
