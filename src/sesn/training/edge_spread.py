@@ -172,16 +172,19 @@ def policy_points(path: Path, label: str, ws: list[tuple[float, ...]], args: arg
            "maps": args.maps, "episodes": args.episodes, "twin_seed": TWIN_SEED,
            "waypoints": args.waypoints, **defaults_key(waypoints)}
     caches = {w: args.out / _slug(label) / f"{_point_key(w)}.json" for w in ws}
-    todo = [w for w in ws if not _fresh(caches[w], {**key, "preference": list(w)})]
-    for w in todo:  # a part of other settings, or a torn or corrupt file: scored again
-        caches[w].unlink(missing_ok=True)
-    points: dict[str, list[dict[str, Any]]] = {
-        _point_key(w): json.loads(caches[w].read_text())["rows"]
-        for w in ws if w not in todo}
+    keys = {w: {**key, "preference": list(w)} for w in ws}
+    points: dict[str, list[dict[str, Any]]] = {}
+    todo = []
+    for w in ws:
+        rows = _stored_rows(caches[w], keys[w])
+        if rows is None:  # a part of other settings, or a torn or corrupt file: scored again
+            caches[w].unlink(missing_ok=True)
+            todo.append(w)
+        else:
+            points[_point_key(w)] = rows
 
     def store(w: tuple[float, ...], rows: list[dict[str, Any]]) -> None:
-        saved = cached(caches[w], {**key, "preference": list(w)},
-                       partial(dict, rows=rows))
+        saved = cached(caches[w], keys[w], partial(dict, rows=rows))
         points[_point_key(w)] = saved["rows"]
         print(f"{label} {list(w)} done", flush=True)
 
@@ -247,12 +250,13 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def _fresh(cache: Path, key: dict[str, Any]) -> bool:
-    """A stored point with this key exists (it is not computed again)."""
+def _stored_rows(cache: Path, key: dict[str, Any]) -> list[dict[str, Any]] | None:
+    """The rows of a point stored with this key (not computed again), else None."""
     try:
-        return bool(json.loads(cache.read_text()).get("key") == key)
+        saved = json.loads(cache.read_text())
     except (OSError, ValueError):
-        return False
+        return None
+    return saved.get("rows") if isinstance(saved, dict) and saved.get("key") == key else None
 
 
 if __name__ == "__main__":
