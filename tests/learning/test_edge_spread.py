@@ -56,6 +56,11 @@ def test_the_spread_over_maps_splits_into_the_layouts_and_the_episodes() -> None
     assert noisy["layout_sd"] == 0.0 and es.one_map_chance(noisy, 0.0) == 1.0
     assert es.step_spread(before, after, +1)["layout_sd"] is None  # no episode spread given
     assert es.one_map_chance(es.step_spread(before, after, +1), 1.0) is None
+    edge = [{"metrics": {"ac": {"one_map_chance": 0.5}, "at": {"one_map_chance": 0.8}}},
+            {"metrics": {"ac": {"one_map_chance": 0.9}}}]
+    assert es.edge_chance(edge, "one_map_chance") == pytest.approx(0.36)
+    edge[1]["metrics"]["ac"]["one_map_chance"] = None
+    assert es.edge_chance(edge, "one_map_chance") is None
 
 
 def test_twin_maps_follow_the_recipe_with_seeds_outside_every_suite() -> None:

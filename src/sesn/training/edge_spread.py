@@ -225,6 +225,12 @@ def render(results: dict[str, Any], maps: int, episodes: int, check_episodes: in
                                  f"{v['maps']} | {_z(v['z'])} | {_fmt(v['layout_sd'])} / "
                                  f"{_fmt(v['episode_sd'])} | {_chance(v['one_map_chance'])} / "
                                  f"{_chance(v['layout_chance'])} |")
+            every_step = [edge_chance(steps, k) for k in ("one_map_chance", "layout_chance")]
+            if None not in every_step:
+                lines += ["", f"Chance that every step of this edge goes with its weight on "
+                              f"one fresh map, its steps taken as independent: "
+                              f"{every_step[0]:.2f} at {check_episodes} episodes, "
+                              f"{every_step[1]:.2f} with unlimited episodes."]
             lines.append("")
         tally = [v for steps in res["edges"].values() for s in steps
                  for v in s["metrics"].values()]
@@ -285,6 +291,14 @@ def policy_points(path: Path, label: str, ws: list[tuple[float, ...]], args: arg
 
 class StoredPartError(ValueError):
     """A stored part ``--stored`` cannot use: missing, unreadable, or of other settings."""
+
+
+def edge_chance(steps: list[dict[str, Any]], kind: str) -> float | None:
+    """The product of an edge's per-step, per-metric chances of ``kind`` (``one_map_chance``
+    or ``layout_chance``): the chance that the whole edge is monotone on one map if its steps
+    were independent (they share points, so it is a rough figure); None if any is missing."""
+    chances = [v[kind] for s in steps for v in s["metrics"].values()]
+    return None if any(p is None for p in chances) else math.prod(chances)
 
 
 def _caches(label: str, ws: list[tuple[float, ...]], out: Path) -> dict[tuple[float, ...], Path]:
