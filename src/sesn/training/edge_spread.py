@@ -30,9 +30,8 @@ Each point of each policy is cached in OUT/<label>/<point>.json, keyed by the po
 sha256, the counts, the seed and the filter's and planner's settings and code; a killed run
 goes on from the points it finished, and a second call only rewrites the report; ``--stored``
 rewrites it from the stored parts alone, where the policy files are gone (their sha256 stays in
-the parts). OUT/README.md
-has the tables, OUT/results.json the numbers. ``--jobs N`` runs points side by side (the same
-results: each map and point has its own episodes and seeds).
+the parts). OUT/README.md has the tables, OUT/results.json the numbers. ``--jobs N`` runs
+points side by side (the same results: each map and point has its own episodes and seeds).
 """
 
 from __future__ import annotations
@@ -152,12 +151,20 @@ def one_map_chance(step: dict[str, Any], scale: float) -> float | None:
     return 0.5 * (1.0 + math.erf(gain / (sd * math.sqrt(2.0))))
 
 
+def edge_chance(steps: list[dict[str, Any]], kind: str) -> float | None:
+    """The product of an edge's per-step, per-metric chances of ``kind`` (``one_map_chance``
+    or ``layout_chance``): the chance that the whole edge is monotone on one map if its steps
+    were independent (they share points, so it is a rough figure); None if any is missing."""
+    chances = [v[kind] for s in steps for v in s["metrics"].values()]
+    return None if any(p is None for p in chances) else math.prod(chances)
+
+
 def edge_spread(points: dict[str, list[dict[str, Any]]], edges: list[str], scale: float
                 ) -> dict[str, list[dict[str, Any]]]:
     """Edge -> its steps: from, to, and per driven metric ``step_spread`` with its
     ``one_map_chance`` at ``scale`` (``--episodes`` / ``--check-episodes``) and with unlimited
-episodes (``layout_chance``: the layouts' spread alone); ``points``: the
-    per-map rows of every point (``_point_key``)."""
+    episodes (``layout_chance``: the layouts' spread alone); ``points``: the per-map rows of
+    every point (``_point_key``)."""
     out = {}
     for edge in edges:
         ws = [tuple(float(x) for x in w) for w in edge_points(edge)]
@@ -291,14 +298,6 @@ def policy_points(path: Path, label: str, ws: list[tuple[float, ...]], args: arg
 
 class StoredPartError(ValueError):
     """A stored part ``--stored`` cannot use: missing, unreadable, or of other settings."""
-
-
-def edge_chance(steps: list[dict[str, Any]], kind: str) -> float | None:
-    """The product of an edge's per-step, per-metric chances of ``kind`` (``one_map_chance``
-    or ``layout_chance``): the chance that the whole edge is monotone on one map if its steps
-    were independent (they share points, so it is a rough figure); None if any is missing."""
-    chances = [v[kind] for s in steps for v in s["metrics"].values()]
-    return None if any(p is None for p in chances) else math.prod(chances)
 
 
 def _caches(label: str, ws: list[tuple[float, ...]], out: Path) -> dict[tuple[float, ...], Path]:
