@@ -118,14 +118,14 @@ def test_one_small_real_report(tmp_path, capsys) -> None:
 def test_the_styled_teacher_can_stand_in_for_a_policy() -> None:
     from sesn.world.scenario import load_scenario
 
-    driver = pr._driver(Path(pr.TEACHER))
+    driver = pr.policy_driver(Path(pr.TEACHER))
     assert driver.privileged
-    row = pr._row(driver, [load_scenario("simple")], pr.SAFE, 4, 0)
+    row = pr.style_row(driver, [load_scenario("simple")], pr.SAFE, 4, 0)
     assert row["n"] == 4 and row["sr"] >= 0.75
     # each style metric's spread over the episodes travels with its mean
     assert {"at_std", "ac_std", "comfort_time_std", "clearance_people_std"} <= set(row)
     assert all(row[k] >= 0.0 for k in ("at_std", "ac_std", "jerk_std"))
-    assert pr._digest(Path(pr.TEACHER)) != pr._digest(DEFAULT_WEIGHTS)
+    assert pr.policy_digest(Path(pr.TEACHER)) != pr.policy_digest(DEFAULT_WEIGHTS)
 
 
 def test_jobs_run_the_parts_side_by_side_with_the_same_results(tmp_path) -> None:

@@ -54,12 +54,12 @@ from sesn.training.preference_report import (
     DRIVERS,
     EDGES,
     TEACHER,
-    _digest,
-    _driver,
-    _row,
-    _slug,
     edge_directions,
     edge_points,
+    policy_digest,
+    policy_driver,
+    slug,
+    style_row,
 )
 from sesn.training.result_cache import cached, defaults_key
 from sesn.training.workers import add_jobs_argument, process_pool
@@ -80,13 +80,13 @@ def twin_maps(n: int) -> list[Any]:
 def point_rows(policy: Any, maps: list[Any], w: tuple[float, ...], episodes: int,
                seed: int) -> list[dict[str, Any]]:
     """The report row of ``w`` on each map, ``episodes`` each (map k: seed + 7919 k)."""
-    return [_row(policy, [scn], w, episodes, seed + 7919 * k) for k, scn in enumerate(maps)]
+    return [style_row(policy, [scn], w, episodes, seed + 7919 * k) for k, scn in enumerate(maps)]
 
 
 def _point_in_worker(path: Path, waypoints: bool | None, w: tuple[float, ...], n_maps: int,
                      episodes: int, seed: int) -> list[dict[str, Any]]:
     """``point_rows`` in a ``--jobs`` worker, with a driver and maps of its own."""
-    return point_rows(_driver(path, waypoints), twin_maps(n_maps), w, episodes, seed)
+    return point_rows(policy_driver(path, waypoints), twin_maps(n_maps), w, episodes, seed)
 
 
 OVER_SUCCESSES = frozenset({"at", "ac"})
@@ -265,7 +265,7 @@ def policy_points(path: Path, label: str, ws: list[tuple[float, ...]], args: arg
     """Point -> its per-map rows for one policy: from OUT/<label>/ where stored with the same
     key, else driven (in ``pool``'s processes when there is one) and stored as each is done."""
     caches = _caches(label, ws, args.out)
-    key = {"policy": str(path), "sha256": _digest(path), "seed": args.seed,
+    key = {"policy": str(path), "sha256": policy_digest(path), "seed": args.seed,
            "maps": args.maps, "episodes": args.episodes, "twin_seed": TWIN_SEED,
            "waypoints": args.waypoints, **defaults_key(waypoints)}
     keys = {w: {**key, "preference": list(w)} for w in ws}
@@ -290,7 +290,7 @@ def policy_points(path: Path, label: str, ws: list[tuple[float, ...]], args: arg
         for f in as_completed(futures):  # each point kept as soon as it is done
             store(futures[f], f.result())
     elif todo:
-        policy, maps = _driver(path, waypoints), twin_maps(args.maps)
+        policy, maps = policy_driver(path, waypoints), twin_maps(args.maps)
         for w in todo:
             store(w, point_rows(policy, maps, w, args.episodes, args.seed))
     return points
@@ -301,7 +301,7 @@ class StoredPartError(ValueError):
 
 
 def _caches(label: str, ws: list[tuple[float, ...]], out: Path) -> dict[tuple[float, ...], Path]:
-    return {w: out / _slug(label) / f"{_point_key(w)}.json" for w in ws}
+    return {w: out / slug(label) / f"{_point_key(w)}.json" for w in ws}
 
 
 def stored_points(label: str, ws: list[tuple[float, ...]], args: argparse.Namespace,

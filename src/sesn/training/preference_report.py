@@ -166,25 +166,30 @@ TEACHER = "teacher"
 
 
 @dataclass
-class _Driver:
+class Driver:
+    """What drives a report's episodes: a policy's act, the world options it was trained with,
+    whether it reads privileged state (the teacher) and its waypoint planner (None: none)."""
+
     act: Any
     world_options: Any
     privileged: bool = False
     waypoints: Any = None
 
 
-def _driver(path: Path, waypoints: bool | None = None) -> _Driver:
+def policy_driver(path: Path, waypoints: bool | None = None) -> Driver:
+    """The ``Driver`` of a policy file, or of the styled teacher for ``TEACHER``; ``waypoints``
+    as in ``runs_planner``."""
     if str(path) == TEACHER:
         from sesn.world.expert import GeodesicTeacher, TeacherStyle
         from sesn.world.sim import WorldOptions
 
         teacher = GeodesicTeacher(style=TeacherStyle())
-        return _Driver(lambda obs, venv: venv.teacher_actions(teacher),
-                       WorldOptions(lidar_range=10.0), privileged=True)
+        return Driver(lambda obs, venv: venv.teacher_actions(teacher),
+                      WorldOptions(lidar_range=10.0), privileged=True)
     from sesn.agents import load_policy
 
     policy = load_policy(path, waypoints=waypoints)
-    return _Driver(policy.act, policy.world_options, waypoints=policy.waypoints)
+    return Driver(policy.act, policy.world_options, waypoints=policy.waypoints)
 
 
 def runs_planner(path: Path, waypoints: bool | None) -> bool:
@@ -197,7 +202,8 @@ def runs_planner(path: Path, waypoints: bool | None) -> bool:
     return load_policy(path, waypoints=waypoints).waypoints is not None
 
 
-def _digest(path: Path) -> str:
+def policy_digest(path: Path) -> str:
+    """A policy's identity in cache keys: its file's sha256 (the teacher: its code's)."""
     if str(path) == TEACHER:  # the teacher's code is its identity
         from sesn.world import expert
 
@@ -205,8 +211,11 @@ def _digest(path: Path) -> str:
     return file_digest(path)
 
 
-def _row(policy: _Driver, scenarios: list[Any], w: tuple[float, ...], episodes: int,
-         seed: int) -> dict[str, Any]:
+def style_row(policy: Driver, scenarios: list[Any], w: tuple[float, ...], episodes: int,
+              seed: int) -> dict[str, Any]:
+    """One report row: the style metrics of ``w`` pooled over ``episodes`` on each scenario
+    (scenario k: seed + 7919 k), with their spreads over the episodes and the mean vector
+    return."""
     from sesn.evaluation import evaluate
     from sesn.metrics import aggregate
 
@@ -240,7 +249,7 @@ def _maps() -> tuple[list[Any], list[Any]]:
             [m.scenario for m in load_suite("test") if m.group == "crowd"])
 
 
-def evaluate_styles(policy: _Driver, name: str, episodes: int, seed: int,
+def evaluate_styles(policy: Driver, name: str, episodes: int, seed: int,
                     log: Any = print) -> dict[str, Any]:
     """The four styles on the difficult map and on the test crowds."""
     difficult, crowd = _maps()
@@ -248,26 +257,26 @@ def evaluate_styles(policy: _Driver, name: str, episodes: int, seed: int,
     for maps_name, maps in (("difficult", difficult), ("test crowd", crowd)):
         table = {}
         for style, w in STYLES.items():
-            table[style] = _row(policy, maps, w, episodes, seed)
+            table[style] = style_row(policy, maps, w, episodes, seed)
             log(f"{name} {maps_name} {style}: SR {table[style]['sr']:.2f} "
                 f"clearance_people {table[style]['clearance_people']:.2f}")
         out[maps_name] = table
     return out
 
 
-def evaluate_edges(policy: _Driver, name: str, episodes: int, seed: int,
+def evaluate_edges(policy: Driver, name: str, episodes: int, seed: int,
                    log: Any = print) -> dict[str, Any]:
     """``EDGE_POINTS`` preferences along each edge of the simplex, on the difficult map."""
     difficult, _ = _maps()
     out = {}
     for edge in EDGES:
-        out[edge] = [_row(policy, difficult, tuple(w), episodes, seed)
+        out[edge] = [style_row(policy, difficult, tuple(w), episodes, seed)
                      for w in edge_points(edge)]
         log(f"{name} edge {edge} done")
     return out
 
 
-def evaluate_grid(policy: _Driver, name: str, episodes: int, step: float, seed: int,
+def evaluate_grid(policy: Driver, name: str, episodes: int, step: float, seed: int,
                   log: Any = print) -> dict[str, Any]:
     """Every w of the simplex grid and the default w on the difficult map, with the front's
     hypervolume and expected utility."""
@@ -276,15 +285,15 @@ def evaluate_grid(policy: _Driver, name: str, episodes: int, step: float, seed: 
 
     difficult, _ = _maps()
     grid = simplex_grid(step)
-    rows = [_row(policy, difficult, tuple(w), episodes, seed) for w in grid]
-    default = _row(policy, difficult, tuple(DEFAULT_PREFERENCE), episodes, seed)
+    rows = [style_row(policy, difficult, tuple(w), episodes, seed) for w in grid]
+    default = style_row(policy, difficult, tuple(DEFAULT_PREFERENCE), episodes, seed)
     ref = default_ref_point(difficult[0].step_limit)
     returns = np.array([r["vector_return"] for r in rows])
     log(f"{name} grid done")
     return {"rows": rows, "default": default, **front_quality(returns, grid, ref)}
 
 
-def _section(policy: _Driver, name: str, section: str, counts: dict[str, Any],
+def _section(policy: Driver, name: str, section: str, counts: dict[str, Any],
              seed: int) -> Any:
     """One part of ``evaluate_policy`` (``SECTIONS``)."""
     if section == "styles":
@@ -297,7 +306,7 @@ def _section(policy: _Driver, name: str, section: str, counts: dict[str, Any],
 def _section_in_worker(path: Path, waypoints: bool | None, section: str,
                        counts: dict[str, Any], seed: int) -> Any:
     """``_section`` in a ``--jobs`` worker process, with a driver of its own."""
-    return _section(_driver(path, waypoints), path.name, section, counts, seed)
+    return _section(policy_driver(path, waypoints), path.name, section, counts, seed)
 
 
 def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes: int,
@@ -324,7 +333,7 @@ def evaluate_policy(path: Path, episodes: int, edge_episodes: int, grid_episodes
                    for sec in todo}
         out.update({sec: f.result() for sec, f in futures.items()})
     elif todo:
-        policy = _driver(path, waypoints)
+        policy = policy_driver(path, waypoints)
         out.update({sec: _section(policy, path.name, sec, counts, seed) for sec in todo})
     return out
 
@@ -382,7 +391,7 @@ def render(results: dict[str, dict[str, Any]]) -> str:
         lines += ["### Edges of the simplex (difficult map)", ""]
         for edge, rows in res["edges"].items():
             keys = ["sr", *DRIVERS]
-            lines += [f"{edge} (plot: img/{_slug(label)}-{edge}.png)", "",
+            lines += [f"{edge} (plot: img/{slug(label)}-{edge}.png)", "",
                       "| w | " + " | ".join(keys) + " |", "|---" * (len(keys) + 1) + "|"]
             for r in rows:
                 w = ", ".join(f"{x:.2f}" for x in r["preference"])
@@ -404,11 +413,12 @@ def render(results: dict[str, dict[str, Any]]) -> str:
                   f"{'holds' if band['holds'] else 'fails'}). Hypervolume "
                   f"{g['hypervolume']:.4g}, expected utility {g['expected_utility']:.2f}, "
                   f"front size {g['cardinality']}. Pareto picture: "
-                  f"img/{_slug(label)}-front.png.", ""]
+                  f"img/{slug(label)}-front.png.", ""]
     return "\n".join(lines) + "\n"
 
 
-def _slug(label: str) -> str:
+def slug(label: str) -> str:
+    """A label as a file name: characters other than letters, digits, - and _ become -."""
     return "".join(c if c.isalnum() or c in "-_" else "-" for c in label)
 
 
@@ -431,7 +441,7 @@ def draw(results: dict[str, dict[str, Any]], img: Path) -> None:
                 ax.set_title(k, fontsize=9)
                 ax.set_xlabel(f"w[{'sem'[b]}] (w[{'sem'[a]}] = 1 - it)", fontsize=8)
             fig.suptitle(f"{label}: edge {edge}, difficult map", fontsize=10)
-            fig.savefig(img / f"{_slug(label)}-{edge}.png", dpi=80)
+            fig.savefig(img / f"{slug(label)}-{edge}.png", dpi=80)
             plt.close(fig)
         g = res["grid"]
         ret = np.array([r["vector_return"] for r in g["rows"]])
@@ -444,7 +454,7 @@ def draw(results: dict[str, dict[str, Any]], img: Path) -> None:
             ax.set_ylabel(f"return {names[j]}")
         fig.colorbar(sc, ax=axes, label="SR")
         fig.suptitle(f"{label}: mean vector return per grid w (difficult map)", fontsize=10)
-        fig.savefig(img / f"{_slug(label)}-front.png", dpi=80)
+        fig.savefig(img / f"{slug(label)}-front.png", dpi=80)
         plt.close(fig)
 
 
@@ -482,10 +492,10 @@ def main(argv: list[str] | None = None) -> int:
     results = {}
     with process_pool(args.jobs, args.torch_threads) as pool:
         for label, path in zip(labels, args.policies, strict=True):
-            cache = args.out / f"{_slug(label)}.json"
+            cache = args.out / f"{slug(label)}.json"
             counts = {"episodes": args.episodes, "edge_episodes": args.edge_episodes,
                       "grid_episodes": args.grid_episodes, "grid_step": args.grid_step}
-            key = {"policy": str(path), "sha256": _digest(path), "seed": args.seed,
+            key = {"policy": str(path), "sha256": policy_digest(path), "seed": args.seed,
                    # the choice, replaced by the planner's settings where it is on
                    "waypoints": args.waypoints, **defaults_key(waypoints)}
             old = json.loads(cache.read_text()) if cache.exists() else None
