@@ -5,10 +5,13 @@
 # runs every report command in order (each goes on from its own cache, so a killed --make
 # resumes).
 #
-# The seed and fixed-w runs were trained at the code of What was tried 40 (docs/learning.md)
-# and lost with a machine's restart (item 51); their reports stand on their stored results.
-# Trained again with today's code they go through today's filter, so they are new runs, and
-# every report of them must be made again (--make does that).
+# The runs of the stored reports were lost with a machine's restart (docs/learning.md, What
+# was tried 51); their reports stand on their stored results. Seeds 0 and 2 were trained by
+# these commands with the code of item 40 (2026-12-24), the five fixed-w runs with the
+# shipped recipe at the shipped commit 8ac92f9 (item 40). Training is not bit-reproducible
+# (item 40: a fixed-w run trained again returned -1032 against -1103), and today's code
+# trains through today's filter, so runs made again are new runs and every report of them is
+# made again (--make does both).
 
 train:
   - makes: /work/runs/seeds26/box-s0/snapshots/policy_001000000.pt

@@ -168,6 +168,11 @@ def test_make_runs_real_commands_skips_made_files_and_names_a_failure(tmp_path: 
         "--waypoints on --stored"]
     ps.make(spec, jobs=1)
     assert readme.read_text() == (ROOT / "docs/preference/edge-spread/README.md").read_text()
+    # a report command that fails is named; with reports=False (--make train) none runs
+    spec["reports"] = [f"python -m sesn.training.edge_spread x.pt --out {spread} --maps 1"]
+    with pytest.raises(ps.StandingError, match="report failed .exit 2.: .*--maps 1"):
+        ps.make(spec, jobs=1)
+    ps.make(spec, jobs=1, reports=False)
     made.unlink()
     with pytest.raises(ps.StandingError, match="training failed .* no-such-config"):
-        ps.make(spec, jobs=1)
+        ps.make(spec, jobs=1, reports=False)

@@ -2,7 +2,8 @@
 one table made from the reports that measure them.
 
     python -m sesn.training.preference_standing [--spec docs/preference/standing.yaml]
-        [--out docs/preference/standing] [--into docs/learning.md] [--make] [--jobs 1]
+        [--out docs/preference/standing] [--into docs/learning.md] [--make [train|all]]
+        [--jobs 1]
 
 The spec (YAML) names the evidence: ``train``, the runs whose policy files the reports drive
 (``makes``: the file, ``command``: the ``sesn train`` call that makes it); ``reports``, the
@@ -14,10 +15,11 @@ steps), and optionally ``edge_spread`` (the same label across 20 fresh layouts; 
 target).
 
 Without ``--make`` nothing is driven: the standing is read from the results.json files, so it
-can be made again where the policy files are gone. With ``--make`` every ``train`` command
-whose file is missing runs first (``--jobs`` side by side; a killed run resumes from its
-checkpoint), then every report command in order (each goes on from its own cache). Only
-``sesn ...`` and ``python -m sesn....`` commands are run, never a shell.
+can be made again where the policy files are gone. With ``--make`` (``all``) every ``train``
+command whose file is missing runs first (``--jobs`` side by side; a killed run resumes from
+its checkpoint), then every report command in order (each goes on from its own cache);
+``--make train`` only trains, and writes no standing. Only ``sesn ...`` and ``python -m
+sesn....`` commands are run, never a shell.
 
 Per file: the style targets held on each map set of the report, the edges monotone in every
 metric (the strict check) and the steps against their weight beyond ``NOISE_Z`` standard
@@ -94,18 +96,22 @@ def command_argv(command: Any) -> list[str]:
                         f"{', '.join(MODULES)}): {command!r}")
 
 
-def make(spec: dict[str, Any], jobs: int, run: Callable[[list[str]], int] | None = None) -> None:
-    """Train the missing files, then run every report command; the first failure raises."""
-    run = run or (lambda argv: subprocess.run(argv, check=False).returncode)
+def _run(argv: list[str]) -> int:
+    return subprocess.run(argv, check=False).returncode
+
+
+def make(spec: dict[str, Any], jobs: int, reports: bool = True) -> None:
+    """Train the missing files, then (``reports``) run every report command; the first
+    failure raises."""
     todo = [job for job in spec.get("train") or [] if not Path(job["makes"]).is_file()]
     with ThreadPoolExecutor(max(1, jobs)) as pool:
-        codes = list(pool.map(lambda job: run(command_argv(job["command"])), todo))
+        codes = list(pool.map(lambda job: _run(command_argv(job["command"])), todo))
     for job, code in zip(todo, codes, strict=True):
         if code != 0 or not Path(job["makes"]).is_file():
             raise StandingError(f"training failed (exit {code}) or made no {job['makes']}: "
                                 f"{job['command']}")
-    for command in spec.get("reports") or []:
-        code = run(command_argv(command))
+    for command in (spec.get("reports") or []) if reports else []:
+        code = _run(command_argv(command))
         if code != 0:
             raise StandingError(f"report failed (exit {code}): {command}")
 
@@ -264,8 +270,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=Path("docs/preference/standing"))
     ap.add_argument("--into", type=Path, default=None,
                     help="a markdown file whose standing block is replaced by the table")
-    ap.add_argument("--make", action="store_true",
-                    help="train the missing files and run every report command first")
+    ap.add_argument("--make", nargs="?", const="all", choices=("train", "all"), default=None,
+                    help="train the missing files and (all, the default) run every report "
+                         "command first; train: only train")
     ap.add_argument("--jobs", type=int, default=1, help="training runs side by side (--make)")
     args = ap.parse_args(argv)
     try:
@@ -273,7 +280,10 @@ def main(argv: list[str] | None = None) -> int:
             raise StandingError(f"--jobs must be at least 1, got {args.jobs}")
         spec = load_spec(args.spec)
         if args.make:
-            make(spec, args.jobs)
+            make(spec, args.jobs, reports=args.make == "all")
+            if args.make == "train":
+                print("preference_standing: every run of the spec is trained")
+                return 0
         result = standing(spec)
         into = None
         if args.into is not None:
