@@ -8,9 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from sesn.agents import shield
 from sesn.evaluation import default_ref_point
 from sesn.mo_metrics import front_quality, hypervolume, simplex_grid
 from sesn.training.one_vs_many import main, training_preference, training_steps
+from sesn.training.result_cache import file_digest, source_digest
 
 WEIGHTS = Path(__file__).resolve().parents[2] / "src" / "sesn" / "weights" / "sesn_default.pt"
 
@@ -42,6 +44,9 @@ def test_report_compares_the_fronts_on_the_same_reference(tmp_path: Path) -> Non
             [p["vector_return"] for p in s["points"]]), nadir))
         assert s["hypervolume_nadir"] > 0  # every point lies above the nadir
     assert many["steps"] == 200_000 and many["points"][0]["trained_w"] == [0.8, 0.1, 0.1]
+    # which files and which filter code made it (no planner asked for: no planner code)
+    assert sesn["sha256"] == many["sha256"] == [file_digest(WEIGHTS)]
+    assert res["shield_code"] == source_digest(shield) and "waypoints_code" not in res
     text = (out / "README.md").read_text()
     assert "| SESN (one policy) | 1 |" in text and "| fixed w (1 policies) | 1 | 200,000 |" in text
     assert (out / "img" / "front.png").stat().st_size > 0

@@ -100,6 +100,18 @@ def test_a_report_that_changes_moves_its_target(tmp_path: Path) -> None:
     assert after["edges_monotone"] == before["edges_monotone"] + 1
     assert "efficiency-smoothness" not in after["edges_failing"]
     assert "shipped: item 3 and 4" in ps.render_table(ps.standing(spec))
+    # the shipped file is in the repository: its report is of it, until the report says
+    # another file, or other filter code, made it
+    assert after["file"]["report"] == "same" and after["code"]["report"] in ("current", "other")
+    rep["shipped"]["sha256"] = "0" * 64
+    rep["shipped"]["shield_code"] = "1" * 64
+    rep_path.write_text(json.dumps(rep))
+    changed = ps.standing(spec)["files"][0]
+    assert (changed["file"]["report"], changed["code"]["report"]) == ("changed", "other")
+    assert "**changed**" in ps.render_table(ps.standing(spec))
+    # the committed one-vs-many results predate the recorded digests
+    assert (changed["file"]["equal_total"], changed["code"]["equal_total"]) == (
+        "unrecorded", "unrecorded")
 
 
 def test_bad_specs_and_results_are_one_line_and_write_nothing(tmp_path: Path, capsys) -> None:

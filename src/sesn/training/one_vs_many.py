@@ -18,9 +18,10 @@ equal.
 file says), so both sets drive with the same stack; the safety filter is as each file was
 trained.
 
-Writes OUT/README.md (the comparison, every point), OUT/results.json and OUT/img/front.png (pairs
-of objectives); evaluations are cached per policy file and preference set in OUT/cache/ (keyed
-by the file's bytes).
+Writes OUT/README.md (the comparison, every point), OUT/results.json (with each file's sha256
+and the digests of the filter's and planner's code) and OUT/img/front.png (pairs of
+objectives); evaluations are cached per policy file and preference set in OUT/cache/ (keyed by
+the file's bytes).
 """
 
 from __future__ import annotations
@@ -110,10 +111,12 @@ def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
                            "steps": training_steps(p)})
     sets = {
         "SESN (one policy)": {
-            "points": sesn_rows, "policies": [str(sesn)], "steps": training_steps(sesn),
+            "points": sesn_rows, "policies": [str(sesn)], "sha256": [file_digest(sesn)],
+            "steps": training_steps(sesn),
             **front_quality(np.array([r["vector_return"] for r in sesn_rows]), grid, ref)},
         f"fixed w ({len(fixed)} policies)": {
             "points": fixed_rows, "policies": [str(p) for p in fixed],
+            "sha256": [file_digest(p) for p in fixed],
             "steps": (sum(r["steps"] for r in fixed_rows)
                       if all(r["steps"] is not None for r in fixed_rows) else None),
             **front_quality(np.array([r["vector_return"] for r in fixed_rows]), grid, ref)},
@@ -125,8 +128,10 @@ def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
     for s in sets.values():
         s["hypervolume_nadir"] = hypervolume(np.array([r["vector_return"] for r in s["points"]]),
                                              nadir)
+    # which files and which filter and planner code made it, so a report of a file trained
+    # again, or of other code, can be told from a current one (sesn.training.preference_standing)
     return {"map": map_name, "episodes": episodes, "grid_step": grid_step,
-            "waypoints": waypoints,
+            "waypoints": waypoints, **defaults_key(waypoints),
             "ref_point": [float(x) for x in ref], "nadir_ref_point": nadir.tolist(),
             "sets": sets}
 

@@ -24,10 +24,13 @@ sesn....`` commands are run, never a shell.
 Per file: the style targets held on each map set of the report, the edges monotone in every
 metric (the strict check) and the steps against their weight beyond ``NOISE_Z`` standard
 errors, the grid's SR band, the hypervolume ratio and expected utilities at both step budgets,
-and whether the report was measured with today's filter and planner code (a report made under
-other code is flagged, not hidden). Writes OUT/README.md and OUT/results.json, and with
-``--into`` replaces the block between ``BEGIN`` and ``END`` in that file. A bad spec, a missing
-results file or a missing block is one line and exit 2, nothing written.
+and for each of its three results whether it was made with today's filter and planner code
+and whether it is of the file at its path today (same sha256, a file made again since, or no
+file there); a result of other code or of a file trained again is flagged, not hidden.
+
+Writes OUT/README.md and OUT/results.json, and with ``--into`` replaces the block between
+``BEGIN`` and ``END`` in that file. A bad spec, a missing results file or a missing block is
+one line and exit 2, nothing written.
 """
 
 from __future__ import annotations
@@ -45,12 +48,14 @@ from typing import Any
 import yaml
 
 from sesn.training.preference_report import EDGES, checks, steps_against
-from sesn.training.result_cache import defaults_key
+from sesn.training.result_cache import defaults_key, file_digest
 
 BEGIN = "<!-- preference-standing: begin (made by python -m sesn.training.preference_standing) -->"
 END = "<!-- preference-standing: end -->"
 FILE_KEYS = ("label", "report", "equal_total", "equal_each")
 """Keys every ``files`` row must have (``edge_spread`` is optional)."""
+PARTS = ("report", "equal_total", "equal_each")
+"""A file's results, in the order the table shows their code and file states."""
 MODULES = ("sesn.training.preference_report", "sesn.training.one_vs_many",
            "sesn.training.edge_spread")
 """The report modules a ``reports`` command may run."""
@@ -135,7 +140,9 @@ def comparison(directory: Any) -> dict[str, Any]:
     many = next((v for k, v in sets.items() if k.startswith("fixed")), None)
     if one is None or many is None:
         raise StandingError(f"{directory}/results.json: no SESN and fixed-w sets")
-    return {"policy": one["policies"][0],
+    res = _results(directory)
+    return {"policy": one["policies"][0], "sha256": (one.get("sha256") or [None])[0],
+            "shield_code": res.get("shield_code"), "waypoints_code": res.get("waypoints_code"),
             "hypervolume_ratio": one["hypervolume"] / many["hypervolume"],
             "expected_utility": [one["expected_utility"], many["expected_utility"]],
             "fixed_steps": many["steps"], "holds": bool(one["hypervolume"] >= many["hypervolume"])}
@@ -152,6 +159,27 @@ def spread_expectation(directory: Any, label: str) -> float | None:
     chances = [edge_chance(steps, "one_map_chance") for steps in edges.values()]
     return None if any(c is None for c in chances) else float(sum(c for c in chances
                                                                    if c is not None))
+
+
+def _code_state(result: dict[str, Any], code: dict[str, str]) -> str:
+    """``current`` when a result records today's filter code (and, where it ran the planner,
+    today's planner code), ``other`` when it records other code, ``unrecorded``."""
+    if result.get("shield_code") is None:
+        return "unrecorded"
+    planner_ok = (result.get("waypoints_code") is None and not result.get("planner")
+                  ) or result.get("waypoints_code") == code["waypoints_code"]
+    return "current" if result["shield_code"] == code["shield_code"] and planner_ok else "other"
+
+
+def _file_state(policy: str, sha256: str | None) -> str:
+    """Whether a result is of the policy file at its path today: ``same`` (sha256 equal),
+    ``changed`` (the file was made again since), ``gone`` (no file there), ``unrecorded``."""
+    path = Path(policy)
+    if not path.is_file():
+        return "gone"
+    if sha256 is None:
+        return "unrecorded"
+    return "same" if file_digest(path) == sha256 else "changed"
 
 
 def file_standing(row: dict[str, Any], code: dict[str, str]) -> dict[str, Any]:
@@ -172,9 +200,11 @@ def file_standing(row: dict[str, Any], code: dict[str, str]) -> dict[str, Any]:
         if c["policy"] != report["policy"]:
             raise StandingError(f"{row[name]}: compares {c['policy']}, not {label}'s "
                                 f"{report['policy']}")
-    current = {"shield": report.get("shield_code") == code["shield_code"],
-               "planner": (not report.get("planner")
-                           or report.get("waypoints_code") == code["waypoints_code"])}
+    current = {"report": _code_state(report, code),
+               "equal_total": _code_state(total, code), "equal_each": _code_state(each, code)}
+    identity = {"report": _file_state(report["policy"], report.get("sha256")),
+                "equal_total": _file_state(total["policy"], total["sha256"]),
+                "equal_each": _file_state(each["policy"], each["sha256"])}
     out = {"label": label, "policy": report["policy"],
            "styles": {maps: {"held": len(cs) - len(styles[maps]), "of": len(cs),
                              "failing": styles[maps]} for maps, cs in held["styles"].items()},
@@ -184,7 +214,7 @@ def file_standing(row: dict[str, Any], code: dict[str, str]) -> dict[str, Any]:
            "grid": {"points": len(report["grid"]["rows"]),
                     "largest_gap": held["grid_sr_band"]["largest_gap"],
                     "holds": held["grid_sr_band"]["holds"]},
-           "equal_total": total, "equal_each": each, "measured_with_current_code": current,
+           "equal_total": total, "equal_each": each, "code": current, "file": identity,
            "expected_monotone_one_map": (spread_expectation(row["edge_spread"], label)
                                          if row.get("edge_spread") else None)}
     out["item3_holds"] = bool(all(not f for f in styles.values())
@@ -202,6 +232,11 @@ def standing(spec: dict[str, Any]) -> dict[str, Any]:
 
 def _yes(ok: bool) -> str:
     return "yes" if ok else "**no**"
+
+
+def _state(state: str) -> str:
+    """A code or file state, in bold where the result is not of today's code or file."""
+    return f"**{state}**" if state in ("other", "changed") else state
 
 
 def render_table(result: dict[str, Any]) -> str:
@@ -226,8 +261,10 @@ def render_table(result: dict[str, Any]) -> str:
             f"{u:.1f}" for u in f["equal_total"]["expected_utility"])),
         ("edges expected monotone on one fresh map (context)", lambda f: "-" if
          f["expected_monotone_one_map"] is None else f"{f['expected_monotone_one_map']:.1f}"),
-        ("the preference report made with today's filter / planner code", lambda f: " / ".join(
-            _yes(f["measured_with_current_code"][k]) for k in ("shield", "planner"))),
+        ("filter and planner code of the report / equal total / equal each", lambda f:
+         " / ".join(_state(f["code"][k]) for k in PARTS)),
+        ("policy file at its path today: report / equal total / equal each", lambda f:
+         " / ".join(_state(f["file"][k]) for k in PARTS)),
         ("item 3 holds / item 4 holds", lambda f: f"{_yes(f['item3_holds'])} / "
          f"{_yes(f['item4_holds'])}"),
     ]
