@@ -5,6 +5,7 @@ with real commands."""
 from __future__ import annotations
 
 import json
+import os
 import shutil
 from pathlib import Path
 from typing import Any
@@ -188,3 +189,47 @@ def test_make_runs_real_commands_skips_made_files_and_names_a_failure(tmp_path: 
     made.unlink()
     with pytest.raises(ps.StandingError, match="training failed .* no-such-config"):
         ps.make(spec, jobs=1, reports=False)
+
+
+def _commands_naming(text: str) -> list[int]:
+    """PIDs of the processes whose command line holds ``text`` (Linux /proc)."""
+    pids = []
+    for proc in Path("/proc").iterdir():
+        try:
+            if proc.name.isdigit() and text in (proc / "cmdline").read_bytes().decode(
+                    errors="replace"):
+                pids.append(int(proc.name))
+        except OSError:
+            continue
+    return pids
+
+
+def test_a_stopped_make_stops_the_training_it_started(tmp_path: Path) -> None:
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    run = tmp_path / "long-run"
+    spec = {"files": [{"label": "x", "report": "r", "equal_total": "a", "equal_each": "b"}],
+            "train": [{"makes": str(run / "snapshots" / "policy_100000000.pt"),
+                       "command": f"sesn train --config fast --out {run} --no-progress "
+                                  "--total-env-steps 100000000"}]}
+    path = tmp_path / "spec.yaml"
+    path.write_text(yaml.safe_dump(spec))
+    parent = subprocess.Popen([sys.executable, "-m", "sesn.training.preference_standing",
+                               "--spec", str(path), "--make", "train"])
+    try:
+        deadline = time.monotonic() + 120
+        while not (run / "run.json").exists():  # the run has started
+            assert parent.poll() is None and time.monotonic() < deadline
+            time.sleep(0.5)
+        assert _commands_naming(str(run))
+        parent.send_signal(signal.SIGTERM)
+        assert parent.wait(timeout=60) == 128 + signal.SIGTERM
+        assert _commands_naming(str(run)) == []  # its training run stopped with it
+    finally:
+        if parent.poll() is None:
+            parent.kill()
+        for pid in _commands_naming(str(run)):
+            os.kill(pid, signal.SIGKILL)

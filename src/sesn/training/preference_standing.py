@@ -38,6 +38,7 @@ from __future__ import annotations
 import argparse
 import json
 import shlex
+import signal
 import subprocess
 import sys
 from collections.abc import Callable
@@ -101,22 +102,48 @@ def command_argv(command: Any) -> list[str]:
                         f"{', '.join(MODULES)}): {command!r}")
 
 
+_LIVE: set[subprocess.Popen[bytes]] = set()
+"""The commands running now, so that a --make that is stopped stops them too: a training run
+left going would share its run directory with the same run started again."""
+
+
 def _run(argv: list[str]) -> int:
-    return subprocess.run(argv, check=False).returncode
+    proc = subprocess.Popen(argv)
+    _LIVE.add(proc)
+    try:
+        return proc.wait()
+    finally:
+        _LIVE.discard(proc)
+
+
+def _stop_commands() -> None:
+    for proc in list(_LIVE):
+        proc.terminate()
+    for proc in list(_LIVE):
+        proc.wait()
 
 
 def make(spec: dict[str, Any], jobs: int, reports: bool = True) -> None:
     """Train the missing files, then (``reports``) run every report command; the first
-    failure raises."""
+    failure raises. Stopped (an exception, SIGINT, or SIGTERM through ``main``), it stops
+    the commands it started before it returns."""
     todo = [job for job in spec.get("train") or [] if not Path(job["makes"]).is_file()]
     with ThreadPoolExecutor(max(1, jobs)) as pool:
-        codes = list(pool.map(lambda job: _run(command_argv(job["command"])), todo))
+        try:
+            codes = list(pool.map(lambda job: _run(command_argv(job["command"])), todo))
+        except BaseException:
+            _stop_commands()  # before the pool's exit waits for its threads
+            raise
     for job, code in zip(todo, codes, strict=True):
         if code != 0 or not Path(job["makes"]).is_file():
             raise StandingError(f"training failed (exit {code}) or made no {job['makes']}: "
                                 f"{job['command']}")
     for command in (spec.get("reports") or []) if reports else []:
-        code = _run(command_argv(command))
+        try:
+            code = _run(command_argv(command))
+        except BaseException:
+            _stop_commands()
+            raise
         if code != 0:
             raise StandingError(f"report failed (exit {code}): {command}")
 
@@ -135,12 +162,12 @@ def _results(directory: Any) -> dict[str, Any]:
 def comparison(directory: Any) -> dict[str, Any]:
     """A one-vs-many result: the SESN policy, the hypervolume ratio SESN / fixed w, both
     expected utilities and the fixed set's total env steps."""
-    sets = _results(directory).get("sets", {})
+    res = _results(directory)
+    sets = res.get("sets", {})
     one = next((v for k, v in sets.items() if k.startswith("SESN")), None)
     many = next((v for k, v in sets.items() if k.startswith("fixed")), None)
     if one is None or many is None:
         raise StandingError(f"{directory}/results.json: no SESN and fixed-w sets")
-    res = _results(directory)
     return {"policy": one["policies"][0], "sha256": (one.get("sha256") or [None])[0],
             "shield_code": res.get("shield_code"), "waypoints_code": res.get("waypoints_code"),
             "hypervolume_ratio": one["hypervolume"] / many["hypervolume"],
@@ -317,6 +344,8 @@ def main(argv: list[str] | None = None) -> int:
             raise StandingError(f"--jobs must be at least 1, got {args.jobs}")
         spec = load_spec(args.spec)
         if args.make:
+            # a SIGTERM becomes SystemExit here, so make() stops what it started
+            signal.signal(signal.SIGTERM, lambda signum, frame: sys.exit(128 + signum))
             make(spec, args.jobs, reports=args.make == "all")
             if args.make == "train":
                 print("preference_standing: every run of the spec is trained")
