@@ -45,9 +45,9 @@ def _copy_evidence(tmp: Path) -> Path:
         for key in ("report", "equal_total", "equal_each", "edge_spread"):
             src = ROOT / row[key]
             dst = tmp / row[key]
-            if not dst.exists():
+            if src.exists() and not dst.exists():
                 shutil.copytree(src, dst)
-            row[key] = str(dst)
+            row[key] = str(dst)  # a comparison not made yet stays missing there too
     spec["train"], spec["reports"] = [], []
     path = tmp / "standing.yaml"
     path.write_text(yaml.safe_dump(spec))
@@ -56,8 +56,8 @@ def _copy_evidence(tmp: Path) -> Path:
 
 def test_the_committed_standing_matches_the_raw_reports() -> None:
     result = ps.standing(ps.load_spec(SPEC))
-    assert [f["label"] for f in result["files"]] == ["shipped", "seed0-1m", "seed2-1m"]
     spec = yaml.safe_load(SPEC.read_text())
+    assert [f["label"] for f in result["files"]] == [row["label"] for row in spec["files"]]
     for row, got in zip(spec["files"], result["files"], strict=True):
         report = json.loads((ROOT / row["report"] / "results.json").read_text())[row["label"]]
         assert got["edges_monotone"] == _monotone_edges(report)
@@ -66,14 +66,22 @@ def test_the_committed_standing_matches_the_raw_reports() -> None:
         for maps, cs in stored["styles"].items():
             assert got["styles"][maps]["held"] == sum(c["holds"] for c in cs)
         assert got["grid"]["holds"] == stored["grid_sr_band"]["holds"]
-        sets = json.loads((ROOT / row["equal_total"] / "results.json").read_text())["sets"]
-        hv = [v["hypervolume"] for v in sets.values()]
-        assert got["equal_total"]["hypervolume_ratio"] == pytest.approx(hv[0] / hv[1])
-        assert got["item4_holds"] == (hv[0] >= hv[1])
+        base = report["grid"]["default"]["sr"]
+        assert got["grid"]["in_band"] == sum(abs(r["sr"] - base) <= 0.05 + 1e-9
+                                             for r in report["grid"]["rows"])
         assert got["item3_holds"] == (got["edges_monotone"] == 3 and got["grid"]["holds"]
                                       and all(c["holds"] for cs in stored["styles"].values()
                                               for c in cs))
-    assert result["all_hold"] == all(f["item3_holds"] and f["item4_holds"]
+        made = ROOT / row["equal_total"] / "results.json"
+        if not made.exists():  # not measured: item 4 cannot hold
+            assert got["equal_total"] is None and got["item4_holds"] is None
+            assert got["code"]["equal_total"] == got["file"]["equal_total"] == "not measured"
+            continue
+        sets = json.loads(made.read_text())["sets"]
+        hv = [v["hypervolume"] for v in sets.values()]
+        assert got["equal_total"]["hypervolume_ratio"] == pytest.approx(hv[0] / hv[1])
+        assert got["item4_holds"] == (hv[0] >= hv[1])
+    assert result["all_hold"] == all(f["item3_holds"] and f["item4_holds"] is True
                                      for f in result["files"])
 
 
@@ -127,7 +135,7 @@ def test_bad_specs_and_results_are_one_line_and_write_nothing(tmp_path: Path, ca
     assert err.count("\n") == 1 and "nowhere/results.json: no readable results" in err
     bad.write_text("files:\n  - {label: x}\n")
     assert ps.main(["--spec", str(bad), "--out", str(out)]) == 2
-    assert "lacks report, equal_total, equal_each" in capsys.readouterr().err
+    assert "files[0] lacks report" in capsys.readouterr().err
     with pytest.raises(ps.StandingError, match="not a command this runs"):
         ps.command_argv("rm -rf /tmp/x")
     with pytest.raises(ps.StandingError, match="not a command this runs"):
@@ -166,8 +174,10 @@ def test_the_block_in_a_markdown_file_is_replaced_and_the_rest_kept(tmp_path: Pa
 def test_make_runs_real_commands_skips_made_files_and_names_a_failure(tmp_path: Path) -> None:
     spec_path = _copy_evidence(tmp_path)
     spec = yaml.safe_load(spec_path.read_text())
-    spread = spec["files"][0]["edge_spread"]
-    readme = Path(spread) / "README.md"
+    # the edge spread of item 51, made again from its stored parts by a real command
+    spread = tmp_path / "edge-spread"
+    shutil.copytree(ROOT / "docs/preference/edge-spread", spread)
+    readme = spread / "README.md"
     readme.unlink()
     made = tmp_path / "made.pt"
     made.write_bytes(b"")

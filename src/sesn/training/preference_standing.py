@@ -9,10 +9,10 @@ The spec (YAML) names the evidence: ``train``, the runs whose policy files the r
 (``makes``: the file, ``command``: the ``sesn train`` call that makes it); ``reports``, the
 report commands (``python -m sesn.training.preference_report``, ``one_vs_many``,
 ``edge_spread``); and ``files``, one row per policy: its ``label`` in the preference report
-in ``report`` (a directory with results.json), the one-vs-many directories ``equal_total``
-(the fixed-w set trained with SESN's total env steps) and ``equal_each`` (each with SESN's
-steps), and optionally ``edge_spread`` (the same label across 20 fresh layouts; context, not a
-target).
+in ``report`` (a directory with results.json), and optionally the one-vs-many directories
+``equal_total`` (the fixed-w set trained with SESN's total env steps) and ``equal_each``
+(each with SESN's steps), and ``edge_spread`` (the same label across 20 fresh layouts;
+context, not a target).
 
 Without ``--make`` nothing is driven: the standing is read from the results.json files, so it
 can be made again where the policy files are gone. With ``--make`` (``all``) every ``train``
@@ -48,13 +48,15 @@ from typing import Any
 
 import yaml
 
-from sesn.training.preference_report import EDGES, checks, steps_against
+from sesn.training.preference_report import EDGES, SR_BAND, checks, steps_against
 from sesn.training.result_cache import defaults_key, file_digest
 
 BEGIN = "<!-- preference-standing: begin (made by python -m sesn.training.preference_standing) -->"
 END = "<!-- preference-standing: end -->"
-FILE_KEYS = ("label", "report", "equal_total", "equal_each")
-"""Keys every ``files`` row must have (``edge_spread`` is optional)."""
+FILE_KEYS = ("label", "report")
+"""Keys every ``files`` row must have (``equal_total``, ``equal_each`` and ``edge_spread``
+are optional: a file without them, or whose directory holds no results.json yet, shows "not
+measured" there, and item 4 cannot hold)."""
 PARTS = ("report", "equal_total", "equal_each")
 """A file's results, in the order the table shows their code and file states."""
 MODULES = ("sesn.training.preference_report", "sesn.training.one_vs_many",
@@ -177,9 +179,12 @@ def comparison(directory: Any) -> dict[str, Any]:
 
 def spread_expectation(directory: Any, label: str) -> float | None:
     """Edges expected monotone on one fresh map at the report's episodes (edge_spread's
-    per-edge chance, summed); None where the label or a chance is missing."""
+    per-edge chance, summed); None where no spread was made yet, or the label or a chance is
+    missing."""
     from sesn.training.edge_spread import edge_chance
 
+    if not (Path(directory) / "results.json").exists():
+        return None
     edges = _results(directory).get("policies", {}).get(label, {}).get("edges")
     if not edges:
         return None
@@ -222,16 +227,21 @@ def file_standing(row: dict[str, Any], code: dict[str, str]) -> dict[str, Any]:
                      for edge, ms in held["edges"].items()}
     beyond = sum(len(v) for edge, rows in report["edges"].items()
                  for v in steps_against(edge, rows).values())
-    total, each = comparison(row["equal_total"]), comparison(row["equal_each"])
-    for name, c in (("equal_total", total), ("equal_each", each)):
+    # a comparison the spec names but nobody has made yet (no results.json) is not measured
+    found = {name: comparison(row[name]) for name in PARTS[1:]
+             if row.get(name) and (Path(row[name]) / "results.json").exists()}
+    for name, c in found.items():
         if c["policy"] != report["policy"]:
             raise StandingError(f"{row[name]}: compares {c['policy']}, not {label}'s "
                                 f"{report['policy']}")
+    total, each = found.get("equal_total"), found.get("equal_each")
     current = {"report": _code_state(report, code),
-               "equal_total": _code_state(total, code), "equal_each": _code_state(each, code)}
+               **{name: (_code_state(found[name], code) if name in found else "not measured")
+                  for name in PARTS[1:]}}
     identity = {"report": _file_state(report["policy"], report.get("sha256")),
-                "equal_total": _file_state(total["policy"], total["sha256"]),
-                "equal_each": _file_state(each["policy"], each["sha256"])}
+                **{name: (_file_state(found[name]["policy"], found[name]["sha256"])
+                          if name in found else "not measured") for name in PARTS[1:]}}
+    base = report["grid"]["default"]["sr"]
     out = {"label": label, "policy": report["policy"],
            "styles": {maps: {"held": len(cs) - len(styles[maps]), "of": len(cs),
                              "failing": styles[maps]} for maps, cs in held["styles"].items()},
@@ -239,6 +249,8 @@ def file_standing(row: dict[str, Any], code: dict[str, str]) -> dict[str, Any]:
            "edges_failing": {e: f for e, f in edges_failing.items() if f},
            "steps_beyond_noise": beyond,
            "grid": {"points": len(report["grid"]["rows"]),
+                    "in_band": sum(abs(r["sr"] - base) <= SR_BAND + 1e-9
+                                   for r in report["grid"]["rows"]),
                     "largest_gap": held["grid_sr_band"]["largest_gap"],
                     "holds": held["grid_sr_band"]["holds"]},
            "equal_total": total, "equal_each": each, "code": current, "file": identity,
@@ -246,19 +258,23 @@ def file_standing(row: dict[str, Any], code: dict[str, str]) -> dict[str, Any]:
                                          if row.get("edge_spread") else None)}
     out["item3_holds"] = bool(all(not f for f in styles.values())
                               and out["edges_monotone"] == len(EDGES) and out["grid"]["holds"])
-    out["item4_holds"] = total["holds"]
+    out["item4_holds"] = None if total is None else total["holds"]
     return out
 
 
 def standing(spec: dict[str, Any]) -> dict[str, Any]:
     code = defaults_key(True)
     files = [file_standing(row, code) for row in spec["files"]]
-    return {"files": files, "all_hold": all(f["item3_holds"] and f["item4_holds"]
+    return {"files": files, "all_hold": all(f["item3_holds"] and f["item4_holds"] is True
                                             for f in files)}
 
 
-def _yes(ok: bool) -> str:
-    return "yes" if ok else "**no**"
+def _yes(ok: bool | None) -> str:
+    return "not measured" if ok is None else "yes" if ok else "**no**"
+
+
+def _ratio(c: dict[str, Any] | None) -> str:
+    return "not measured" if c is None else f"{c['hypervolume_ratio']:.4f} x"
 
 
 def _state(state: str) -> str:
@@ -277,14 +293,13 @@ def render_table(result: dict[str, Any]) -> str:
         ("where not", lambda f: "; ".join(f"{e}: {', '.join(m)}" for e, m in
                                           f["edges_failing"].items()) or "-"),
         ("edge steps against their weight beyond noise", lambda f: str(f["steps_beyond_noise"])),
-        ("grid points in the SR band", lambda f: f"{f['grid']['points']} of "
-         f"{f['grid']['points']}" if f["grid"]["holds"] else
-         f"**no** (largest gap {f['grid']['largest_gap']:.2f})"),
-        ("hypervolume / fixed w, equal total steps", lambda f:
-         f"{f['equal_total']['hypervolume_ratio']:.4f} x"),
-        ("hypervolume / fixed w, equal steps each", lambda f:
-         f"{f['equal_each']['hypervolume_ratio']:.4f} x"),
-        ("expected utility, SESN / fixed w (equal total)", lambda f: " / ".join(
+        ("grid points in the SR band", lambda f: f"{f['grid']['in_band']} of "
+         f"{f['grid']['points']}" + ("" if f["grid"]["holds"] else
+                                     f" (largest gap {f['grid']['largest_gap']:.2f})")),
+        ("hypervolume / fixed w, equal total steps", lambda f: _ratio(f["equal_total"])),
+        ("hypervolume / fixed w, equal steps each", lambda f: _ratio(f["equal_each"])),
+        ("expected utility, SESN / fixed w (equal total)", lambda f: "not measured"
+         if f["equal_total"] is None else " / ".join(
             f"{u:.1f}" for u in f["equal_total"]["expected_utility"])),
         ("edges expected monotone on one fresh map (context)", lambda f: "-" if
          f["expected_monotone_one_map"] is None else f"{f['expected_monotone_one_map']:.1f}"),
@@ -298,7 +313,9 @@ def render_table(result: dict[str, Any]) -> str:
     lines = ["| target | " + " | ".join(f["label"] for f in files) + " |",
              "|---|" + "---|" * len(files)]
     lines += [f"| {name} | " + " | ".join(fn(f) for f in files) + " |" for name, fn in rows]
-    failing = [(f["label"], [item for item in ("3", "4") if not f[f"item{item}_holds"]])
+    failing = [(f["label"], [item + ("" if f[f"item{item}_holds"] is False else
+                                     " (not measured)")
+                             for item in ("3", "4") if f[f"item{item}_holds"] is not True])
                for f in files]
     verdict = ("every target of items 3 and 4 holds for every file" if result["all_hold"]
                else "not every target holds: " + "; ".join(
