@@ -56,6 +56,7 @@ from sesn.training.preference_report import (
     TEACHER,
     edge_directions,
     edge_points,
+    episodes_behind,
     policy_digest,
     policy_driver,
     slug,
@@ -89,15 +90,11 @@ def _point_in_worker(path: Path, waypoints: bool | None, w: tuple[float, ...], n
     return point_rows(policy_driver(path, waypoints), twin_maps(n_maps), w, episodes, seed)
 
 
-OVER_SUCCESSES = frozenset({"at", "ac"})
-"""Metrics a report row averages over its successful episodes only (``sesn.metrics.aggregate``)."""
-
-
 def episode_variance(row: dict[str, Any], metric: str) -> float:
     """The variance of a report row's mean of ``metric`` from its episodes alone: the episode
     variance (the row's population ``_std`` squared) over its episodes less one; NaN where it
     rests on fewer than two episodes or the row has no spread stored."""
-    k = round(row["n"] * (row["sr"] if metric in OVER_SUCCESSES else 1.0))
+    k = round(episodes_behind(row, metric))
     std = row.get(f"{metric}_std")
     if std is None or k < 2 or not math.isfinite(std):
         return math.nan

@@ -102,21 +102,24 @@ def evaluate_sets(sesn: Path, fixed: list[Path], map_name: str, episodes: int,
         log(f"{policy}: {len(res['rows'])} point(s) on {map_name}")
         return res
 
-    sesn_rows = points(sesn, grid)["rows"]
-    fixed_rows = []
+    sesn_res = points(sesn, grid)
+    sesn_rows = sesn_res["rows"]
+    fixed_rows, fixed_digests = [], []
     for p in fixed:
         w = training_preference(p)
-        (row,) = points(p, np.array([w if w is not None else [1 / 3] * 3]))["rows"]
+        res = points(p, np.array([w if w is not None else [1 / 3] * 3]))
+        (row,) = res["rows"]
         fixed_rows.append({**row, "policy": str(p), "trained_w": w,
                            "steps": training_steps(p)})
+        fixed_digests.append(res["key"]["sha256"])
     sets = {
         "SESN (one policy)": {
-            "points": sesn_rows, "policies": [str(sesn)], "sha256": [file_digest(sesn)],
+            "points": sesn_rows, "policies": [str(sesn)], "sha256": [sesn_res["key"]["sha256"]],
             "steps": training_steps(sesn),
             **front_quality(np.array([r["vector_return"] for r in sesn_rows]), grid, ref)},
         f"fixed w ({len(fixed)} policies)": {
             "points": fixed_rows, "policies": [str(p) for p in fixed],
-            "sha256": [file_digest(p) for p in fixed],
+            "sha256": fixed_digests,
             "steps": (sum(r["steps"] for r in fixed_rows)
                       if all(r["steps"] is not None for r in fixed_rows) else None),
             **front_quality(np.array([r["vector_return"] for r in fixed_rows]), grid, ref)},

@@ -131,10 +131,17 @@ errors of the difference of the two means (reported beside the strict check, whi
 target)."""
 
 
-def _count(row: dict[str, Any], metric: str) -> float:
+OVER_SUCCESSES = frozenset({"at", "ac"})
+"""Metrics a report row averages over its successful episodes only (``sesn.metrics.aggregate``)."""
+
+
+def episodes_behind(row: dict[str, Any], metric: str) -> float:
     """Episodes behind a row's mean of ``metric``: AT and AC are over the successes only."""
-    n = float(row["n"]) * (float(row["sr"]) if metric in ("at", "ac") else 1.0)
-    return max(n, 1.0)
+    return float(row["n"]) * (float(row["sr"]) if metric in OVER_SUCCESSES else 1.0)
+
+
+def _count(row: dict[str, Any], metric: str) -> float:
+    return max(episodes_behind(row, metric), 1.0)
 
 
 def steps_against(edge: str, rows: list[dict[str, Any]],

@@ -133,21 +133,17 @@ def make(spec: dict[str, Any], jobs: int, reports: bool = True) -> None:
     with ThreadPoolExecutor(max(1, jobs)) as pool:
         try:
             codes = list(pool.map(lambda job: _run(command_argv(job["command"])), todo))
+            for job, code in zip(todo, codes, strict=True):
+                if code != 0 or not Path(job["makes"]).is_file():
+                    raise StandingError(f"training failed (exit {code}) or made no "
+                                        f"{job['makes']}: {job['command']}")
+            for command in (spec.get("reports") or []) if reports else []:
+                code = _run(command_argv(command))
+                if code != 0:
+                    raise StandingError(f"report failed (exit {code}): {command}")
         except BaseException:
             _stop_commands()  # before the pool's exit waits for its threads
             raise
-    for job, code in zip(todo, codes, strict=True):
-        if code != 0 or not Path(job["makes"]).is_file():
-            raise StandingError(f"training failed (exit {code}) or made no {job['makes']}: "
-                                f"{job['command']}")
-    for command in (spec.get("reports") or []) if reports else []:
-        try:
-            code = _run(command_argv(command))
-        except BaseException:
-            _stop_commands()
-            raise
-        if code != 0:
-            raise StandingError(f"report failed (exit {code}): {command}")
 
 
 def _results(directory: Any) -> dict[str, Any]:
